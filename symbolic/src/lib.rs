@@ -15,6 +15,7 @@ pub mod check;
 pub mod ctl;
 pub mod encode;
 pub mod explicit;
+pub mod format;
 pub mod model;
 pub mod relation;
 pub mod semantics;
