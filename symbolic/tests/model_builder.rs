@@ -225,3 +225,27 @@ fn constants_fold_into_expressions() {
         "{guard:?}"
     );
 }
+
+#[test]
+fn automata_named_like_quantifiers_can_be_queried() {
+    let mut b = NetworkBuilder::new();
+    for name in ["A", "E", "U"] {
+        let a = b.automaton(name);
+        a.location("idle").initial();
+        a.location("done");
+        a.edge("idle", "done");
+    }
+    let net = b.build().unwrap();
+    let mut symbolic = clocksmith_symbolic::SymbolicChecker::new(&net).unwrap();
+    let mut explicit = clocksmith_symbolic::explicit::ExplicitChecker::new(&net).unwrap();
+    for (query, holds) in [
+        ("E<> (A.done and E.done and U.done)", true),
+        ("A[] (A.idle or A.done)", true),
+        ("E[ A.idle U U.done ]", true),
+        ("A[] E.idle", false),
+    ] {
+        use clocksmith_symbolic::check::Checker;
+        assert_eq!(symbolic.check(query).unwrap().holds, holds, "{query}");
+        assert_eq!(explicit.check(query).unwrap().holds, holds, "{query}");
+    }
+}

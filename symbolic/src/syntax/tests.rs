@@ -1120,3 +1120,23 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn processes_named_like_quantifiers() {
+    assert_eq!(
+        query("A[] not (A.cs and E(2).cs)"),
+        Query::Ag(b(atom(not(bin(
+            BinOp::And,
+            qualified("A", &[], "cs"),
+            qualified("E", &[2], "cs"),
+        )))))
+    );
+    assert_eq!(
+        query("E[ A.x < 2 U U.done ]"),
+        Query::Eu(
+            b(atom(bin(BinOp::Lt, qualified("A", &[], "x"), int(2)))),
+            b(atom(qualified("U", &[], "done"))),
+        )
+    );
+    assert_eq!(query("A<> A.cs").to_string(), "A<> A.cs");
+}
