@@ -9,6 +9,8 @@
 //! construct clocksmith does not support, naming it and its line, and an
 //! exporter rejects a network or query the target cannot express.
 
+pub mod uppaal;
+
 use crate::model::{ModelError, Network};
 use thiserror::Error;
 

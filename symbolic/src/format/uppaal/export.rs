@@ -1,0 +1,1154 @@
+//! A [`Network`] as UPPAAL XML.
+//!
+//! The IR is instantiated per process, so each process becomes a
+//! parameterless template named after it (`P(1)` → `P_1`) and the system
+//! line lists them all. Names that are not UPPAAL identifiers, or are
+//! UPPAAL keywords, are renamed (a `_` and a number appended where needed),
+//! and queries are translated with the same map. Updates UPPAAL's
+//! assignment label cannot hold (`if`, `for`, locals) become a function of
+//! the template, called from the label with the edge's select values.
+
+use crate::format::ExportError;
+use crate::model::{
+    BinOp, Builtin, ChannelRef, Direction, Expr, LValue, LocationKind, Network, ProcessId, Stmt,
+    Type, UnOp,
+};
+use crate::syntax::{self, ast};
+use std::collections::{HashMap, HashSet};
+use std::fmt::Write;
+
+const FORMAT: &str = "UPPAAL";
+
+type Result<T, E = ExportError> = std::result::Result<T, E>;
+
+fn unsupported(what: impl Into<String>) -> ExportError {
+    ExportError::Unsupported {
+        format: FORMAT,
+        what: what.into(),
+    }
+}
+
+/// Words UPPAAL reserves (in declarations, labels or queries).
+const RESERVED: &[&str] = &[
+    "A",
+    "E",
+    "U",
+    "W",
+    "R",
+    "Pr",
+    "and",
+    "assign",
+    "bool",
+    "break",
+    "broadcast",
+    "case",
+    "chan",
+    "clock",
+    "commit",
+    "committed",
+    "const",
+    "continue",
+    "control",
+    "deadlock",
+    "default",
+    "do",
+    "double",
+    "else",
+    "exists",
+    "false",
+    "for",
+    "forall",
+    "guard",
+    "hybrid",
+    "if",
+    "imply",
+    "inf",
+    "init",
+    "int",
+    "meta",
+    "not",
+    "or",
+    "priority",
+    "process",
+    "progress",
+    "return",
+    "scalar",
+    "select",
+    "simulate",
+    "state",
+    "string",
+    "struct",
+    "sum",
+    "sup",
+    "switch",
+    "sync",
+    "system",
+    "trans",
+    "true",
+    "typedef",
+    "urgent",
+    "void",
+    "while",
+    "min",
+    "max",
+    "abs",
+];
+
+/// Gives out UPPAAL identifiers, unique among those it gave before.
+#[derive(Clone, Debug, Default)]
+struct Namer {
+    taken: HashSet<String>,
+}
+
+impl Namer {
+    fn name(&mut self, wanted: &str) -> String {
+        let mut base: String = wanted
+            .chars()
+            .map(|c| if c.is_ascii_alphanumeric() { c } else { '_' })
+            .collect();
+        let base_trimmed = base.trim_end_matches('_').to_string();
+        if !base_trimmed.is_empty() {
+            base = base_trimmed;
+        }
+        if base.is_empty() || base.starts_with(|c: char| c.is_ascii_digit()) {
+            base = format!("n_{base}");
+        }
+        let mut name = base.clone();
+        let mut k = 1;
+        while RESERVED.contains(&name.as_str()) || self.taken.contains(&name) {
+            name = format!("{base}_{k}");
+            k += 1;
+        }
+        self.taken.insert(name.clone());
+        name
+    }
+}
+
+/// Names of the frame slots of an edge or function, and which hold booleans.
+#[derive(Clone, Debug, Default)]
+struct Frame {
+    names: Vec<String>,
+    bools: Vec<bool>,
+}
+
+/// The UPPAAL names of everything in the network.
+struct Names {
+    vars: Vec<String>,
+    arrays: Vec<String>,
+    clocks: Vec<String>,
+    channels: Vec<String>,
+    channel_arrays: Vec<String>,
+    tables: Vec<String>,
+    functions: Vec<String>,
+    constants: Vec<String>,
+    processes: Vec<String>,
+    locations: Vec<Vec<String>>,
+    /// Owner of each table, function, constant, channel and channel array
+    /// (by prefix `P(1).`), `None` for globals.
+    table_owner: Vec<Option<ProcessId>>,
+    function_owner: Vec<Option<ProcessId>>,
+    constant_owner: Vec<Option<ProcessId>>,
+    channel_array_owner: Vec<Option<ProcessId>>,
+    channel_owner: Vec<Option<ProcessId>>,
+    /// Per process: the namer of its template scope.
+    local_namers: Vec<Namer>,
+    /// Original name → UPPAAL name, globals and per process, for queries.
+    global_map: HashMap<String, String>,
+    local_maps: Vec<HashMap<String, String>>,
+}
+
+/// Writes `net` as an UPPAAL XML file with `queries` (in clocksmith's query
+/// language) translated to UPPAAL's. See the [module docs](super).
+///
+/// Errors with [`ExportError::Unsupported`] when the network uses what
+/// UPPAAL cannot express: a clock constraint other than a conjunct of a
+/// guard or an invariant, `!=` on a clock, a lower bound on a clock in an
+/// invariant, a clock guard on an urgent channel; or when a query is not
+/// one of UPPAAL's forms (`A[] p`, `E<> p`, `A<> p`, `E[] p`, `p --> q`
+/// with `p`, `q` free of temporal operators).
+pub fn export(net: &Network, queries: &[&str]) -> Result<String> {
+    let names = Names::new(net);
+    let w = Writer { net, names: &names };
+    let mut out = String::new();
+    out.push_str("<?xml version=\"1.0\" encoding=\"utf-8\"?>\n");
+    out.push_str("<!DOCTYPE nta PUBLIC '-//Uppaal Team//DTD Flat System 1.1//EN' 'http://www.it.uu.se/research/group/darts/uppaal/flat-1_2.dtd'>\n");
+    out.push_str("<nta>\n");
+    let globals = w.declarations(None)?;
+    writeln!(out, "\t<declaration>{}</declaration>", escape(&globals)).ok();
+    for pid in net.process_ids() {
+        out.push_str(&w.template(pid)?);
+    }
+    let list: Vec<&str> = names.processes.iter().map(String::as_str).collect();
+    writeln!(out, "\t<system>system {};</system>", list.join(", ")).ok();
+    out.push_str("\t<queries>\n");
+    for q in queries {
+        let text = w.query(q)?;
+        writeln!(
+            out,
+            "\t\t<query>\n\t\t\t<formula>{}</formula>\n\t\t\t<comment></comment>\n\t\t</query>",
+            escape(&text)
+        )
+        .ok();
+    }
+    out.push_str("\t</queries>\n</nta>\n");
+    Ok(out)
+}
+
+/// Escapes text for XML content and attributes.
+fn escape(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&apos;"),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+impl Names {
+    fn new(net: &Network) -> Names {
+        let owner_by_prefix = |name: &str| {
+            net.process_ids().find(|p| {
+                name.strip_prefix(net.process(*p).name.as_str())
+                    .is_some_and(|r| r.starts_with('.'))
+            })
+        };
+        let local_part = |name: &str, owner: Option<ProcessId>| match owner {
+            Some(p) => name[net.process(p).name.len() + 1..].to_string(),
+            None => name.to_string(),
+        };
+        let mut global = Namer::default();
+        let n = net.processes().len();
+        let mut names = Names {
+            vars: vec![String::new(); net.vars().len()],
+            arrays: Vec::new(),
+            clocks: Vec::new(),
+            channels: vec![String::new(); net.channels().len()],
+            channel_arrays: Vec::new(),
+            tables: Vec::new(),
+            functions: Vec::new(),
+            constants: Vec::new(),
+            processes: Vec::new(),
+            locations: Vec::new(),
+            table_owner: net
+                .tables()
+                .iter()
+                .map(|t| owner_by_prefix(&t.name))
+                .collect(),
+            function_owner: net
+                .functions()
+                .iter()
+                .map(|f| owner_by_prefix(&f.name))
+                .collect(),
+            constant_owner: net
+                .constants()
+                .iter()
+                .map(|c| owner_by_prefix(&c.name))
+                .collect(),
+            channel_array_owner: net
+                .channel_arrays()
+                .iter()
+                .map(|c| owner_by_prefix(&c.name))
+                .collect(),
+            channel_owner: net
+                .channels()
+                .iter()
+                .map(|c| owner_by_prefix(&c.name))
+                .collect(),
+            local_namers: vec![Namer::default(); n],
+            global_map: HashMap::new(),
+            local_maps: vec![HashMap::new(); n],
+        };
+        // Process (template) names first: they are global identifiers.
+        for p in net.processes() {
+            names.processes.push(global.name(&p.name));
+        }
+        for (i, p) in net.processes().iter().enumerate() {
+            names
+                .global_map
+                .insert(p.name.clone(), names.processes[i].clone());
+        }
+        // Global names, then each template's locals avoiding them.
+        let mut pending: Vec<(Option<ProcessId>, String, Slot)> = Vec::new();
+        for (i, c) in net.constants().iter().enumerate() {
+            pending.push((names.constant_owner[i], c.name.clone(), Slot::Constant(i)));
+        }
+        for (i, t) in net.tables().iter().enumerate() {
+            pending.push((names.table_owner[i], t.name.clone(), Slot::Table(i)));
+        }
+        for (i, v) in net.vars().iter().enumerate() {
+            if v.array.is_none() {
+                pending.push((v.owner, v.name.clone(), Slot::Var(i)));
+            }
+        }
+        for (i, a) in net.arrays().iter().enumerate() {
+            pending.push((a.owner, a.name.clone(), Slot::Array(i)));
+        }
+        for (i, c) in net.clocks().iter().enumerate() {
+            pending.push((c.owner, c.name.clone(), Slot::Clock(i)));
+        }
+        let in_array: HashSet<usize> = net
+            .channel_arrays()
+            .iter()
+            .flat_map(|a| (0..a.len).map(move |k| (a.first.0 + k) as usize))
+            .collect();
+        for (i, c) in net.channels().iter().enumerate() {
+            if !in_array.contains(&i) {
+                pending.push((names.channel_owner[i], c.name.clone(), Slot::Channel(i)));
+            }
+        }
+        for (i, a) in net.channel_arrays().iter().enumerate() {
+            pending.push((
+                names.channel_array_owner[i],
+                a.name.clone(),
+                Slot::ChannelArray(i),
+            ));
+        }
+        for (i, f) in net.functions().iter().enumerate() {
+            pending.push((names.function_owner[i], f.name.clone(), Slot::Function(i)));
+        }
+        names.arrays = vec![String::new(); net.arrays().len()];
+        names.clocks = vec![String::new(); net.clocks().len()];
+        names.channel_arrays = vec![String::new(); net.channel_arrays().len()];
+        names.tables = vec![String::new(); net.tables().len()];
+        names.functions = vec![String::new(); net.functions().len()];
+        names.constants = vec![String::new(); net.constants().len()];
+        for pass_local in [false, true] {
+            for (owner, full, slot) in &pending {
+                if owner.is_some() != pass_local {
+                    continue;
+                }
+                let local = local_part(full, *owner);
+                let given = match owner {
+                    None => {
+                        let g = global.name(&local);
+                        names.global_map.insert(full.clone(), g.clone());
+                        g
+                    }
+                    Some(p) => {
+                        let namer = &mut names.local_namers[p.index()];
+                        if namer.taken.is_empty() {
+                            namer.taken = global.taken.clone();
+                        }
+                        let g = namer.name(&local);
+                        names.local_maps[p.index()].insert(local.clone(), g.clone());
+                        g
+                    }
+                };
+                match slot {
+                    Slot::Constant(i) => names.constants[*i] = given,
+                    Slot::Table(i) => names.tables[*i] = given,
+                    Slot::Var(i) => names.vars[*i] = given,
+                    Slot::Array(i) => names.arrays[*i] = given,
+                    Slot::Clock(i) => names.clocks[*i] = given,
+                    Slot::Channel(i) => names.channels[*i] = given,
+                    Slot::ChannelArray(i) => names.channel_arrays[*i] = given,
+                    Slot::Function(i) => names.functions[*i] = given,
+                }
+            }
+        }
+        for namer in names.local_namers.iter_mut() {
+            if namer.taken.is_empty() {
+                namer.taken = global.taken.clone();
+            }
+        }
+        for p in net.processes() {
+            let mut loc = Namer::default();
+            names
+                .locations
+                .push(p.locations.iter().map(|l| loc.name(&l.name)).collect());
+        }
+        names
+    }
+}
+
+#[derive(Clone, Copy, Debug)]
+enum Slot {
+    Constant(usize),
+    Table(usize),
+    Var(usize),
+    Array(usize),
+    Clock(usize),
+    Channel(usize),
+    ChannelArray(usize),
+    Function(usize),
+}
+
+struct Writer<'a> {
+    net: &'a Network,
+    names: &'a Names,
+}
+
+impl Writer<'_> {
+    // ------------------------------------------------------------ expressions
+
+    fn is_bool(&self, e: &Expr, frame: &Frame) -> bool {
+        match e {
+            Expr::Var(v) => self.net.var(*v).ty == Type::Bool,
+            Expr::Elem { array, .. } => self.net.var(self.net.array(*array).first).ty == Type::Bool,
+            Expr::Local(l) => frame.bools.get(l.index()).copied().unwrap_or(false),
+            Expr::ClockCmp { .. } | Expr::At { .. } => true,
+            Expr::Unary(UnOp::Not, _) => true,
+            Expr::Binary(op, ..) => op.is_comparison() || op.is_logical(),
+            Expr::Cond(_, a, _) => self.is_bool(a, frame),
+            Expr::Call { function, .. } => self.net.function(*function).returns == Some(Type::Bool),
+            _ => false,
+        }
+    }
+
+    /// `e` in UPPAAL's syntax, fully parenthesised; `boolean` when a boolean
+    /// is expected (so that constants print as `true`/`false`).
+    fn expr(&self, e: &Expr, frame: &Frame, boolean: bool) -> Result<String> {
+        let sub = |x: &Expr, b: bool| self.expr(x, frame, b);
+        Ok(match e {
+            Expr::Const(0) if boolean => "false".into(),
+            Expr::Const(1) if boolean => "true".into(),
+            Expr::Const(v) if *v < 0 => format!("({v})"),
+            Expr::Const(v) => v.to_string(),
+            Expr::Var(v) => self.names.vars[v.index()].clone(),
+            Expr::Elem { array, index } => {
+                format!(
+                    "{}[{}]",
+                    self.names.arrays[array.index()],
+                    sub(index, false)?
+                )
+            }
+            Expr::Table { table, index } => {
+                format!(
+                    "{}[{}]",
+                    self.names.tables[table.index()],
+                    sub(index, false)?
+                )
+            }
+            Expr::Local(l) => frame
+                .names
+                .get(l.index())
+                .cloned()
+                .ok_or_else(|| unsupported(format!("frame slot {l} without a name")))?,
+            Expr::ClockCmp { clock, op, bound } => {
+                format!(
+                    "{} {} {}",
+                    self.names.clocks[clock.index()],
+                    op.symbol(),
+                    sub(bound, false)?
+                )
+            }
+            Expr::At { process, location } => format!(
+                "{}.{}",
+                self.names.processes[process.index()],
+                self.names.locations[process.index()][location.index()]
+            ),
+            Expr::Unary(UnOp::Neg, a) => format!("-({})", sub(a, false)?),
+            Expr::Unary(UnOp::Not, a) => format!("!({})", sub(a, true)?),
+            Expr::Binary(BinOp::Imply, a, b) => {
+                format!("(!({}) || {})", sub(a, true)?, sub(b, true)?)
+            }
+            Expr::Binary(op, a, b) => {
+                let (ba, bb) = if op.is_logical() {
+                    (true, true)
+                } else if matches!(op, BinOp::Eq | BinOp::Ne) {
+                    let either = self.is_bool(a, frame) || self.is_bool(b, frame);
+                    (either, either)
+                } else {
+                    (false, false)
+                };
+                format!("({} {} {})", sub(a, ba)?, op.symbol(), sub(b, bb)?)
+            }
+            Expr::Cond(c, a, b) => {
+                let branch = boolean || self.is_bool(a, frame) || self.is_bool(b, frame);
+                format!(
+                    "({} ? {} : {})",
+                    sub(c, true)?,
+                    sub(a, branch)?,
+                    sub(b, branch)?
+                )
+            }
+            Expr::Builtin(f, args) => {
+                let a: Vec<String> = args.iter().map(|x| sub(x, false)).collect::<Result<_>>()?;
+                match (f, a.as_slice()) {
+                    (Builtin::Min, [x, y]) => format!("({x} < {y} ? {x} : {y})"),
+                    (Builtin::Max, [x, y]) => format!("({x} > {y} ? {x} : {y})"),
+                    (Builtin::Abs, [x]) => format!("({x} < 0 ? -({x}) : {x})"),
+                    _ => return Err(unsupported(format!("`{f:?}` with {} arguments", a.len()))),
+                }
+            }
+            Expr::Call { function, args } => {
+                let f = self.net.function(*function);
+                let mut a = Vec::new();
+                for (x, (_, ty)) in args.iter().zip(&f.params) {
+                    a.push(sub(x, *ty == Type::Bool)?);
+                }
+                format!(
+                    "{}({})",
+                    self.names.functions[function.index()],
+                    a.join(", ")
+                )
+            }
+        })
+    }
+
+    /// Whether `e` compares a clock anywhere.
+    fn has_clock(e: &Expr) -> bool {
+        let mut found = false;
+        e.visit(&mut |x| found |= matches!(x, Expr::ClockCmp { .. }));
+        found
+    }
+
+    /// A guard or invariant: a conjunction whose clock constraints are
+    /// conjuncts of their own, as UPPAAL requires.
+    fn constraint(&self, e: &Expr, frame: &Frame, what: &str, invariant: bool) -> Result<String> {
+        let mut conjuncts = Vec::new();
+        flatten_and(e, &mut conjuncts);
+        let mut parts = Vec::new();
+        for c in conjuncts {
+            if let Expr::ClockCmp { op, .. } = c {
+                let ok = if invariant {
+                    matches!(op, BinOp::Lt | BinOp::Le)
+                } else {
+                    *op != BinOp::Ne
+                };
+                if !ok {
+                    return Err(unsupported(format!(
+                        "the clock constraint `{}` in {what} (UPPAAL allows {} there)",
+                        c.display(self.net),
+                        if invariant {
+                            "only upper bounds `x <= e`, `x < e`"
+                        } else {
+                            "no `!=` on clocks"
+                        }
+                    )));
+                }
+            } else if Self::has_clock(c) {
+                return Err(unsupported(format!(
+                    "`{}` in {what}: UPPAAL allows clock constraints only as conjuncts",
+                    c.display(self.net)
+                )));
+            }
+            parts.push(self.expr(c, frame, true)?);
+        }
+        Ok(parts.join(" && "))
+    }
+
+    fn no_clock_tests(&self, stmts: &[Stmt], what: &str) -> Result<()> {
+        let mut bad = false;
+        for s in stmts {
+            s.visit_exprs(&mut |e| bad |= Self::has_clock(e));
+            if let Stmt::If {
+                then, otherwise, ..
+            } = s
+            {
+                self.no_clock_tests(then, what)?;
+                self.no_clock_tests(otherwise, what)?;
+            }
+            if let Stmt::For { body, .. } = s {
+                self.no_clock_tests(body, what)?;
+            }
+        }
+        if bad {
+            return Err(unsupported(format!(
+                "a clock constraint in {what} (UPPAAL tests clocks only in guards and invariants)"
+            )));
+        }
+        Ok(())
+    }
+
+    fn lvalue(&self, t: &LValue, frame: &Frame) -> Result<(String, bool)> {
+        Ok(match t {
+            LValue::Var(v) => (
+                self.names.vars[v.index()].clone(),
+                self.net.var(*v).ty == Type::Bool,
+            ),
+            LValue::Elem { array, index } => (
+                format!(
+                    "{}[{}]",
+                    self.names.arrays[array.index()],
+                    self.expr(index, frame, false)?
+                ),
+                self.net.var(self.net.array(*array).first).ty == Type::Bool,
+            ),
+            LValue::Local(l) => (
+                frame.names.get(l.index()).cloned().unwrap_or_default(),
+                frame.bools.get(l.index()).copied().unwrap_or(false),
+            ),
+        })
+    }
+
+    /// Statements as C, one per line, indented by `indent` tabs.
+    fn stmts(&self, stmts: &[Stmt], frame: &Frame, indent: usize, out: &mut String) -> Result<()> {
+        let pad = "\t".repeat(indent);
+        for s in stmts {
+            match s {
+                Stmt::Assign { target, value } => {
+                    let (t, b) = self.lvalue(target, frame)?;
+                    writeln!(out, "{pad}{t} = {};", self.expr(value, frame, b)?).ok();
+                }
+                Stmt::Reset { clock, value } => {
+                    writeln!(
+                        out,
+                        "{pad}{} = {};",
+                        self.names.clocks[clock.index()],
+                        self.expr(value, frame, false)?
+                    )
+                    .ok();
+                }
+                Stmt::If {
+                    cond,
+                    then,
+                    otherwise,
+                } => {
+                    writeln!(out, "{pad}if ({}) {{", self.expr(cond, frame, true)?).ok();
+                    self.stmts(then, frame, indent + 1, out)?;
+                    if otherwise.is_empty() {
+                        writeln!(out, "{pad}}}").ok();
+                    } else {
+                        writeln!(out, "{pad}}} else {{").ok();
+                        self.stmts(otherwise, frame, indent + 1, out)?;
+                        writeln!(out, "{pad}}}").ok();
+                    }
+                }
+                Stmt::For {
+                    local,
+                    lo,
+                    hi,
+                    body,
+                } => {
+                    // An empty range runs the body never; UPPAAL rejects the empty type.
+                    if lo <= hi {
+                        let name = frame.names.get(local.index()).cloned().unwrap_or_default();
+                        writeln!(out, "{pad}for ({name} : int[{lo},{hi}]) {{").ok();
+                        self.stmts(body, frame, indent + 1, out)?;
+                        writeln!(out, "{pad}}}").ok();
+                    }
+                }
+                Stmt::Call { function, args } => {
+                    let e = Expr::Call {
+                        function: *function,
+                        args: args.clone(),
+                    };
+                    writeln!(out, "{pad}{};", self.expr(&e, frame, false)?).ok();
+                }
+                Stmt::Return(v) => match v {
+                    Some(e) => {
+                        let b = self.is_bool(e, frame);
+                        writeln!(out, "{pad}return {};", self.expr(e, frame, b)?).ok();
+                    }
+                    None => {
+                        writeln!(out, "{pad}return;").ok();
+                    }
+                },
+            }
+        }
+        Ok(())
+    }
+
+    /// Names and types for a frame of `size` slots whose first ones are
+    /// named `fixed`; the others get fresh names from `namer`. Returns the
+    /// frame and the slots declared by `for` loops (not to be declared again).
+    fn frame(
+        &self,
+        fixed: &[(String, bool)],
+        size: usize,
+        body: &[Stmt],
+        namer: &mut Namer,
+    ) -> (Frame, HashSet<usize>) {
+        let mut frame = Frame::default();
+        for (n, b) in fixed {
+            frame.names.push(n.clone());
+            frame.bools.push(*b);
+        }
+        for k in fixed.len()..size {
+            frame.names.push(namer.name(&format!("l{k}")));
+            frame.bools.push(false);
+        }
+        let mut loops = HashSet::new();
+        self.type_slots(body, &mut frame, &mut loops);
+        (frame, loops)
+    }
+
+    fn type_slots(&self, body: &[Stmt], frame: &mut Frame, loops: &mut HashSet<usize>) {
+        for s in body {
+            match s {
+                Stmt::Assign {
+                    target: LValue::Local(l),
+                    value,
+                } => {
+                    let b = self.is_bool(value, frame);
+                    if let Some(slot) = frame.bools.get_mut(l.index()) {
+                        *slot |= b;
+                    }
+                }
+                Stmt::If {
+                    then, otherwise, ..
+                } => {
+                    self.type_slots(then, frame, loops);
+                    self.type_slots(otherwise, frame, loops);
+                }
+                Stmt::For { local, body, .. } => {
+                    loops.insert(local.index());
+                    self.type_slots(body, frame, loops);
+                }
+                _ => {}
+            }
+        }
+    }
+
+    fn function_text(
+        &self,
+        name: &str,
+        returns: Option<Type>,
+        params: &[(String, Type)],
+        frame_size: usize,
+        body: &[Stmt],
+        namer: &Namer,
+    ) -> Result<String> {
+        let mut namer = namer.clone();
+        let fixed: Vec<(String, bool)> = params
+            .iter()
+            .map(|(n, t)| (namer.name(n), *t == Type::Bool))
+            .collect();
+        let (frame, loops) = self.frame(&fixed, frame_size, body, &mut namer);
+        let ty = |t: Option<Type>| match t {
+            None => "void",
+            Some(Type::Int) => "int",
+            Some(Type::Bool) => "bool",
+        };
+        let mut out = String::new();
+        let ps: Vec<String> = fixed
+            .iter()
+            .zip(params)
+            .map(|((n, _), (_, t))| format!("{} {n}", ty(Some(*t))))
+            .collect();
+        writeln!(out, "{} {name}({}) {{", ty(returns), ps.join(", ")).ok();
+        for k in params.len()..frame_size {
+            if !loops.contains(&k) {
+                let (t, v) = if frame.bools[k] {
+                    ("bool", "false")
+                } else {
+                    ("int", "0")
+                };
+                writeln!(out, "\t{t} {} = {v};", frame.names[k]).ok();
+            }
+        }
+        self.stmts(body, &frame, 1, &mut out)?;
+        out.push_str("}\n");
+        Ok(out)
+    }
+
+    // ----------------------------------------------------------- declarations
+
+    /// The declarations of the globals (`None`) or of one process.
+    fn declarations(&self, owner: Option<ProcessId>) -> Result<String> {
+        let net = self.net;
+        let n = self.names;
+        let mut out = String::new();
+        let namer = match owner {
+            Some(p) => n.local_namers[p.index()].clone(),
+            None => Namer::default(),
+        };
+        for (i, c) in net.constants().iter().enumerate() {
+            if n.constant_owner[i] == owner {
+                writeln!(out, "const int {} = {};", n.constants[i], c.value).ok();
+            }
+        }
+        for (i, t) in net.tables().iter().enumerate() {
+            if n.table_owner[i] == owner {
+                let v: Vec<String> = t.values.iter().map(i64::to_string).collect();
+                writeln!(
+                    out,
+                    "const int {}[{}] = {{{}}};",
+                    n.tables[i],
+                    t.values.len(),
+                    v.join(", ")
+                )
+                .ok();
+            }
+        }
+        for (i, v) in net.vars().iter().enumerate() {
+            if v.owner == owner && v.array.is_none() {
+                match v.ty {
+                    Type::Bool => writeln!(out, "bool {} = {};", n.vars[i], v.init != 0),
+                    Type::Int => {
+                        writeln!(out, "int[{},{}] {} = {};", v.lo, v.hi, n.vars[i], v.init)
+                    }
+                }
+                .ok();
+            }
+        }
+        for (i, a) in net.arrays().iter().enumerate() {
+            if a.owner == owner {
+                let first = net.var(a.first);
+                let inits: Vec<String> = (0..a.len)
+                    .map(|k| {
+                        let v = net.var(crate::model::VarId(a.first.0 + k));
+                        match first.ty {
+                            Type::Bool => (v.init != 0).to_string(),
+                            Type::Int => v.init.to_string(),
+                        }
+                    })
+                    .collect();
+                let ty = match first.ty {
+                    Type::Bool => "bool".to_string(),
+                    Type::Int => format!("int[{},{}]", first.lo, first.hi),
+                };
+                writeln!(
+                    out,
+                    "{ty} {}[{}] = {{{}}};",
+                    n.arrays[i],
+                    a.len,
+                    inits.join(", ")
+                )
+                .ok();
+            }
+        }
+        for (i, c) in net.clocks().iter().enumerate() {
+            if c.owner == owner {
+                writeln!(out, "clock {};", n.clocks[i]).ok();
+            }
+        }
+        let kind = |k: crate::model::ChannelKind| match (k.urgent, k.broadcast) {
+            (false, false) => "chan",
+            (false, true) => "broadcast chan",
+            (true, false) => "urgent chan",
+            (true, true) => "urgent broadcast chan",
+        };
+        for (i, c) in net.channels().iter().enumerate() {
+            if n.channel_owner[i] == owner && !n.channels[i].is_empty() {
+                writeln!(out, "{} {};", kind(c.kind), n.channels[i]).ok();
+            }
+        }
+        for (i, a) in net.channel_arrays().iter().enumerate() {
+            if n.channel_array_owner[i] == owner {
+                let k = net.channel(a.first).kind;
+                writeln!(out, "{} {}[{}];", kind(k), n.channel_arrays[i], a.len).ok();
+            }
+        }
+        for (i, f) in net.functions().iter().enumerate() {
+            if n.function_owner[i] == owner {
+                self.no_clock_tests(&f.body, &format!("function `{}`", f.name))?;
+                out.push_str(&self.function_text(
+                    &n.functions[i],
+                    f.returns,
+                    &f.params,
+                    f.frame,
+                    &f.body,
+                    &namer,
+                )?);
+            }
+        }
+        Ok(out)
+    }
+
+    // -------------------------------------------------------------- templates
+
+    fn template(&self, pid: ProcessId) -> Result<String> {
+        let net = self.net;
+        let p = net.process(pid);
+        let n = self.names;
+        let pname = &n.processes[pid.index()];
+        let mut namer = n.local_namers[pid.index()].clone();
+        let mut decls = self.declarations(Some(pid))?;
+        let mut out = String::new();
+        writeln!(out, "\t<template>\n\t\t<name>{}</name>", escape(pname)).ok();
+        let mut body = String::new();
+        let empty = Frame::default();
+        for (k, l) in p.locations.iter().enumerate() {
+            let (x, y) = (150 * (k as i64 % 6), 150 * (k as i64 / 6));
+            writeln!(
+                body,
+                "\t\t<location id=\"id{}_{k}\" x=\"{x}\" y=\"{y}\">",
+                pid.0
+            )
+            .ok();
+            writeln!(
+                body,
+                "\t\t\t<name x=\"{}\" y=\"{}\">{}</name>",
+                x - 10,
+                y - 34,
+                escape(&n.locations[pid.index()][k])
+            )
+            .ok();
+            if let Some(inv) = &l.invariant {
+                let what = format!("the invariant of {}.{}", p.name, l.name);
+                let text = self.constraint(inv, &empty, &what, true)?;
+                writeln!(
+                    body,
+                    "\t\t\t<label kind=\"invariant\" x=\"{}\" y=\"{}\">{}</label>",
+                    x - 10,
+                    y + 17,
+                    escape(&text)
+                )
+                .ok();
+            }
+            match l.kind {
+                LocationKind::Normal => {}
+                LocationKind::Urgent => body.push_str("\t\t\t<urgent/>\n"),
+                LocationKind::Committed => body.push_str("\t\t\t<committed/>\n"),
+            }
+            body.push_str("\t\t</location>\n");
+        }
+        writeln!(body, "\t\t<init ref=\"id{}_{}\"/>", pid.0, p.initial.0).ok();
+        for (k, e) in p.edges.iter().enumerate() {
+            let what = format!(
+                "edge {k} of {} ({} -> {})",
+                p.name,
+                p.location(e.source).name,
+                p.location(e.target).name
+            );
+            let mut edge_namer = namer.clone();
+            let sel_names: Vec<(String, bool)> = e
+                .selects
+                .iter()
+                .map(|s| (edge_namer.name(&s.name), false))
+                .collect();
+            let (frame, _) = self.frame(&sel_names, e.frame, &e.update, &mut edge_namer);
+            writeln!(body, "\t\t<transition>\n\t\t\t<source ref=\"id{}_{}\"/>\n\t\t\t<target ref=\"id{}_{}\"/>", pid.0, e.source.0, pid.0, e.target.0).ok();
+            if !e.selects.is_empty() {
+                let s: Vec<String> = e
+                    .selects
+                    .iter()
+                    .zip(&sel_names)
+                    .map(|(s, (n, _))| format!("{n} : int[{},{}]", s.lo, s.hi))
+                    .collect();
+                writeln!(
+                    body,
+                    "\t\t\t<label kind=\"select\">{}</label>",
+                    escape(&s.join(", "))
+                )
+                .ok();
+            }
+            let has_clock_guard = Self::has_clock(&e.guard);
+            if !e.guard.is_true() {
+                let g =
+                    self.constraint(&e.guard, &frame, &format!("the guard of {what}"), false)?;
+                writeln!(body, "\t\t\t<label kind=\"guard\">{}</label>", escape(&g)).ok();
+            }
+            if let Some(sync) = &e.sync {
+                let (text, kind) = match &sync.channel {
+                    ChannelRef::Fixed(c) => (self.channel_name(*c), net.channel(*c).kind),
+                    ChannelRef::Indexed { array, index } => (
+                        format!(
+                            "{}[{}]",
+                            n.channel_arrays[array.index()],
+                            self.expr(index, &frame, false)?
+                        ),
+                        net.channel(net.channel_array(*array).first).kind,
+                    ),
+                };
+                if kind.urgent && has_clock_guard {
+                    return Err(unsupported(format!(
+                        "the clock guard of {what}, which synchronises on an urgent channel"
+                    )));
+                }
+                let d = match sync.direction {
+                    Direction::Send => "!",
+                    Direction::Receive => "?",
+                };
+                writeln!(
+                    body,
+                    "\t\t\t<label kind=\"synchronisation\">{}{d}</label>",
+                    escape(&text)
+                )
+                .ok();
+            }
+            if !e.update.is_empty() {
+                self.no_clock_tests(&e.update, &format!("the update of {what}"))?;
+                let text = if is_simple(&e.update) {
+                    let mut parts = String::new();
+                    self.stmts(&e.update, &frame, 0, &mut parts)?;
+                    parts
+                        .lines()
+                        .map(|l| l.trim_end_matches(';'))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                } else {
+                    let fname = namer.name(&format!("update_{k}"));
+                    let params: Vec<(String, Type)> = e
+                        .selects
+                        .iter()
+                        .map(|s| (s.name.clone(), Type::Int))
+                        .collect();
+                    decls.push_str(&self.function_text(
+                        &fname,
+                        None,
+                        &params,
+                        e.frame,
+                        &e.update,
+                        &n.local_namers[pid.index()],
+                    )?);
+                    let args: Vec<&str> = sel_names.iter().map(|(s, _)| s.as_str()).collect();
+                    format!("{fname}({})", args.join(", "))
+                };
+                writeln!(
+                    body,
+                    "\t\t\t<label kind=\"assignment\">{}</label>",
+                    escape(&text)
+                )
+                .ok();
+            }
+            body.push_str("\t\t</transition>\n");
+        }
+        if !decls.is_empty() {
+            writeln!(out, "\t\t<declaration>{}</declaration>", escape(&decls)).ok();
+        }
+        out.push_str(&body);
+        out.push_str("\t</template>\n");
+        Ok(out)
+    }
+
+    fn channel_name(&self, c: crate::model::ChannelId) -> String {
+        for (i, a) in self.net.channel_arrays().iter().enumerate() {
+            if (a.first.0..a.first.0 + a.len).contains(&c.0) {
+                return format!("{}[{}]", self.names.channel_arrays[i], c.0 - a.first.0);
+            }
+        }
+        self.names.channels[c.index()].clone()
+    }
+
+    // ---------------------------------------------------------------- queries
+
+    fn query(&self, text: &str) -> Result<String> {
+        let q = syntax::parse_query(text)
+            .map_err(|e| unsupported(format!("the query `{text}`, which does not parse: {e}")))?;
+        // Resolving checks the names; translation is by name.
+        crate::ctl::Formula::resolve(self.net, &q)
+            .map_err(|e| unsupported(format!("the query `{text}`: {e}")))?;
+        let state = |q: &ast::Query| -> Result<ast::Query> {
+            if temporal(q) {
+                return Err(unsupported(format!(
+                    "the query `{text}`: UPPAAL has no nested temporal operators"
+                )));
+            }
+            self.rename_query(q)
+        };
+        use ast::Query as Q;
+        let out = match &q {
+            Q::Ag(p) => Q::Ag(Box::new(state(p)?)),
+            Q::Ef(p) => Q::Ef(Box::new(state(p)?)),
+            Q::Af(p) => Q::Af(Box::new(state(p)?)),
+            Q::Eg(p) => Q::Eg(Box::new(state(p)?)),
+            Q::LeadsTo(p, r) => Q::LeadsTo(Box::new(state(p)?), Box::new(state(r)?)),
+            _ => {
+                return Err(unsupported(format!(
+                    "the query `{text}`: UPPAAL's queries are `A[] p`, `E<> p`, `A<> p`, `E[] p` and `p --> q`"
+                )))
+            }
+        };
+        Ok(out.to_string())
+    }
+
+    fn rename_query(&self, q: &ast::Query) -> Result<ast::Query> {
+        use ast::Query as Q;
+        let sub = |x: &ast::Query| self.rename_query(x).map(Box::new);
+        Ok(match q {
+            Q::Atom(e) => Q::Atom(self.rename_expr(e)?),
+            Q::Deadlock => Q::Deadlock,
+            Q::Not(a) => Q::Not(sub(a)?),
+            Q::And(a, b) => Q::And(sub(a)?, sub(b)?),
+            Q::Or(a, b) => Q::Or(sub(a)?, sub(b)?),
+            Q::Imply(a, b) => Q::Imply(sub(a)?, sub(b)?),
+            _ => return Err(unsupported("a nested temporal operator")),
+        })
+    }
+
+    fn rename_expr(&self, e: &ast::Expr) -> Result<ast::Expr> {
+        use ast::Expr as E;
+        let sub = |x: &E| self.rename_expr(x).map(Box::new);
+        Ok(match e {
+            E::Int(_) | E::Bool(_) => e.clone(),
+            E::Name(path) => E::Name(self.rename_path(path)?),
+            E::Index(a, b) => E::Index(sub(a)?, sub(b)?),
+            E::Call(f, args) => {
+                if matches!(f.as_str(), "min" | "max" | "abs") {
+                    return Err(unsupported(format!("`{f}` in a query")));
+                }
+                let name = self
+                    .names
+                    .global_map
+                    .get(f)
+                    .cloned()
+                    .unwrap_or_else(|| f.clone());
+                E::Call(
+                    name,
+                    args.iter()
+                        .map(|a| self.rename_expr(a))
+                        .collect::<Result<_>>()?,
+                )
+            }
+            E::Unary(op, a) => E::Unary(*op, sub(a)?),
+            E::Binary(BinOp::Imply, a, b) => {
+                E::Binary(BinOp::Or, Box::new(E::Unary(UnOp::Not, sub(a)?)), sub(b)?)
+            }
+            E::Binary(op, a, b) => E::Binary(*op, sub(a)?, sub(b)?),
+            E::Cond(c, a, b) => E::Cond(sub(c)?, sub(a)?, sub(b)?),
+        })
+    }
+
+    fn rename_path(&self, path: &ast::Path) -> Result<ast::Path> {
+        match &path.process {
+            None => Ok(ast::Path::plain(
+                self.names
+                    .global_map
+                    .get(&path.name)
+                    .cloned()
+                    .unwrap_or_else(|| path.name.clone()),
+            )),
+            Some(p) => {
+                let pid = self
+                    .net
+                    .process_named(p)
+                    .ok_or_else(|| unsupported(format!("the unknown process `{p}`")))?;
+                let proc_ = self.net.process(pid);
+                let member = match proc_.location_named(&path.name) {
+                    Some(l) => self.names.locations[pid.index()][l.index()].clone(),
+                    None => self.names.local_maps[pid.index()]
+                        .get(&path.name)
+                        .cloned()
+                        .unwrap_or_else(|| path.name.clone()),
+                };
+                Ok(ast::Path {
+                    process: Some(ast::ProcRef {
+                        name: self.names.processes[pid.index()].clone(),
+                        args: Vec::new(),
+                    }),
+                    name: member,
+                })
+            }
+        }
+    }
+}
+
+/// Whether a query has a temporal operator or `-->`.
+fn temporal(q: &ast::Query) -> bool {
+    use ast::Query as Q;
+    match q {
+        Q::Atom(_) | Q::Deadlock => false,
+        Q::Not(a) => temporal(a),
+        Q::And(a, b) | Q::Or(a, b) | Q::Imply(a, b) => temporal(a) || temporal(b),
+        _ => true,
+    }
+}
+
+/// Whether an update fits UPPAAL's assignment label: assignments to model
+/// variables, clock resets and calls, nothing else.
+fn is_simple(stmts: &[Stmt]) -> bool {
+    stmts.iter().all(|s| match s {
+        Stmt::Assign { target, .. } => !matches!(target, LValue::Local(_)),
+        Stmt::Reset { .. } | Stmt::Call { .. } => true,
+        _ => false,
+    })
+}
+
+fn flatten_and<'e>(e: &'e Expr, out: &mut Vec<&'e Expr>) {
+    match e {
+        Expr::Binary(BinOp::And, a, b) => {
+            flatten_and(a, out);
+            flatten_and(b, out);
+        }
+        _ => out.push(e),
+    }
+}
