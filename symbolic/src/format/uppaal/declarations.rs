@@ -176,7 +176,9 @@ fn run(rule: Rule, text: &str) -> Result<P<'_>, ParseError> {
                 pest::error::InputLocation::Pos(p) => p,
                 pest::error::InputLocation::Span((s, _)) => s,
             };
-            let message = match at < text.len() {
+            // At the end, point just after the last token, not at trailing blanks.
+            let at = at.min(text.trim_end().len());
+            let message = match at < text.trim_end().len() {
                 true => {
                     let token: String = text[at..]
                         .chars()

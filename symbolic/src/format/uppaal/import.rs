@@ -257,6 +257,7 @@ pub fn import(xml: &str) -> Result<Model> {
         lines: Lines::default(),
     };
     let mut globals = Vec::new();
+    let mut global_lines = HashMap::new();
     let mut templates = Vec::new();
     let mut system = None;
     let mut queries = None;
@@ -265,7 +266,7 @@ pub fn import(xml: &str) -> Result<Model> {
             "declaration" => {
                 let label = imp.label(child);
                 let decls = decl::declarations(label.text).map_err(|e| label.parse_error(e))?;
-                globals.extend(imp.declarations(&decls, label, &mut HashMap::new())?);
+                globals.extend(imp.declarations(&decls, label, &mut global_lines)?);
             }
             "template" => templates.push(child),
             "instantiation" => {
@@ -283,7 +284,6 @@ pub fn import(xml: &str) -> Result<Model> {
             _ => {}
         }
     }
-    let mut global_lines = std::mem::take(&mut imp.lines.globals);
     // The system section may declare globals too; read it before templates
     // so that they can use them.
     let Some(system) = system else {
