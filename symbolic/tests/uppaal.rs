@@ -183,6 +183,18 @@ fn malformed_files_give_syntax_errors_with_their_lines() {
         "system P",
         "(P.B",
     ];
+    // Columns count the file's characters, entities as written.
+    let ImportError::Syntax { column, .. } = import_error(&cases[0]) else {
+        panic!()
+    };
+    let guard_line = cases[0]
+        .lines()
+        .nth(line_of(&cases[0], "&lt;&lt;&lt;") - 1)
+        .unwrap();
+    assert_eq!(
+        column,
+        guard_line.find("&lt;&lt;").unwrap() + 1 + "&lt;".len()
+    );
     for (xml, needle) in cases.iter().zip(needles) {
         match import_error(xml) {
             ImportError::Syntax { line, .. } => assert_eq!(line, line_of(xml, needle), "{needle}"),
@@ -345,4 +357,199 @@ fn builder_errors_map_back_to_their_lines() {
             e => panic!("`{needle}`: {e}"),
         }
     }
+}
+
+// ------------------------------------------------------------- round trips
+
+/// Exports `net` with `queries`, reads the file back, and checks that the
+/// network has the same reachable states and the queries the same
+/// verdicts, on both engines. Returns the file.
+fn round_trip(net: &Network, queries: &[&str]) -> String {
+    let xml = uppaal::export(net, queries).unwrap_or_else(|e| panic!("export: {e}"));
+    let back = uppaal::import(&xml).unwrap_or_else(|e| panic!("re-import: {e}\n{xml}"));
+    assert_eq!(back.queries.len(), queries.len());
+    let translated: Vec<&str> = back.queries.iter().map(|q| q.text.as_str()).collect();
+    let before = answers(net, queries);
+    let after = answers(&back.network, &translated);
+    assert_eq!(before, after, "{xml}");
+    assert_eq!(back.network.processes().len(), net.processes().len());
+    xml
+}
+
+#[test]
+fn fischer_round_trips() {
+    let net = common::fischer(3, 2, false);
+    let xml = round_trip(
+        &net,
+        &[
+            "A[] not (P(1).cs and P(2).cs)",
+            "E<> P(3).cs",
+            "P(1).req --> P(1).cs",
+            "A[] not deadlock",
+        ],
+    );
+    assert!(
+        xml.contains("<system>system P_1, P_2, P_3;</system>"),
+        "{xml}"
+    );
+    assert!(
+        xml.contains("<formula>A[] not (P_1.cs and P_2.cs)</formula>"),
+        "{xml}"
+    );
+    let weak = common::fischer(2, 2, true);
+    round_trip(
+        &weak,
+        &[
+            "A[] not (P(1).cs and P(2).cs)",
+            "E<> P(2).wait && P(2).x > 2",
+        ],
+    );
+}
+
+#[test]
+fn demo_models_round_trip() {
+    let m = model("features.xml");
+    let expressible: Vec<&str> = m
+        .queries
+        .iter()
+        .map(|q| q.text.as_str())
+        .filter(|q| !q.contains("imply E<>"))
+        .collect();
+    assert_eq!(expressible.len(), m.queries.len() - 1);
+    round_trip(&m.network, &expressible);
+    let m = model("partial.xml");
+    let qs: Vec<&str> = m.queries.iter().map(|q| q.text.as_str()).collect();
+    round_trip(&m.network, &qs);
+    let m = model("fischer.xml");
+    let qs: Vec<&str> = m.queries.iter().map(|q| q.text.as_str()).collect();
+    round_trip(&m.network, &qs);
+}
+
+#[test]
+fn what_uppaal_cannot_express_is_an_export_error() {
+    use clocksmith_symbolic::format::ExportError;
+    use clocksmith_symbolic::model::NetworkBuilder;
+    let net = common::fischer(2, 2, false);
+    for q in [
+        "A[] (P(1).req imply E<> P(1).cs)",
+        "AX P(1).A",
+        "E[P(1).A U P(1).req]",
+        "P(1).A and E<> P(1).cs",
+    ] {
+        let e = uppaal::export(&net, &[q]).unwrap_err();
+        assert!(
+            matches!(
+                e,
+                ExportError::Unsupported {
+                    format: "UPPAAL",
+                    ..
+                }
+            ),
+            "{q}: {e}"
+        );
+    }
+    let mut b = NetworkBuilder::new();
+    let p = b.automaton("P");
+    p.clock("x");
+    p.location("A").initial().invariant("x >= 0 && x <= 3");
+    p.location("B");
+    p.edge("A", "B");
+    let lower_bound_invariant = b.build().unwrap();
+    let e = uppaal::export(&lower_bound_invariant, &[]).unwrap_err();
+    assert!(e.to_string().contains("x >= 0"), "{e}");
+    let mut b = NetworkBuilder::new();
+    let p = b.automaton("P");
+    p.clock("x");
+    p.location("A").initial();
+    p.location("B");
+    p.edge("A", "B").guard("x < 1 || x > 2");
+    let disjunction = b.build().unwrap();
+    assert!(uppaal::export(&disjunction, &[]).is_err());
+}
+
+/// Random networks of the differential generator: exported, read back, the
+/// same reachable states, and the same answer to every generated query
+/// (resolved once against the original: the file declares every variable,
+/// clock, process and location in the original's order, so the ids agree,
+/// which is checked first).
+#[test]
+fn random_networks_round_trip() {
+    use clocksmith_symbolic::ctl::Formula;
+    use clocksmith_symbolic::format::ExportError;
+    use clocksmith_symbolic::testing::{gen_case, GenConfig};
+    let config = GenConfig::without_faults();
+    let (mut exported, mut refused) = (0, 0);
+    for seed in 0..250 {
+        let case = gen_case(seed, &config);
+        let net = case.net.build().expect("generated networks build");
+        let xml = match uppaal::export(&net, &[]) {
+            Ok(xml) => xml,
+            Err(ExportError::Unsupported { what, .. }) => {
+                // Clock constraints outside conjuncts, `!=` or lower bounds
+                // on clocks where UPPAAL forbids them, clock guards on urgent
+                // channels: the generator makes them, UPPAAL has no syntax.
+                assert!(what.contains("clock"), "seed {seed}: {what}");
+                refused += 1;
+                continue;
+            }
+            Err(e) => panic!("seed {seed}: {e}"),
+        };
+        exported += 1;
+        let back = uppaal::import(&xml).unwrap_or_else(|e| panic!("seed {seed}: {e}\n{xml}"));
+        let back = &back.network;
+        let shape = |n: &Network| {
+            let vars: Vec<_> = n
+                .vars()
+                .iter()
+                .map(|v| (v.lo, v.hi, v.init, v.owner))
+                .collect();
+            let clocks: Vec<_> = n
+                .clocks()
+                .iter()
+                .map(|c| (c.owner, c.max_constant))
+                .collect();
+            let locations: Vec<_> = n
+                .processes()
+                .iter()
+                .map(|p| (p.locations.len(), p.initial, p.edges.len()))
+                .collect();
+            (vars, clocks, locations)
+        };
+        assert_eq!(shape(&net), shape(back), "seed {seed}");
+        let mut e1 = ExplicitChecker::new(&net).unwrap();
+        let mut e2 = ExplicitChecker::new(back).unwrap();
+        let mut s2 = SymbolicChecker::new(back).unwrap();
+        let states = e1.reachable_states().unwrap();
+        assert_eq!(states, e2.reachable_states().unwrap(), "seed {seed}\n{xml}");
+        assert_eq!(states, s2.reachable_states().unwrap(), "seed {seed}");
+        for q in &case.queries {
+            let f = Formula::resolve(&net, q).expect("generated queries resolve");
+            let text = q.to_string();
+            let want = e1
+                .check_formula(&text, &f)
+                .map(|v| v.holds())
+                .map_err(|e| e.to_string());
+            let got = e2
+                .check_formula(&text, &f)
+                .map(|v| v.holds())
+                .map_err(|e| e.to_string());
+            let sym = s2
+                .check_formula(&text, &f)
+                .map(|v| v.holds())
+                .map_err(|e| e.to_string());
+            assert_eq!(want, got, "seed {seed}: {text}");
+            assert_eq!(want, sym, "seed {seed}: {text}");
+            assert_eq!(
+                e1.count_satisfying(&f).unwrap(),
+                e2.count_satisfying(&f).unwrap(),
+                "seed {seed}: {text}"
+            );
+        }
+    }
+    println!("{exported} exported, {refused} refused");
+    assert_eq!(exported + refused, 250);
+    assert!(
+        exported >= 70,
+        "only {exported} of 250 random networks could be exported"
+    );
 }

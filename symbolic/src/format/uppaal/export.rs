@@ -129,6 +129,8 @@ impl Namer {
 struct Frame {
     names: Vec<String>,
     bools: Vec<bool>,
+    /// Whether `return` gives a boolean (in a function returning `bool`).
+    returns_bool: bool,
 }
 
 /// The UPPAAL names of everything in the network.
@@ -410,7 +412,7 @@ impl Writer<'_> {
             Expr::Const(1) if boolean => "true".into(),
             Expr::Const(v) if *v < 0 => format!("({v})"),
             Expr::Const(v) => v.to_string(),
-            Expr::Var(v) => self.names.vars[v.index()].clone(),
+            Expr::Var(v) => self.var_name(*v),
             Expr::Elem { array, index } => {
                 format!(
                     "{}[{}]",
@@ -492,6 +494,18 @@ impl Writer<'_> {
         })
     }
 
+    /// A scalar's name, or an array element's `a[k]`.
+    fn var_name(&self, v: crate::model::VarId) -> String {
+        match self.net.var(v).array {
+            Some(a) => format!(
+                "{}[{}]",
+                self.names.arrays[a.index()],
+                v.0 - self.net.array(a).first.0
+            ),
+            None => self.names.vars[v.index()].clone(),
+        }
+    }
+
     /// Whether `e` compares a clock anywhere.
     fn has_clock(e: &Expr) -> bool {
         let mut found = false;
@@ -559,10 +573,7 @@ impl Writer<'_> {
 
     fn lvalue(&self, t: &LValue, frame: &Frame) -> Result<(String, bool)> {
         Ok(match t {
-            LValue::Var(v) => (
-                self.names.vars[v.index()].clone(),
-                self.net.var(*v).ty == Type::Bool,
-            ),
+            LValue::Var(v) => (self.var_name(*v), self.net.var(*v).ty == Type::Bool),
             LValue::Elem { array, index } => (
                 format!(
                     "{}[{}]",
@@ -634,7 +645,7 @@ impl Writer<'_> {
                 }
                 Stmt::Return(v) => match v {
                     Some(e) => {
-                        let b = self.is_bool(e, frame);
+                        let b = frame.returns_bool || self.is_bool(e, frame);
                         writeln!(out, "{pad}return {};", self.expr(e, frame, b)?).ok();
                     }
                     None => {
@@ -711,7 +722,8 @@ impl Writer<'_> {
             .iter()
             .map(|(n, t)| (namer.name(n), *t == Type::Bool))
             .collect();
-        let (frame, loops) = self.frame(&fixed, frame_size, body, &mut namer);
+        let (mut frame, loops) = self.frame(&fixed, frame_size, body, &mut namer);
+        frame.returns_bool = returns == Some(Type::Bool);
         let ty = |t: Option<Type>| match t {
             None => "void",
             Some(Type::Int) => "int",
@@ -768,41 +780,26 @@ impl Writer<'_> {
                 .ok();
             }
         }
+        // In id order, arrays at their first element: a file read back in
+        // declares the variables with the same ids.
         for (i, v) in net.vars().iter().enumerate() {
-            if v.owner == owner && v.array.is_none() {
-                match v.ty {
-                    Type::Bool => writeln!(out, "bool {} = {};", n.vars[i], v.init != 0),
-                    Type::Int => {
-                        writeln!(out, "int[{},{}] {} = {};", v.lo, v.hi, n.vars[i], v.init)
-                    }
-                }
-                .ok();
+            if v.owner != owner {
+                continue;
             }
-        }
-        for (i, a) in net.arrays().iter().enumerate() {
-            if a.owner == owner {
-                let first = net.var(a.first);
-                let inits: Vec<String> = (0..a.len)
-                    .map(|k| {
-                        let v = net.var(crate::model::VarId(a.first.0 + k));
-                        match first.ty {
-                            Type::Bool => (v.init != 0).to_string(),
-                            Type::Int => v.init.to_string(),
+            match v.array {
+                None => {
+                    let decl = match v.ty {
+                        Type::Bool => format!("bool {} = {};\n", n.vars[i], v.init != 0),
+                        Type::Int => {
+                            format!("int[{},{}] {} = {};\n", v.lo, v.hi, n.vars[i], v.init)
                         }
-                    })
-                    .collect();
-                let ty = match first.ty {
-                    Type::Bool => "bool".to_string(),
-                    Type::Int => format!("int[{},{}]", first.lo, first.hi),
-                };
-                writeln!(
-                    out,
-                    "{ty} {}[{}] = {{{}}};",
-                    n.arrays[i],
-                    a.len,
-                    inits.join(", ")
-                )
-                .ok();
+                    };
+                    out.push_str(&decl);
+                }
+                Some(a) if net.array(a).first.index() == i => {
+                    out.push_str(&self.array_decl(a.index()));
+                }
+                Some(_) => {}
             }
         }
         for (i, c) in net.clocks().iter().enumerate() {
@@ -841,6 +838,31 @@ impl Writer<'_> {
             }
         }
         Ok(out)
+    }
+
+    fn array_decl(&self, i: usize) -> String {
+        let net = self.net;
+        let a = &net.arrays()[i];
+        let first = net.var(a.first);
+        let inits: Vec<String> = (0..a.len)
+            .map(|k| {
+                let v = net.var(crate::model::VarId(a.first.0 + k));
+                match first.ty {
+                    Type::Bool => (v.init != 0).to_string(),
+                    Type::Int => v.init.to_string(),
+                }
+            })
+            .collect();
+        let ty = match first.ty {
+            Type::Bool => "bool".to_string(),
+            Type::Int => format!("int[{},{}]", first.lo, first.hi),
+        };
+        format!(
+            "{ty} {}[{}] = {{{}}};\n",
+            self.names.arrays[i],
+            a.len,
+            inits.join(", ")
+        )
     }
 
     // -------------------------------------------------------------- templates

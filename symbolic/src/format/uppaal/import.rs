@@ -21,26 +21,53 @@ pub(super) const INT_MAX: i64 = 32767;
 
 type Result<T, E = ImportError> = std::result::Result<T, E>;
 
-/// A label's text and where it starts in the file.
+/// A label's text (entities decoded) and where it stands in the file.
 #[derive(Clone, Copy)]
 struct Label<'a> {
     text: &'a str,
+    /// The text as written in the file, and where it starts.
+    raw: &'a str,
+    raw_start: usize,
+    doc: &'a roxmltree::Document<'a>,
+    /// What the label is (`guard`, `declaration`, `system`, …), for messages.
+    what: &'a str,
     line: usize,
-    column: usize,
 }
 
 impl Label<'_> {
-    /// The file line and column of byte `at` of the text. Lines are exact;
-    /// a column after an entity (`&lt;`) in the same line is off by the
-    /// entity's extra length.
+    /// The file line and column of byte `at` of the decoded text: the
+    /// decoded text is walked along the raw one, entity by entity.
     fn pos(&self, at: usize) -> (usize, usize) {
-        let at = at.min(self.text.len());
-        let before = &self.text[..at];
-        let newlines = before.matches('\n').count();
-        match before.rfind('\n') {
-            None => (self.line, self.column + before.chars().count()),
-            Some(i) => (self.line + newlines, before[i + 1..].chars().count() + 1),
+        let raw = self.raw;
+        let (mut decoded, mut i) = (0, 0);
+        while decoded < at && i < raw.len() {
+            let rest = &raw[i..];
+            if rest.starts_with("<![CDATA[") {
+                i += 9;
+                continue;
+            }
+            if rest.starts_with("]]>") {
+                i += 3;
+                continue;
+            }
+            if rest.starts_with("\r\n") {
+                decoded += 1;
+                i += 2;
+                continue;
+            }
+            if rest.starts_with('&') {
+                if let Some(semi) = rest.find(';') {
+                    decoded += entity_len(&rest[1..semi]);
+                    i += semi + 1;
+                    continue;
+                }
+            }
+            let c = rest.chars().next().map_or(1, char::len_utf8);
+            decoded += c;
+            i += c;
         }
+        let pos = self.doc.text_pos_at(self.raw_start + i);
+        (pos.row as usize, pos.col as usize)
     }
     fn line(&self, at: usize) -> usize {
         self.pos(at).0
@@ -69,7 +96,7 @@ impl Label<'_> {
     fn parse_error(&self, e: decl::ParseError) -> ImportError {
         self.syntax(e.at, e.message)
     }
-    fn from_syntax(&self, base: usize, e: &SyntaxError) -> ImportError {
+    fn syntax_error(&self, base: usize, e: &SyntaxError) -> ImportError {
         self.syntax(base + e.offset(), e.message())
     }
 }
@@ -269,15 +296,13 @@ pub fn import(xml: &str) -> Result<Model> {
                 globals.extend(imp.declarations(&decls, label, &mut global_lines)?);
             }
             "template" => templates.push(child),
-            "instantiation" => {
-                if !imp.label(child).text.trim().is_empty() {
-                    return Err(unsupported_at(
-                        &doc,
-                        child,
-                        "the separate `instantiation` section",
-                        "write its instantiations at the start of `system`",
-                    ));
-                }
+            "instantiation" if !imp.label(child).text.trim().is_empty() => {
+                return Err(unsupported_at(
+                    &doc,
+                    child,
+                    "the separate `instantiation` section",
+                    "write its instantiations at the start of `system`",
+                ));
             }
             "system" => system = Some(child),
             "queries" => queries = Some(child),
@@ -417,15 +442,18 @@ impl<'d, 'i> Importer<'d, 'i> {
     /// The text of `node` and its position.
     fn label(&self, node: roxmltree::Node<'d, 'i>) -> Label<'d> {
         let text_node = node.children().find(|c| c.is_text());
-        let (text, start) = match text_node {
-            Some(t) => (t.text().unwrap_or(""), t.range().start),
-            None => ("", node.range().start),
+        let (text, range) = match text_node {
+            Some(t) => (t.text().unwrap_or(""), t.range()),
+            None => ("", node.range().start..node.range().start),
         };
-        let pos = self.doc.text_pos_at(start);
+        let raw = self.doc.input_text().get(range.clone()).unwrap_or("");
         Label {
             text,
-            line: pos.row as usize,
-            column: pos.col as usize,
+            raw,
+            raw_start: range.start,
+            doc: self.doc,
+            what: node.attribute("kind").unwrap_or(node.tag_name().name()),
+            line: self.doc.text_pos_at(range.start).row as usize,
         }
     }
 
@@ -438,7 +466,7 @@ impl<'d, 'i> Importer<'d, 'i> {
     /// Parses expression text, naming unsupported constructs first.
     fn expr(&self, label: Label<'_>, t: &Text) -> Result<ast::Expr> {
         self.precheck(label, t)?;
-        let e = syntax::parse_expr(&t.text).map_err(|e| label.from_syntax(t.at, &e))?;
+        let e = syntax::parse_expr(&t.text).map_err(|e| label.syntax_error(t.at, &e))?;
         self.check_expr(label, t, &e)?;
         Ok(e)
     }
@@ -468,7 +496,7 @@ impl<'d, 'i> Importer<'d, 'i> {
             label.model(
                 at,
                 ModelError::UnknownName {
-                    at: "declaration".into(),
+                    at: label.what.into(),
                     kind,
                     name: name.into(),
                 },
@@ -522,7 +550,7 @@ impl<'d, 'i> Importer<'d, 'i> {
                 });
             }
         }
-        let stmts = syntax::parse_stmts(&t.text).map_err(|e| label.from_syntax(t.at, &e))?;
+        let stmts = syntax::parse_stmts(&t.text).map_err(|e| label.syntax_error(t.at, &e))?;
         let [s] = stmts.as_slice() else {
             return Err(label.syntax(t.at + lead, "expected one assignment or call"));
         };
@@ -811,7 +839,7 @@ impl<'d, 'i> Importer<'d, 'i> {
         label.model(
             t.at,
             ModelError::NotConstant {
-                at: "declaration".into(),
+                at: label.what.into(),
                 expr: t.text.trim().to_string(),
             },
         )
@@ -960,12 +988,16 @@ impl<'d, 'i> Importer<'d, 'i> {
                 self.scopes.push();
                 let r = self.stmts(label, b);
                 self.scopes.pop();
-                // A block keeps its locals to itself: `if (true) { .. }`.
-                out.push(ast::Stmt::If {
-                    cond: ast::Expr::Bool(true),
-                    then: r?,
-                    otherwise: Vec::new(),
-                });
+                if b.iter().any(|s| matches!(s, CStmt::Local { .. })) {
+                    // A block keeps its locals to itself: `if (true) { .. }`.
+                    out.push(ast::Stmt::If {
+                        cond: ast::Expr::Bool(true),
+                        then: r?,
+                        otherwise: Vec::new(),
+                    });
+                } else {
+                    out.extend(r?);
+                }
             }
             CStmt::If {
                 cond,
@@ -1544,7 +1576,7 @@ impl<'d, 'i> Importer<'d, 'i> {
                 });
             }
         }
-        let q = syntax::parse_query(label.text).map_err(|e| label.from_syntax(0, &e))?;
+        let q = syntax::parse_query(label.text).map_err(|e| label.syntax_error(0, &e))?;
         Formula::resolve(net, &q).map_err(|error| ImportError::Model { line, error })?;
         let comment = node
             .children()
@@ -1742,4 +1774,16 @@ pub(super) fn find_word(text: &str, word: &str) -> Option<usize> {
         from = start + word.len().max(1);
     }
     None
+}
+
+/// The length in bytes of the decoded entity `&name;`.
+fn entity_len(name: &str) -> usize {
+    let code = match name.strip_prefix("#x").or_else(|| name.strip_prefix("#X")) {
+        Some(hex) => u32::from_str_radix(hex, 16).ok(),
+        None => name.strip_prefix('#').and_then(|d| d.parse().ok()),
+    };
+    match code {
+        Some(c) => char::from_u32(c).map_or(1, char::len_utf8),
+        None => 1,
+    }
 }
