@@ -80,7 +80,8 @@ fn features_model_imports_and_checks() {
     let counter = m.network.var(m.network.var_named("counter").unwrap());
     assert_eq!((counter.lo, counter.hi), (-32768, 32767));
     let (states, verdicts) = file_answers(&m);
-    println!("{states} {verdicts:?}");
+    // Both engines agree on it (see `answers`).
+    assert_eq!(states, 29_912);
     assert_eq!(
         verdicts,
         [true, true, true, true, true, true, false, true, true, true, true]
@@ -350,6 +351,13 @@ fn builder_errors_map_back_to_their_lines() {
             "K = 3",
         ),
         (plain("int[2,1] bad;", "", ""), "bad"),
+        (
+            plain("", "", "<label kind=\"assignment\">p = 1</label>").replace(
+                "<name>P</name>",
+                "<name>P</name>\n<parameter>int[0,1] p</parameter>",
+            ),
+            "p = 1",
+        ),
     ];
     for (xml, needle) in &cases {
         match import_error(xml) {

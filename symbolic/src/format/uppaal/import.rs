@@ -109,6 +109,9 @@ enum Entry {
     Name,
     /// A constant whose value the importer knows.
     Const(i64),
+    /// A constant of each process whose value the importer does not know:
+    /// a template parameter, or a constant computed from one.
+    Constant,
     /// A typedef of a scalar type.
     Type(Scalar),
     /// A function's parameter or local.
@@ -739,7 +742,7 @@ impl<'d, 'i> Importer<'d, 'i> {
                     let v = self.expr(label, &t)?;
                     let entry = match self.eval(&v) {
                         Some(k) => Entry::Const(k),
-                        None => Entry::Name,
+                        None => Entry::Constant,
                     };
                     self.scopes.insert(&name, entry);
                     return Ok(Action::Constant(name, v));
@@ -1216,7 +1219,7 @@ impl<'d, 'i> Importer<'d, 'i> {
                         ))
                     }
                 }
-                self.scopes.insert(&param.name, Entry::Name);
+                self.scopes.insert(&param.name, Entry::Constant);
             }
         }
         if let Some(d) = child("declaration") {
@@ -1492,7 +1495,7 @@ impl<'d, 'i> Importer<'d, 'i> {
                                     "clocksmith's template parameters are integers",
                                 ));
                             };
-                            self.scopes.insert(&p.name, Entry::Name);
+                            self.scopes.insert(&p.name, Entry::Constant);
                             params.push((p.name.clone(), lo, hi));
                         }
                         if inst.args.len() != def.params.len() {
@@ -1743,7 +1746,7 @@ fn assigns(stmts: &[ast::Stmt], var: &str) -> bool {
 fn first_variable(e: &ast::Expr, scopes: &Scopes) -> Option<String> {
     match e {
         ast::Expr::Name(p) => match scopes.get(&p.name) {
-            Some(Entry::Const(_)) => None,
+            Some(Entry::Const(_) | Entry::Constant) => None,
             _ => Some(p.name.clone()),
         },
         ast::Expr::Int(_) | ast::Expr::Bool(_) => None,

@@ -6,7 +6,7 @@ typedef int[0, N - 1] id_t;
 int counter;                 // UPPAAL's default range, -32768..32767
 int[0,5] total = 0;
 bool flags[N] = {true, false};
-int[0,3] slots[N];
+int[0,2] slots[N];
 int[0,5] w[3] = {1, 2, 3};
 const int T[4] = {0, 1, 4, 9};
 bool busy = false;
@@ -28,7 +28,7 @@ int sum_slots() {
 }
 
 void bump(id_t who) {
-    if (slots[who] &lt; 3) slots[who]++;
+    if (slots[who] &lt; 2) slots[who]++;
     else {
         slots[who] = 0;
         total -= 0;
@@ -43,7 +43,7 @@ bool ok(int v) { return v &gt;= 0 and (v &lt; 10 imply true); }</declaration>
 		<name>Worker</name>
 		<parameter>const id_t me</parameter>
 		<declaration>clock x;
-int[0,2] rounds = 0;</declaration>
+int[0,1] rounds = 0;</declaration>
 		<location id="i0"><name>Idle</name><label kind="invariant">x &lt;= 3</label></location>
 		<location id="i1"><name>Busy</name></location>
 		<location id="i2"><name>Finish</name><committed/></location>
@@ -61,7 +61,7 @@ int[0,2] rounds = 0;</declaration>
 		</transition>
 		<transition>
 			<source ref="i2"/><target ref="i0"/>
-			<label kind="assignment">rounds = (rounds + 1) % 3, x = 0</label>
+			<label kind="assignment">rounds = (rounds + 1) % 2, x = 0</label>
 		</transition>
 		<transition>
 			<source ref="i0"/><target ref="i0"/>
@@ -124,8 +124,8 @@ system Left, Right, Boss, Helper;</system>
 		<query><formula>A[] (Left.Finish imply E&lt;&gt; Left.Idle)</formula><comment>Nested: not expressible in UPPAAL.</comment></query>
 		<query><formula>Boss.Wait --&gt; Boss.Start</formula><comment/></query>
 		<query><formula>A[] not deadlock</formula><comment/></query>
-		<query><formula>E&lt;&gt; slots[0] == 3 &amp;&amp; flags[0]</formula><comment/></query>
-		<query><formula>E&lt;&gt; Left.rounds == 2 &amp;&amp; Right.rounds == 1</formula><comment/></query>
+		<query><formula>E&lt;&gt; slots[0] == 2 &amp;&amp; !flags[0]</formula><comment/></query>
+		<query><formula>E&lt;&gt; Left.rounds == 1 &amp;&amp; Right.rounds == 0</formula><comment/></query>
 		<query><formula>A[] last_sum &gt;= 0</formula><comment>After `for (i = 0; i &lt; N; i++)`, i == N.</comment></query>
 		<query><formula>E&lt;&gt; last_sum &gt; 0</formula><comment/></query>
 	</queries>

@@ -12,8 +12,8 @@ const int STEP = a + b;</declaration>
 		<init ref="l0"/>
 		<transition>
 			<source ref="l0"/><target ref="l1"/>
-			<label kind="select">s : small_t</label>
-			<label kind="guard">s == b &amp;&amp; hits + STEP &lt;= 4</label>
+			<label kind="select">s : small_t, t : int[0, STEP]</label>
+			<label kind="guard">s == b &amp;&amp; t == STEP &amp;&amp; hits + t &lt;= 4</label>
 			<label kind="assignment">hits += STEP</label>
 		</transition>
 	</template>
