@@ -1,0 +1,563 @@
+//! UPPAAL XML: demo models import and check with the expected verdicts on
+//! both engines; malformed files, unsupported constructs and unknown names
+//! give errors with their lines; exported networks read back in as
+//! networks with the same reachable states and verdicts.
+
+mod common;
+
+use clocksmith_symbolic::check::Checker;
+use clocksmith_symbolic::explicit::ExplicitChecker;
+use clocksmith_symbolic::format::{uppaal, ImportError, Model};
+use clocksmith_symbolic::model::Network;
+use clocksmith_symbolic::SymbolicChecker;
+
+fn model(file: &str) -> Model {
+    let path = format!("{}/tests/models/uppaal/{file}", env!("CARGO_MANIFEST_DIR"));
+    let xml = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    uppaal::import(&xml).unwrap_or_else(|e| panic!("{file}: {e}"))
+}
+
+/// The reachable states and each query's verdict, the same on both engines.
+fn answers(net: &Network, queries: &[&str]) -> (u64, Vec<bool>) {
+    let mut explicit = ExplicitChecker::new(net).expect("explicit checker");
+    let mut symbolic = SymbolicChecker::new(net).expect("symbolic checker");
+    let states = explicit.reachable_states().expect("explicit states");
+    assert_eq!(
+        states,
+        symbolic.reachable_states().expect("symbolic states")
+    );
+    let mut verdicts = Vec::new();
+    for q in queries {
+        let e = explicit
+            .check(q)
+            .unwrap_or_else(|e| panic!("{q}: {e}"))
+            .holds();
+        let s = symbolic
+            .check(q)
+            .unwrap_or_else(|e| panic!("{q}: {e}"))
+            .holds();
+        assert_eq!(e, s, "engines disagree on `{q}`");
+        verdicts.push(e);
+    }
+    (states.try_into().expect("small"), verdicts)
+}
+
+fn file_answers(m: &Model) -> (u64, Vec<bool>) {
+    let qs: Vec<&str> = m.queries.iter().map(|q| q.text.as_str()).collect();
+    answers(&m.network, &qs)
+}
+
+#[test]
+fn fischer_imports_with_its_queries_and_matches_the_builder_version() {
+    let m = model("fischer.xml");
+    let names: Vec<&str> = m
+        .network
+        .processes()
+        .iter()
+        .map(|p| p.name.as_str())
+        .collect();
+    assert_eq!(names, ["P(1)", "P(2)", "P(3)"]);
+    assert_eq!(m.queries.len(), 4);
+    assert_eq!(m.queries[0].comment.as_deref(), Some("Mutual exclusion."));
+    assert_eq!(m.queries[2].comment, None);
+    assert_eq!(m.queries[1].text, "E<> P(1).cs");
+    let (states, verdicts) = file_answers(&m);
+    assert_eq!(verdicts, [true, true, true, false]);
+    let built = common::fischer(3, 2, false);
+    assert_eq!(states, common::states(&built));
+}
+
+#[test]
+fn features_model_imports_and_checks() {
+    let m = model("features.xml");
+    let names: Vec<&str> = m
+        .network
+        .processes()
+        .iter()
+        .map(|p| p.name.as_str())
+        .collect();
+    assert_eq!(names, ["Left", "Right", "Boss", "Helper"]);
+    let counter = m.network.var(m.network.var_named("counter").unwrap());
+    assert_eq!((counter.lo, counter.hi), (-32768, 32767));
+    let (states, verdicts) = file_answers(&m);
+    // Both engines agree on it (see `answers`).
+    assert_eq!(states, 29_912);
+    assert_eq!(
+        verdicts,
+        [true, true, true, true, true, true, false, true, true, true, true]
+    );
+}
+
+#[test]
+fn partial_instantiation_and_free_parameters() {
+    let m = model("partial.xml");
+    let names: Vec<&str> = m
+        .network
+        .processes()
+        .iter()
+        .map(|p| p.name.as_str())
+        .collect();
+    assert_eq!(names, ["Q(0)", "Q(1)", "Single"]);
+    // Q(0) adds 1 to hits, Q(1) adds 2, Single adds 3; hits stays <= 4.
+    let (states, verdicts) = file_answers(&m);
+    assert_eq!(verdicts, [true, false, true]);
+    // Off/On of each process, constrained by hits = sum of the steps taken
+    // (sets {}, {Q0}, {Q1}, {S}, {Q0,Q1}, {Q0,S}): six states.
+    assert_eq!(states, 6);
+}
+
+/// A small model with the given global declarations, template
+/// declarations, edge labels, system section and query; each on lines of
+/// their own.
+fn skeleton(global: &str, local: &str, labels: &str, system: &str, query: &str) -> String {
+    format!(
+        "<?xml version=\"1.0\"?>\n<nta>\n<declaration>\n{global}\n</declaration>\n<template>\n<name>P</name>\n\
+         <declaration>\n{local}\n</declaration>\n<location id=\"a\"><name>A</name></location>\n\
+         <location id=\"b\"><name>B</name></location>\n<init ref=\"a\"/>\n<transition>\n\
+         <source ref=\"a\"/><target ref=\"b\"/>\n{labels}\n</transition>\n</template>\n\
+         <system>\n{system}\n</system>\n<queries><query><formula>{query}</formula></query></queries>\n</nta>\n"
+    )
+}
+
+fn plain(global: &str, local: &str, labels: &str) -> String {
+    skeleton(global, local, labels, "system P;", "E&lt;&gt; P.B")
+}
+
+/// The 1-based line of the first occurrence of `needle` in `text`.
+fn line_of(text: &str, needle: &str) -> usize {
+    let at = text
+        .find(needle)
+        .unwrap_or_else(|| panic!("`{needle}` not in the model"));
+    text[..at].matches('\n').count() + 1
+}
+
+fn import_error(xml: &str) -> ImportError {
+    match uppaal::import(xml) {
+        Ok(_) => panic!("imported:\n{xml}"),
+        Err(e) => e,
+    }
+}
+
+#[test]
+fn the_basic_skeleton_imports() {
+    let m = uppaal::import(&plain(
+        "int[0,3] n;",
+        "clock x;",
+        "<label kind=\"guard\">x &gt;= 1</label>",
+    ))
+    .unwrap();
+    assert_eq!(answers(&m.network, &["E<> P.B"]).1, [true]);
+}
+
+#[test]
+fn malformed_files_give_syntax_errors_with_their_lines() {
+    let xml = plain("int n;", "", "<label kind=\"guard\">n &lt; 3</label>")
+        .replace("</template>", "</templat>");
+    let ImportError::Syntax { line, .. } = import_error(&xml) else {
+        panic!()
+    };
+    assert_eq!(line, line_of(&xml, "</templat>"));
+
+    let cases = [
+        plain(
+            "int n;",
+            "",
+            "<label kind=\"guard\">n &lt;&lt;&lt; 3</label>",
+        ),
+        plain("int n;\nint m\nint k;", "", ""),
+        plain(
+            "int n;",
+            "",
+            "<label kind=\"assignment\">n = 1;\nn = 2</label>",
+        ),
+        plain("int n;", "", "<label kind=\"synchronisation\">c</label>"),
+        plain("void f() {\n  int i;\n  i = = 2;\n}", "", ""),
+        skeleton("int n;", "", "", "system P", "E&lt;&gt; P.B"),
+        skeleton("int n;", "", "", "system P;", "E&lt;&gt; (P.B"),
+    ];
+    let needles = [
+        "&lt;&lt;&lt;",
+        "int k;",
+        "n = 1;",
+        "c</label>",
+        "= = 2",
+        "system P",
+        "(P.B",
+    ];
+    // Columns count the file's characters, entities as written.
+    let ImportError::Syntax { column, .. } = import_error(&cases[0]) else {
+        panic!()
+    };
+    let guard_line = cases[0]
+        .lines()
+        .nth(line_of(&cases[0], "&lt;&lt;&lt;") - 1)
+        .unwrap();
+    assert_eq!(
+        column,
+        guard_line.find("&lt;&lt;").unwrap() + 1 + "&lt;".len()
+    );
+    for (xml, needle) in cases.iter().zip(needles) {
+        match import_error(xml) {
+            ImportError::Syntax { line, .. } => assert_eq!(line, line_of(xml, needle), "{needle}"),
+            e => panic!("`{needle}`: {e}"),
+        }
+    }
+}
+
+#[test]
+fn unsupported_constructs_are_named_with_their_lines() {
+    let guard = |g: &str| format!("<label kind=\"guard\">{g}</label>");
+    let cases: Vec<(String, &str, &str)> = vec![
+        (plain("", "clock x;", &guard("x' == 0")), "x'", "stopwatch"),
+        (
+            plain("clock x, y;", "", &guard("x - y &lt;= 2")),
+            "x - y",
+            "diagonal",
+        ),
+        (
+            plain("chan a, b;\nchan priority a &lt; b;", "", ""),
+            "chan priority",
+            "channel priorities",
+        ),
+        (
+            skeleton("", "", "", "Q = P();\nsystem P &lt; Q;", "E&lt;&gt; P.B"),
+            "system P &lt;",
+            "process priorities",
+        ),
+        (plain("struct { int a; } s;", "", ""), "struct", "struct"),
+        (plain("meta int m;", "", ""), "meta", "meta"),
+        (plain("double d;", "", ""), "double", "double"),
+        (plain("typedef scalar[3] s_t;", "", ""), "scalar", "scalar"),
+        (
+            plain("void f(int &amp;r) { r = 1; }", "", ""),
+            "int &amp;r",
+            "reference",
+        ),
+        (
+            plain(
+                "int[0,3] n;",
+                "",
+                "<label kind=\"select\">i : int[0,n]</label>",
+            ),
+            "i : int",
+            "non-constant range",
+        ),
+        (
+            plain("int n;\nvoid f() {\n while (n &lt; 3) n++;\n}", "", ""),
+            "while",
+            "while",
+        ),
+        (
+            plain("bool b[2];", "", &guard("forall (i : int[0,1]) b[i]")),
+            "forall",
+            "forall",
+        ),
+        (plain("clock c[2];", "", ""), "clock c[2]", "clock arrays"),
+        (
+            plain("int a[2][2];", "", ""),
+            "int a[2][2]",
+            "multi-dimensional",
+        ),
+        (
+            skeleton("", "", "", "system P;", "Pr[&lt;=10](&lt;&gt; P.B)"),
+            "Pr[",
+            "`Pr` queries",
+        ),
+        (
+            plain("", "", "<label kind=\"probability\">2</label>"),
+            "probability",
+            "probabilistic",
+        ),
+        (
+            plain("", "", "").replace("<init ref", "<branchpoint id=\"bp\"/>\n<init ref"),
+            "branchpoint",
+            "probabilistic",
+        ),
+    ];
+    for (xml, needle, construct) in &cases {
+        match import_error(xml) {
+            ImportError::Unsupported {
+                line, construct: c, ..
+            } => {
+                assert!(c.contains(construct), "`{c}` should name {construct}");
+                assert_eq!(line, line_of(xml, needle), "{construct}");
+            }
+            e => panic!("{construct}: {e}"),
+        }
+    }
+}
+
+#[test]
+fn unknown_names_give_errors_with_their_lines() {
+    let cases: Vec<(String, &str)> = vec![
+        (
+            plain("int n;", "", "<label kind=\"guard\">n &lt; m</label>"),
+            "n &lt; m",
+        ),
+        (
+            plain("int n;\nint f() {\n  return n +\n    missing;\n}", "", ""),
+            "missing;",
+        ),
+        (
+            plain(
+                "int n;",
+                "",
+                "<label kind=\"assignment\">n = 1,\nq = 2</label>",
+            ),
+            "q = 2",
+        ),
+        (
+            plain("", "", "<label kind=\"synchronisation\">go!</label>"),
+            "go!",
+        ),
+        (plain("", "id_t i;", ""), "id_t i"),
+        (
+            skeleton("", "", "", "system P, R;", "E&lt;&gt; P.B"),
+            "system P, R",
+        ),
+        (skeleton("", "", "", "system P;", "E&lt;&gt; P.C"), "P.C"),
+        (skeleton("", "", "", "system P;", "E&lt;&gt; Z.B"), "Z.B"),
+        (
+            plain("", "", "").replace("<target ref=\"b\"/>", "<target ref=\"nowhere\"/>"),
+            "nowhere",
+        ),
+    ];
+    for (xml, needle) in &cases {
+        match import_error(xml) {
+            ImportError::Model { line, .. } => assert_eq!(line, line_of(xml, needle), "{needle}"),
+            e => panic!("`{needle}`: {e}"),
+        }
+    }
+}
+
+#[test]
+fn builder_errors_map_back_to_their_lines() {
+    let cases: Vec<(String, &str)> = vec![
+        (plain("int[0,3] n = 5;", "", ""), "n = 5"),
+        (
+            plain(
+                "",
+                "int[0,3] k;\nbool b;",
+                "<label kind=\"guard\">b + 1 &gt; 0</label>",
+            ),
+            "b + 1",
+        ),
+        (
+            plain(
+                "const int K = 2;",
+                "",
+                "<label kind=\"assignment\">K = 3</label>",
+            ),
+            "K = 3",
+        ),
+        (plain("int[2,1] bad;", "", ""), "bad"),
+        (
+            plain("", "", "<label kind=\"assignment\">p = 1</label>").replace(
+                "<name>P</name>",
+                "<name>P</name>\n<parameter>int[0,1] p</parameter>",
+            ),
+            "p = 1",
+        ),
+    ];
+    for (xml, needle) in &cases {
+        match import_error(xml) {
+            ImportError::Model { line, .. } => assert_eq!(line, line_of(xml, needle), "{needle}"),
+            e => panic!("`{needle}`: {e}"),
+        }
+    }
+}
+
+// ------------------------------------------------------------- round trips
+
+/// Exports `net` with `queries`, reads the file back, and checks that the
+/// network has the same reachable states and the queries the same
+/// verdicts, on both engines. Returns the file.
+fn round_trip(net: &Network, queries: &[&str]) -> String {
+    let xml = uppaal::export(net, queries).unwrap_or_else(|e| panic!("export: {e}"));
+    let back = uppaal::import(&xml).unwrap_or_else(|e| panic!("re-import: {e}\n{xml}"));
+    assert_eq!(back.queries.len(), queries.len());
+    let translated: Vec<&str> = back.queries.iter().map(|q| q.text.as_str()).collect();
+    let before = answers(net, queries);
+    let after = answers(&back.network, &translated);
+    assert_eq!(before, after, "{xml}");
+    assert_eq!(back.network.processes().len(), net.processes().len());
+    xml
+}
+
+#[test]
+fn fischer_round_trips() {
+    let net = common::fischer(3, 2, false);
+    let xml = round_trip(
+        &net,
+        &[
+            "A[] not (P(1).cs and P(2).cs)",
+            "E<> P(3).cs",
+            "P(1).req --> P(1).cs",
+            "A[] not deadlock",
+        ],
+    );
+    assert!(
+        xml.contains("<system>system P_1, P_2, P_3;</system>"),
+        "{xml}"
+    );
+    assert!(
+        xml.contains("<formula>A[] not (P_1.cs and P_2.cs)</formula>"),
+        "{xml}"
+    );
+    let weak = common::fischer(2, 2, true);
+    round_trip(
+        &weak,
+        &[
+            "A[] not (P(1).cs and P(2).cs)",
+            "E<> P(2).wait && P(2).x > 2",
+        ],
+    );
+}
+
+#[test]
+fn demo_models_round_trip() {
+    let m = model("features.xml");
+    let expressible: Vec<&str> = m
+        .queries
+        .iter()
+        .map(|q| q.text.as_str())
+        .filter(|q| !q.contains("imply E<>"))
+        .collect();
+    assert_eq!(expressible.len(), m.queries.len() - 1);
+    round_trip(&m.network, &expressible);
+    let m = model("partial.xml");
+    let qs: Vec<&str> = m.queries.iter().map(|q| q.text.as_str()).collect();
+    round_trip(&m.network, &qs);
+    let m = model("fischer.xml");
+    let qs: Vec<&str> = m.queries.iter().map(|q| q.text.as_str()).collect();
+    round_trip(&m.network, &qs);
+}
+
+#[test]
+fn what_uppaal_cannot_express_is_an_export_error() {
+    use clocksmith_symbolic::format::ExportError;
+    use clocksmith_symbolic::model::NetworkBuilder;
+    let net = common::fischer(2, 2, false);
+    for q in [
+        "A[] (P(1).req imply E<> P(1).cs)",
+        "AX P(1).A",
+        "E[P(1).A U P(1).req]",
+        "P(1).A and E<> P(1).cs",
+    ] {
+        let e = uppaal::export(&net, &[q]).unwrap_err();
+        assert!(
+            matches!(
+                e,
+                ExportError::Unsupported {
+                    format: "UPPAAL",
+                    ..
+                }
+            ),
+            "{q}: {e}"
+        );
+    }
+    let mut b = NetworkBuilder::new();
+    let p = b.automaton("P");
+    p.clock("x");
+    p.location("A").initial().invariant("x >= 0 && x <= 3");
+    p.location("B");
+    p.edge("A", "B");
+    let lower_bound_invariant = b.build().unwrap();
+    let e = uppaal::export(&lower_bound_invariant, &[]).unwrap_err();
+    assert!(e.to_string().contains("x >= 0"), "{e}");
+    let mut b = NetworkBuilder::new();
+    let p = b.automaton("P");
+    p.clock("x");
+    p.location("A").initial();
+    p.location("B");
+    p.edge("A", "B").guard("x < 1 || x > 2");
+    let disjunction = b.build().unwrap();
+    assert!(uppaal::export(&disjunction, &[]).is_err());
+}
+
+/// Random networks of the differential generator: exported, read back, the
+/// same reachable states, and the same answer to every generated query
+/// (resolved once against the original: the file declares every variable,
+/// clock, process and location in the original's order, so the ids agree,
+/// which is checked first).
+#[test]
+fn random_networks_round_trip() {
+    use clocksmith_symbolic::ctl::Formula;
+    use clocksmith_symbolic::format::ExportError;
+    use clocksmith_symbolic::testing::{gen_case, GenConfig};
+    let config = GenConfig::without_faults();
+    let (mut exported, mut refused) = (0, 0);
+    for seed in 0..250 {
+        let case = gen_case(seed, &config);
+        let net = case.net.build().expect("generated networks build");
+        let xml = match uppaal::export(&net, &[]) {
+            Ok(xml) => xml,
+            Err(ExportError::Unsupported { what, .. }) => {
+                // Clock constraints outside conjuncts, `!=` or lower bounds
+                // on clocks where UPPAAL forbids them, clock guards on urgent
+                // channels: the generator makes them, UPPAAL has no syntax.
+                assert!(what.contains("clock"), "seed {seed}: {what}");
+                refused += 1;
+                continue;
+            }
+            Err(e) => panic!("seed {seed}: {e}"),
+        };
+        exported += 1;
+        let back = uppaal::import(&xml).unwrap_or_else(|e| panic!("seed {seed}: {e}\n{xml}"));
+        let back = &back.network;
+        let shape = |n: &Network| {
+            let vars: Vec<_> = n
+                .vars()
+                .iter()
+                .map(|v| (v.lo, v.hi, v.init, v.owner))
+                .collect();
+            let clocks: Vec<_> = n
+                .clocks()
+                .iter()
+                .map(|c| (c.owner, c.max_constant))
+                .collect();
+            let locations: Vec<_> = n
+                .processes()
+                .iter()
+                .map(|p| (p.locations.len(), p.initial, p.edges.len()))
+                .collect();
+            (vars, clocks, locations)
+        };
+        assert_eq!(shape(&net), shape(back), "seed {seed}");
+        let mut e1 = ExplicitChecker::new(&net).unwrap();
+        let mut e2 = ExplicitChecker::new(back).unwrap();
+        let mut s2 = SymbolicChecker::new(back).unwrap();
+        let states = e1.reachable_states().unwrap();
+        assert_eq!(states, e2.reachable_states().unwrap(), "seed {seed}\n{xml}");
+        assert_eq!(states, s2.reachable_states().unwrap(), "seed {seed}");
+        for q in &case.queries {
+            let f = Formula::resolve(&net, q).expect("generated queries resolve");
+            let text = q.to_string();
+            let want = e1
+                .check_formula(&text, &f)
+                .map(|v| v.holds())
+                .map_err(|e| e.to_string());
+            let got = e2
+                .check_formula(&text, &f)
+                .map(|v| v.holds())
+                .map_err(|e| e.to_string());
+            let sym = s2
+                .check_formula(&text, &f)
+                .map(|v| v.holds())
+                .map_err(|e| e.to_string());
+            assert_eq!(want, got, "seed {seed}: {text}");
+            assert_eq!(want, sym, "seed {seed}: {text}");
+            assert_eq!(
+                e1.count_satisfying(&f).unwrap(),
+                e2.count_satisfying(&f).unwrap(),
+                "seed {seed}: {text}"
+            );
+        }
+    }
+    println!("{exported} exported, {refused} refused");
+    assert_eq!(exported + refused, 250);
+    assert!(
+        exported >= 70,
+        "only {exported} of 250 random networks could be exported"
+    );
+}
