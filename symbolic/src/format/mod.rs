@@ -82,3 +82,5 @@ pub enum ExportError {
         what: String,
     },
 }
+
+pub mod tchecker;

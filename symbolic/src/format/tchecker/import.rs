@@ -1,0 +1,1140 @@
+//! Reading a TChecker file: the pest grammar matches it, each declaration
+//! is checked against the names declared before it (TChecker's own rule),
+//! attribute values become syntax trees with TChecker's typing (integer
+//! terms, predicates, clock constraints), and sync vectors become channels.
+
+use super::SKIP_ATTRIBUTE;
+use crate::format::{FileQuery, ImportError, Model};
+use crate::model::{BinOp, ChannelKind, Direction, ModelError, NetworkBuilder, UnOp};
+use crate::syntax::ast;
+use pest::iterators::Pair;
+use pest::Parser;
+use std::collections::{BTreeMap, BTreeSet, HashMap};
+
+#[derive(pest_derive::Parser)]
+#[grammar = "format/tchecker/grammar.pest"]
+struct Grammar;
+
+/// Reads a model in TChecker's text format. See the [module docs](super)
+/// for the mapping and what is rejected.
+pub fn import(text: &str) -> Result<Model, ImportError> {
+    let mut file = Grammar::parse(Rule::file, text).map_err(syntax_error)?;
+    let mut reader = Reader::default();
+    for decl in file.next().into_iter().flat_map(Pair::into_inner) {
+        reader.declaration(decl)?;
+    }
+    reader.finish()
+}
+
+fn syntax_error(e: pest::error::Error<Rule>) -> ImportError {
+    let (line, column) = match e.line_col {
+        pest::error::LineColLocation::Pos(p) | pest::error::LineColLocation::Span(p, _) => p,
+    };
+    let message = match &e.variant {
+        pest::error::ErrorVariant::ParsingError { positives, .. } if !positives.is_empty() => {
+            let names: Vec<String> = positives.iter().map(describe).collect();
+            format!("expected {}", names.join(" or "))
+        }
+        _ => "unexpected text".to_string(),
+    };
+    ImportError::Syntax {
+        line,
+        column,
+        message,
+    }
+}
+
+fn describe(rule: &Rule) -> String {
+    match rule {
+        Rule::ident | Rule::name => "an identifier".into(),
+        Rule::integer | Rule::nat => "an integer".into(),
+        Rule::expr => "an expression".into(),
+        Rule::stmts => "a statement".into(),
+        Rule::infix => "an operator".into(),
+        Rule::attributes => "`{`".into(),
+        Rule::constraint => "a synchronisation constraint `P@e`".into(),
+        Rule::EOI => "the end of the file".into(),
+        other => format!("{other:?}").replace('_', " "),
+    }
+}
+
+fn line_of(pair: &Pair<Rule>) -> usize {
+    pair.as_span().start_pos().line_col().0
+}
+
+fn column_of(pair: &Pair<Rule>) -> usize {
+    pair.as_span().start_pos().line_col().1
+}
+
+fn unsupported(line: usize, construct: &str, why: &str) -> ImportError {
+    ImportError::Unsupported {
+        line,
+        construct: construct.to_string(),
+        why: why.to_string(),
+    }
+}
+
+fn model_error(line: usize, error: ModelError) -> ImportError {
+    ImportError::Model { line, error }
+}
+
+fn invalid(pair: &Pair<Rule>, message: String) -> ImportError {
+    ImportError::Syntax {
+        line: line_of(pair),
+        column: column_of(pair),
+        message,
+    }
+}
+
+fn integer(pair: &Pair<Rule>) -> Result<i64, ImportError> {
+    pair.as_str()
+        .parse()
+        .map_err(|_| invalid(pair, format!("`{}` does not fit in 64 bits", pair.as_str())))
+}
+
+/// What a name of the file denotes, with its array size.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Kind {
+    Int { size: i64 },
+    Clock { size: i64 },
+}
+
+#[derive(Clone, Debug)]
+struct LocationDecl {
+    name: String,
+    line: usize,
+    initial: bool,
+    committed: bool,
+    urgent: bool,
+    invariant: Option<ast::Expr>,
+    labels: Vec<String>,
+}
+
+#[derive(Clone, Debug)]
+struct EdgeDecl {
+    line: usize,
+    source: String,
+    target: String,
+    event: String,
+    guard: Option<ast::Expr>,
+    update: Vec<ast::Stmt>,
+    skip: bool,
+}
+
+#[derive(Clone, Debug)]
+struct ProcessDecl {
+    name: String,
+    line: usize,
+    locations: Vec<LocationDecl>,
+    edges: Vec<EdgeDecl>,
+}
+
+#[derive(Clone, Debug)]
+struct SyncDecl {
+    line: usize,
+    /// (process index, event, weak)
+    constraints: Vec<(usize, String, bool)>,
+}
+
+#[derive(Default)]
+struct Reader {
+    builder: NetworkBuilder,
+    system_seen: bool,
+    names: HashMap<String, Kind>,
+    events: BTreeSet<String>,
+    processes: Vec<ProcessDecl>,
+    syncs: Vec<SyncDecl>,
+}
+
+impl Reader {
+    fn declaration(&mut self, decl: Pair<Rule>) -> Result<(), ImportError> {
+        let line = line_of(&decl);
+        if decl.as_rule() == Rule::EOI {
+            return Ok(());
+        }
+        if !self.system_seen && decl.as_rule() != Rule::system_decl {
+            return Err(invalid(
+                &decl,
+                "the `system` declaration must come first".into(),
+            ));
+        }
+        let rule = decl.as_rule();
+        let mut parts = decl.into_inner();
+        match rule {
+            Rule::system_decl => {
+                if self.system_seen {
+                    return Err(unsupported(
+                        line,
+                        "a second `system`",
+                        "a file declares one system",
+                    ));
+                }
+                self.system_seen = true;
+            }
+            Rule::process_decl => {
+                let name = parts
+                    .next()
+                    .expect("grammar: process name")
+                    .as_str()
+                    .to_string();
+                if self.process_index(&name).is_some() {
+                    return Err(model_error(line, duplicate(&name)));
+                }
+                self.processes.push(ProcessDecl {
+                    name,
+                    line,
+                    locations: Vec::new(),
+                    edges: Vec::new(),
+                });
+            }
+            Rule::event_decl => {
+                let name = parts
+                    .next()
+                    .expect("grammar: event name")
+                    .as_str()
+                    .to_string();
+                if !self.events.insert(name.clone()) {
+                    return Err(model_error(line, duplicate(&name)));
+                }
+            }
+            Rule::clock_decl | Rule::int_decl => self.variable(rule, line, parts)?,
+            Rule::location_decl => self.location(line, parts)?,
+            Rule::edge_decl => self.edge(line, parts)?,
+            Rule::sync_decl => self.sync(line, parts)?,
+            _ => unreachable!("grammar: only declarations at top level"),
+        }
+        Ok(())
+    }
+
+    fn process_index(&self, name: &str) -> Option<usize> {
+        self.processes.iter().position(|p| p.name == name)
+    }
+
+    fn process(&self, pair: &Pair<Rule>) -> Result<usize, ImportError> {
+        self.process_index(pair.as_str())
+            .ok_or_else(|| model_error(line_of(pair), unknown("process", pair.as_str())))
+    }
+
+    fn variable(
+        &mut self,
+        rule: Rule,
+        line: usize,
+        mut parts: pest::iterators::Pairs<Rule>,
+    ) -> Result<(), ImportError> {
+        let size_pair = parts.next().expect("grammar: size");
+        let size = integer(&size_pair)?;
+        if size < 1 {
+            return Err(invalid(
+                &size_pair,
+                "an array has at least one element".into(),
+            ));
+        }
+        let (kind, name) = if rule == Rule::clock_decl {
+            let name = parts
+                .next()
+                .expect("grammar: clock name")
+                .as_str()
+                .to_string();
+            if size == 1 {
+                self.builder.clock(&name);
+            } else {
+                for i in 0..size {
+                    self.builder.clock(&format!("{name}[{i}]"));
+                }
+            }
+            (Kind::Clock { size }, name)
+        } else {
+            let lo = integer(&parts.next().expect("grammar: min"))?;
+            let hi = integer(&parts.next().expect("grammar: max"))?;
+            let init = integer(&parts.next().expect("grammar: init"))?;
+            let name = parts
+                .next()
+                .expect("grammar: int name")
+                .as_str()
+                .to_string();
+            if size == 1 {
+                self.builder.int(&name, lo, hi, init);
+            } else {
+                self.builder.int_array(&name, lo, hi, size, [init]);
+            }
+            (Kind::Int { size }, name)
+        };
+        if self.names.insert(name.clone(), kind).is_some() {
+            return Err(model_error(line, duplicate(&name)));
+        }
+        Ok(())
+    }
+
+    fn location(
+        &mut self,
+        line: usize,
+        mut parts: pest::iterators::Pairs<Rule>,
+    ) -> Result<(), ImportError> {
+        let p = self.process(&parts.next().expect("grammar: process"))?;
+        let name = parts
+            .next()
+            .expect("grammar: location")
+            .as_str()
+            .to_string();
+        if self.processes[p].locations.iter().any(|l| l.name == name) {
+            return Err(model_error(line, duplicate(&name)));
+        }
+        let mut loc = LocationDecl {
+            name,
+            line,
+            initial: false,
+            committed: false,
+            urgent: false,
+            invariant: None,
+            labels: Vec::new(),
+        };
+        for attr in parts.flat_map(Pair::into_inner) {
+            match attr.as_rule() {
+                Rule::invariant_attr => {
+                    if let Some(e) = attr.into_inner().next() {
+                        loc.invariant = Some(self.condition(e, &[])?);
+                    }
+                }
+                Rule::flag_attr => {
+                    let mut inner = attr.into_inner();
+                    match inner.next().expect("grammar: flag").as_str() {
+                        "initial" => loc.initial = true,
+                        "committed" => loc.committed = true,
+                        _ => loc.urgent = true,
+                    }
+                }
+                Rule::labels_attr => {
+                    loc.labels
+                        .extend(attr.into_inner().map(|l| l.as_str().to_string()));
+                }
+                Rule::provided_attr | Rule::do_attr => {
+                    return Err(unsupported(
+                        line_of(&attr),
+                        "this attribute on a location",
+                        "`provided` and `do` belong to edges",
+                    ))
+                }
+                // Unknown attributes are information for other tools; TChecker ignores them too.
+                _ => {}
+            }
+        }
+        self.processes[p].locations.push(loc);
+        Ok(())
+    }
+
+    fn edge(
+        &mut self,
+        line: usize,
+        mut parts: pest::iterators::Pairs<Rule>,
+    ) -> Result<(), ImportError> {
+        let p = self.process(&parts.next().expect("grammar: process"))?;
+        let location = |pair: Pair<Rule>| {
+            let name = pair.as_str();
+            if self.processes[p].locations.iter().any(|l| l.name == name) {
+                Ok(name.to_string())
+            } else {
+                Err(model_error(line_of(&pair), unknown("location", name)))
+            }
+        };
+        let source = location(parts.next().expect("grammar: source"))?;
+        let target = location(parts.next().expect("grammar: target"))?;
+        let event_pair = parts.next().expect("grammar: event");
+        let event = event_pair.as_str().to_string();
+        if !self.events.contains(&event) {
+            return Err(model_error(line, unknown("event", &event)));
+        }
+        let mut edge = EdgeDecl {
+            line,
+            source,
+            target,
+            event,
+            guard: None,
+            update: Vec::new(),
+            skip: false,
+        };
+        for attr in parts.flat_map(Pair::into_inner) {
+            match attr.as_rule() {
+                Rule::provided_attr => {
+                    if let Some(e) = attr.into_inner().next() {
+                        edge.guard = Some(self.condition(e, &[])?);
+                    }
+                }
+                Rule::do_attr => {
+                    if let Some(s) = attr.into_inner().next() {
+                        edge.update = self.statements(s, &mut Vec::new())?;
+                    }
+                }
+                Rule::other_attr
+                    if attr.clone().into_inner().next().map(|k| k.as_str())
+                        == Some(SKIP_ATTRIBUTE) =>
+                {
+                    edge.skip = true;
+                }
+                Rule::flag_attr | Rule::invariant_attr | Rule::labels_attr => {
+                    return Err(unsupported(
+                        line_of(&attr),
+                        "this attribute on an edge",
+                        "it belongs to locations",
+                    ))
+                }
+                _ => {}
+            }
+        }
+        self.processes[p].edges.push(edge);
+        Ok(())
+    }
+
+    fn sync(
+        &mut self,
+        line: usize,
+        parts: pest::iterators::Pairs<Rule>,
+    ) -> Result<(), ImportError> {
+        let mut constraints = Vec::new();
+        for c in parts.filter(|c| c.as_rule() == Rule::constraint) {
+            let mut inner = c.clone().into_inner();
+            let p_pair = inner.next().expect("grammar: process");
+            let p = self.process(&p_pair)?;
+            let event = inner.next().expect("grammar: event").as_str().to_string();
+            if !self.events.contains(&event) {
+                return Err(model_error(line, unknown("event", &event)));
+            }
+            let weak = inner.next().is_some();
+            if constraints.iter().any(|&(q, _, _)| q == p) {
+                return Err(invalid(
+                    &c,
+                    format!(
+                        "process `{}` appears twice in one sync vector",
+                        self.processes[p].name
+                    ),
+                ));
+            }
+            constraints.push((p, event, weak));
+        }
+        self.syncs.push(SyncDecl { line, constraints });
+        Ok(())
+    }
+
+    // --------------------------------------------------- building the network
+
+    fn finish(mut self) -> Result<Model, ImportError> {
+        if !self.system_seen {
+            return Err(ImportError::Syntax {
+                line: 1,
+                column: 1,
+                message: "expected the `system` declaration".into(),
+            });
+        }
+        let channels = self.channels()?;
+        let mut taken: BTreeSet<String> = self.names.keys().cloned().collect();
+        let mut channel_names = Vec::new();
+        for (k, channel) in channels.iter().enumerate() {
+            let mut name = format!("sync{}", k + 1);
+            while taken.contains(&name) {
+                name.insert(0, '_');
+            }
+            taken.insert(name.clone());
+            let kind = if channel.broadcast {
+                ChannelKind::BROADCAST
+            } else {
+                ChannelKind::BINARY
+            };
+            self.builder.channel(&name, kind);
+            channel_names.push(name);
+        }
+        let mut queries = Vec::new();
+        let mut labels: BTreeMap<String, (usize, Vec<String>)> = BTreeMap::new();
+        for (pi, p) in self.processes.iter().enumerate() {
+            let a = self.builder.automaton(&p.name);
+            let initials: Vec<&LocationDecl> = p.locations.iter().filter(|l| l.initial).collect();
+            match initials.as_slice() {
+                [] => {
+                    return Err(model_error(
+                        p.line,
+                        ModelError::NoInitialLocation {
+                            template: p.name.clone(),
+                        },
+                    ))
+                }
+                [_] => {}
+                [_, second, ..] => {
+                    return Err(unsupported(
+                        second.line,
+                        "a second initial location",
+                        "clocksmith's processes start in one location",
+                    ))
+                }
+            }
+            for l in &p.locations {
+                let spec = a.location(&l.name);
+                if l.initial {
+                    spec.initial();
+                }
+                if l.committed {
+                    spec.committed();
+                } else if l.urgent {
+                    spec.urgent();
+                }
+                if let Some(inv) = &l.invariant {
+                    spec.invariant(inv.clone());
+                }
+                for label in &l.labels {
+                    let entry = labels.entry(label.clone()).or_insert((l.line, Vec::new()));
+                    entry.1.push(format!("{}.{}", p.name, l.name));
+                }
+            }
+            for e in p.edges.iter().filter(|e| !e.skip) {
+                let vectors: Vec<(usize, Direction)> = channels
+                    .iter()
+                    .enumerate()
+                    .filter_map(|(k, c)| c.direction(pi, &e.event).map(|d| (k, d)))
+                    .collect();
+                let mut add = |sync: Option<(usize, Direction)>| {
+                    let spec = a.edge(&e.source, &e.target);
+                    if let Some(g) = &e.guard {
+                        spec.guard(g.clone());
+                    }
+                    if let Some((k, d)) = sync {
+                        spec.sync_ast(ast::Expr::name(channel_names[k].clone()), d);
+                    }
+                    spec.update(e.update.clone());
+                };
+                if vectors.is_empty() {
+                    add(None);
+                }
+                for v in vectors {
+                    add(Some(v));
+                }
+            }
+        }
+        for (label, (line, locs)) in labels {
+            queries.push(FileQuery {
+                text: format!("E<> ({})", locs.join(" or ")),
+                comment: Some(format!("label {label}")),
+                line,
+            });
+        }
+        let network = self.builder.build().map_err(|error| {
+            let line = self
+                .processes
+                .iter()
+                .find(|p| error.to_string().contains(&format!("template {}", p.name)))
+                .map_or(1, |p| p.line);
+            model_error(line, error)
+        })?;
+        Ok(Model { network, queries })
+    }
+
+    /// Checks each sync vector and says how it becomes a channel.
+    fn channels(&self) -> Result<Vec<VectorChannel>, ImportError> {
+        let mut out = Vec::new();
+        for s in &self.syncs {
+            let strong: Vec<_> = s.constraints.iter().filter(|c| !c.2).collect();
+            let weak: Vec<_> = s.constraints.iter().filter(|c| c.2).collect();
+            let channel =
+                match (strong.as_slice(), weak.len()) {
+                    ([a, b], 0) => {
+                        // The lower process sends, so that clocksmith's update
+                        // order (sender first) is TChecker's (process order).
+                        let (a, b) = if a.0 < b.0 { (a, b) } else { (b, a) };
+                        VectorChannel {
+                            broadcast: false,
+                            sender: (a.0, a.1.clone()),
+                            receivers: vec![(b.0, b.1.clone())],
+                        }
+                    }
+                    ([a], _) => {
+                        let receivers: Vec<(usize, String)> =
+                            weak.iter().map(|c| (c.0, c.1.clone())).collect();
+                        for (q, f) in &receivers {
+                            self.check_weak(s.line, *q, f)?;
+                            if *q < a.0 {
+                                self.check_order(s.line, (a.0, &a.1), (*q, f))?;
+                            }
+                        }
+                        VectorChannel {
+                            broadcast: true,
+                            sender: (a.0, a.1.clone()),
+                            receivers,
+                        }
+                    }
+                    ([], _) => return Err(unsupported(
+                        s.line,
+                        "a sync vector of weak constraints only",
+                        "it fires as soon as any one process can take part; clocksmith's channels \
+                         need a sender",
+                    )),
+                    _ => return Err(unsupported(
+                        s.line,
+                        "a sync vector with more than two strong constraints, or two strong and \
+                         a weak one",
+                        "clocksmith's channels are binary (two processes) or broadcast (one \
+                         sender, receivers that take part when they can); an n-way rendezvous \
+                         has no exact encoding with them",
+                    )),
+                };
+            out.push(channel);
+        }
+        Ok(out)
+    }
+
+    /// A weak participant's `e` edges must take part whenever it is at their
+    /// source (TChecker's rule when their guards are true, and both readings
+    /// of "enabled" otherwise only when a complement edge marked
+    /// [`SKIP_ATTRIBUTE`] exists there), since a broadcast receiver whose
+    /// guard is false stays out instead of blocking the sender.
+    fn check_weak(&self, line: usize, q: usize, event: &str) -> Result<(), ImportError> {
+        let p = &self.processes[q];
+        for e in p.edges.iter().filter(|e| e.event == event && !e.skip) {
+            let guarded = e
+                .guard
+                .as_ref()
+                .is_some_and(|g| *g != ast::Expr::Bool(true));
+            let completed = p
+                .edges
+                .iter()
+                .any(|s| s.skip && s.event == event && s.source == e.source);
+            if guarded && !completed {
+                return Err(unsupported(
+                    e.line,
+                    "a guard on an edge of a weak synchronisation",
+                    &format!(
+                        "in the sync vector of line {line}, TChecker makes process `{}` take part \
+                         whenever it has an `{event}` edge, and the guard false blocks the \
+                         vector, while a clocksmith broadcast receiver with a false guard stays \
+                         out; add `{SKIP_ATTRIBUTE}:` edges from `{}` whose guards complete the \
+                         others, or move the guard to the strong side",
+                        p.name, e.source
+                    ),
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// clocksmith runs the sender's update before the receivers'; TChecker
+    /// runs them in process order. They agree unless the updates interfere.
+    fn check_order(
+        &self,
+        line: usize,
+        (s, se): (usize, &String),
+        (r, re): (usize, &String),
+    ) -> Result<(), ImportError> {
+        let effects = |p: usize, ev: &String| {
+            let mut reads = BTreeSet::new();
+            let mut writes = BTreeSet::new();
+            for e in self.processes[p].edges.iter().filter(|e| &e.event == ev) {
+                stmt_effects(&e.update, &mut reads, &mut writes);
+            }
+            (reads, writes)
+        };
+        let (sr, sw) = effects(s, se);
+        let (rr, rw) = effects(r, re);
+        let clash = sw.iter().any(|n| rr.contains(n) || rw.contains(n))
+            || rw.iter().any(|n| sr.contains(n));
+        if clash {
+            return Err(unsupported(
+                line,
+                "this sync vector's update order",
+                &format!(
+                    "TChecker runs the updates in process order (`{}` before `{}`), clocksmith \
+                     runs the strong process's first, and these updates read or write the same \
+                     variables",
+                    self.processes[r].name, self.processes[s].name
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    // ---------------------------------------------- expressions and statements
+
+    /// An expression used as a condition (guard, invariant, `if`).
+    fn condition(&self, pair: Pair<Rule>, locals: &[String]) -> Result<ast::Expr, ImportError> {
+        let line = line_of(&pair);
+        let text = pair.as_str().to_string();
+        self.expr(pair, locals)?.into_bool(line, &text)
+    }
+
+    /// An expression used as an integer term.
+    fn term(&self, pair: Pair<Rule>, locals: &[String]) -> Result<ast::Expr, ImportError> {
+        let line = line_of(&pair);
+        let text = pair.as_str().to_string();
+        self.expr(pair, locals)?.into_int(line, &text)
+    }
+
+    fn expr(&self, pair: Pair<Rule>, locals: &[String]) -> Result<Typed, ImportError> {
+        let items: Vec<Pair<Rule>> = pair.into_inner().collect();
+        let mut parser = ExprParser {
+            reader: self,
+            locals,
+            items,
+            pos: 0,
+        };
+        parser.binary(0)
+    }
+
+    fn primary(&self, pair: Pair<Rule>, locals: &[String]) -> Result<Typed, ImportError> {
+        let line = line_of(&pair);
+        match pair.as_rule() {
+            Rule::nat => Ok(Typed::Int(ast::Expr::Int(integer(&pair)?))),
+            Rule::paren => self.expr(pair.into_inner().next().expect("grammar: inner"), locals),
+            Rule::if_expr => {
+                let mut inner = pair.into_inner();
+                let c = self.condition(inner.next().expect("grammar: cond"), locals)?;
+                let a = self.term(inner.next().expect("grammar: then"), locals)?;
+                let b = self.term(inner.next().expect("grammar: else"), locals)?;
+                Ok(Typed::Int(ast::Expr::Cond(
+                    Box::new(c),
+                    Box::new(a),
+                    Box::new(b),
+                )))
+            }
+            Rule::lvalue => {
+                let text = pair.as_str().to_string();
+                let mut inner = pair.into_inner();
+                let name = inner.next().expect("grammar: name").as_str().to_string();
+                let index = inner.next();
+                if locals.contains(&name) {
+                    if index.is_some() {
+                        return Err(unsupported(line, "local arrays", "declare scalar locals"));
+                    }
+                    return Ok(Typed::Int(ast::Expr::name(name)));
+                }
+                match self.names.get(&name) {
+                    None => Err(model_error(line, unknown("variable or clock", &name))),
+                    Some(Kind::Int { size }) => match index {
+                        None if *size == 1 => Ok(Typed::Int(ast::Expr::name(name))),
+                        Some(i) if *size > 1 => {
+                            let i = self.term(i, locals)?;
+                            Ok(Typed::Int(ast::Expr::name(name).index(i)))
+                        }
+                        _ => Err(model_error(
+                            line,
+                            ModelError::TypeMismatch {
+                                at: format!("line {line}"),
+                                expected: if *size == 1 {
+                                    "a scalar"
+                                } else {
+                                    "an array element"
+                                }
+                                .into(),
+                                found: text.clone(),
+                                expr: text,
+                            },
+                        )),
+                    },
+                    Some(Kind::Clock { size }) => match index {
+                        None if *size == 1 => Ok(Typed::Clock(name)),
+                        Some(i) if *size > 1 => {
+                            let i = self.term(i, locals)?;
+                            match i {
+                                ast::Expr::Int(k) if (0..*size).contains(&k) => {
+                                    Ok(Typed::Clock(format!("{name}[{k}]")))
+                                }
+                                ast::Expr::Int(k) => Err(unsupported(
+                                    line,
+                                    "a clock index out of bounds",
+                                    &format!("`{name}` has {size} clocks, index {k}"),
+                                )),
+                                _ => Err(unsupported(
+                                    line,
+                                    "a clock array indexed by a variable",
+                                    "clocksmith's clocks are scalars; index clock arrays with \
+                                     constants",
+                                )),
+                            }
+                        }
+                        _ => Err(model_error(
+                            line,
+                            ModelError::TypeMismatch {
+                                at: format!("line {line}"),
+                                expected: "a scalar clock or a clock array element".into(),
+                                found: text.clone(),
+                                expr: text,
+                            },
+                        )),
+                    },
+                }
+            }
+            other => unreachable!("grammar: {other:?} is not a primary"),
+        }
+    }
+
+    fn statements(
+        &self,
+        pair: Pair<Rule>,
+        locals: &mut Vec<String>,
+    ) -> Result<Vec<ast::Stmt>, ImportError> {
+        let mut out = Vec::new();
+        for s in pair.into_inner() {
+            let line = line_of(&s);
+            match s.as_rule() {
+                Rule::nop_stmt => {}
+                Rule::while_stmt => {
+                    return Err(unsupported(
+                        line,
+                        "`while`",
+                        "clocksmith's updates run loops over constant bounds only",
+                    ))
+                }
+                Rule::if_stmt => {
+                    let mut inner = s.into_inner();
+                    let cond = self.condition(inner.next().expect("grammar: cond"), locals)?;
+                    let mut scope = locals.clone();
+                    let then = self.statements(inner.next().expect("grammar: then"), &mut scope)?;
+                    let otherwise = match inner.next() {
+                        Some(e) => {
+                            let mut scope = locals.clone();
+                            self.statements(
+                                e.into_inner().next().expect("grammar: else"),
+                                &mut scope,
+                            )?
+                        }
+                        None => Vec::new(),
+                    };
+                    out.push(ast::Stmt::If {
+                        cond,
+                        then,
+                        otherwise,
+                    });
+                }
+                Rule::local_stmt => {
+                    let mut inner = s.into_inner();
+                    let name = inner.next().expect("grammar: local").as_str().to_string();
+                    if self.names.contains_key(&name) || locals.contains(&name) {
+                        return Err(model_error(line, duplicate(&name)));
+                    }
+                    let value = match inner.next() {
+                        None => ast::Expr::Int(0),
+                        Some(p) if p.as_rule() == Rule::local_size => {
+                            return Err(unsupported(line, "local arrays", "declare scalar locals"))
+                        }
+                        Some(p) => {
+                            self.term(p.into_inner().next().expect("grammar: init"), locals)?
+                        }
+                    };
+                    locals.push(name.clone());
+                    out.push(ast::Stmt::Let { name, value });
+                }
+                Rule::assign => {
+                    let mut inner = s.into_inner();
+                    let target_pair = inner.next().expect("grammar: target");
+                    let value_pair = inner.next().expect("grammar: value");
+                    let value_text = value_pair.as_str().to_string();
+                    let target = self.primary(target_pair, locals)?;
+                    let value = self.expr(value_pair, locals)?;
+                    let target = match target {
+                        Typed::Int(t) => t,
+                        Typed::Clock(c) => {
+                            if matches!(value, Typed::Clock(_) | Typed::ClockSum) {
+                                return Err(unsupported(
+                                    line,
+                                    "assigning a clock from another clock",
+                                    "clocksmith resets clocks to integers only",
+                                ));
+                            }
+                            ast::Expr::name(c)
+                        }
+                        _ => unreachable!("an lvalue is a variable or a clock"),
+                    };
+                    let value = value.into_int(line, &value_text)?;
+                    out.push(ast::Stmt::Assign {
+                        target,
+                        op: ast::AssignOp::Set,
+                        value,
+                    });
+                }
+                other => unreachable!("grammar: {other:?} is not a statement"),
+            }
+        }
+        Ok(out)
+    }
+}
+
+/// How a sync vector becomes a channel: a binary channel from the first
+/// strong process to the second, or a broadcast from the strong one to the
+/// weak ones.
+struct VectorChannel {
+    broadcast: bool,
+    sender: (usize, String),
+    receivers: Vec<(usize, String)>,
+}
+
+impl VectorChannel {
+    fn direction(&self, process: usize, event: &str) -> Option<Direction> {
+        if self.sender.0 == process && self.sender.1 == event {
+            Some(Direction::Send)
+        } else if self
+            .receivers
+            .iter()
+            .any(|(q, e)| *q == process && e == event)
+        {
+            Some(Direction::Receive)
+        } else {
+            None
+        }
+    }
+}
+
+/// An expression with TChecker's type.
+#[derive(Clone, Debug)]
+enum Typed {
+    /// An integer term.
+    Int(ast::Expr),
+    /// A predicate (comparison, conjunction, negation).
+    Bool(ast::Expr),
+    /// A clock.
+    Clock(String),
+    /// A difference of clocks (only to be rejected, with its reason).
+    ClockDiff,
+    /// A clock plus a term (TChecker's `x = y + d`; only to be rejected).
+    ClockSum,
+}
+
+impl Typed {
+    fn into_bool(self, line: usize, text: &str) -> Result<ast::Expr, ImportError> {
+        match self {
+            Typed::Bool(e) => Ok(e),
+            // TChecker: an integer term is true iff it is not 0.
+            Typed::Int(e) => Ok(e.binary(BinOp::Ne, ast::Expr::Int(0))),
+            _ => Err(model_error(line, clock_as_int(line, text))),
+        }
+    }
+
+    fn into_int(self, line: usize, text: &str) -> Result<ast::Expr, ImportError> {
+        match self {
+            Typed::Int(e) => Ok(e),
+            Typed::Bool(_) => Err(model_error(
+                line,
+                ModelError::TypeMismatch {
+                    at: format!("line {line}"),
+                    expected: "an integer term".into(),
+                    found: "a predicate".into(),
+                    expr: text.into(),
+                },
+            )),
+            _ => Err(model_error(line, clock_as_int(line, text))),
+        }
+    }
+}
+
+fn clock_as_int(line: usize, text: &str) -> ModelError {
+    ModelError::ClockAsInteger {
+        at: format!("line {line}"),
+        clock: text.to_string(),
+    }
+}
+
+fn unknown(kind: &'static str, name: &str) -> ModelError {
+    ModelError::UnknownName {
+        at: "declaration".into(),
+        kind,
+        name: name.to_string(),
+    }
+}
+
+fn duplicate(name: &str) -> ModelError {
+    ModelError::DuplicateName {
+        at: "declaration".into(),
+        name: name.to_string(),
+    }
+}
+
+/// Binding powers: `||` < `&&` < comparisons < `+ -` < `* / %`.
+fn level(op: &str) -> u8 {
+    match op {
+        "||" => 1,
+        "&&" => 2,
+        "==" | "!=" | "<" | "<=" | ">=" | ">" => 3,
+        "+" | "-" => 4,
+        _ => 5,
+    }
+}
+
+/// Precedence climbing over the flat operand/operator sequence of `expr`.
+struct ExprParser<'r, 'i> {
+    reader: &'r Reader,
+    locals: &'r [String],
+    items: Vec<Pair<'i, Rule>>,
+    pos: usize,
+}
+
+impl<'i> ExprParser<'_, 'i> {
+    fn binary(&mut self, min: u8) -> Result<Typed, ImportError> {
+        let mut lhs = self.unary()?;
+        while let Some(op) = self
+            .items
+            .get(self.pos)
+            .filter(|p| p.as_rule() == Rule::infix)
+        {
+            let op = op.clone();
+            let l = level(op.as_str());
+            if l <= min {
+                break;
+            }
+            self.pos += 1;
+            let rhs = self.binary(l)?;
+            lhs = combine(&op, lhs, rhs)?;
+        }
+        Ok(lhs)
+    }
+
+    fn unary(&mut self) -> Result<Typed, ImportError> {
+        let item = self.items[self.pos].clone();
+        self.pos += 1;
+        if item.as_rule() == Rule::prefix {
+            let line = line_of(&item);
+            let operand = self.unary()?;
+            return match (item.as_str(), operand) {
+                ("-", Typed::Int(e)) => Ok(Typed::Int(ast::Expr::Unary(UnOp::Neg, Box::new(e)))),
+                ("!", Typed::Int(e)) => Ok(Typed::Bool(e.binary(BinOp::Eq, ast::Expr::Int(0)))),
+                ("!", Typed::Bool(e)) => Ok(Typed::Bool(ast::Expr::Unary(UnOp::Not, Box::new(e)))),
+                _ => Err(model_error(line, clock_as_int(line, item.as_str()))),
+            };
+        }
+        self.reader.primary(item, self.locals)
+    }
+}
+
+fn combine(op: &Pair<Rule>, lhs: Typed, rhs: Typed) -> Result<Typed, ImportError> {
+    let line = line_of(op);
+    let text = op.as_str();
+    let bin = match text {
+        "||" => BinOp::Or,
+        "&&" => BinOp::And,
+        "==" => BinOp::Eq,
+        "!=" => BinOp::Ne,
+        "<" => BinOp::Lt,
+        "<=" => BinOp::Le,
+        ">=" => BinOp::Ge,
+        ">" => BinOp::Gt,
+        "+" => BinOp::Add,
+        "-" => BinOp::Sub,
+        "*" => BinOp::Mul,
+        "/" => BinOp::Div,
+        _ => BinOp::Rem,
+    };
+    let diagonal = || {
+        unsupported(
+            line,
+            "a diagonal clock constraint",
+            "digital clocks are capped one by one, which is exact for `x ~ c` but not for \
+             differences `x - y ~ c`",
+        )
+    };
+    let mismatch = |what: &str| {
+        model_error(
+            line,
+            ModelError::TypeMismatch {
+                at: format!("line {line}"),
+                expected: what.into(),
+                found: "another type".into(),
+                expr: text.into(),
+            },
+        )
+    };
+    Ok(match bin {
+        BinOp::And | BinOp::Or => {
+            let l = lhs.into_bool(line, text)?;
+            let r = rhs.into_bool(line, text)?;
+            Typed::Bool(l.binary(bin, r))
+        }
+        op if op.is_comparison() => match (lhs, rhs) {
+            (Typed::Int(a), Typed::Int(b)) => Typed::Bool(a.binary(op, b)),
+            (Typed::Clock(x), Typed::Int(b)) => Typed::Bool(ast::Expr::name(x).binary(op, b)),
+            (Typed::Int(a), Typed::Clock(x)) => {
+                Typed::Bool(ast::Expr::name(x).binary(mirror(op), a))
+            }
+            (Typed::ClockDiff, _) | (_, Typed::ClockDiff) => return Err(diagonal()),
+            (Typed::Clock(_), Typed::Clock(_)) => return Err(diagonal()),
+            _ => {
+                return Err(mismatch(
+                    "two integer terms, or a clock and an integer term",
+                ))
+            }
+        },
+        op => match (lhs, rhs) {
+            (Typed::Int(a), Typed::Int(b)) => Typed::Int(a.binary(op, b)),
+            (Typed::Clock(_), Typed::Clock(_)) if op == BinOp::Sub => Typed::ClockDiff,
+            (Typed::Clock(_), Typed::Int(_)) if op == BinOp::Add => Typed::ClockSum,
+            (Typed::Clock(x), _) | (_, Typed::Clock(x)) => {
+                return Err(model_error(line, clock_as_int(line, &x)))
+            }
+            _ => return Err(mismatch("integer terms")),
+        },
+    })
+}
+
+/// `a op x` is `x (mirror op) a`.
+fn mirror(op: BinOp) -> BinOp {
+    match op {
+        BinOp::Lt => BinOp::Gt,
+        BinOp::Le => BinOp::Ge,
+        BinOp::Gt => BinOp::Lt,
+        BinOp::Ge => BinOp::Le,
+        other => other,
+    }
+}
+
+/// The names an update reads and writes (array elements by array name).
+fn stmt_effects(stmts: &[ast::Stmt], reads: &mut BTreeSet<String>, writes: &mut BTreeSet<String>) {
+    fn expr_reads(e: &ast::Expr, reads: &mut BTreeSet<String>) {
+        match e {
+            ast::Expr::Name(p) => {
+                reads.insert(p.name.clone());
+            }
+            ast::Expr::Index(a, i) => {
+                expr_reads(a, reads);
+                expr_reads(i, reads);
+            }
+            ast::Expr::Unary(_, a) => expr_reads(a, reads),
+            ast::Expr::Binary(_, a, b) => {
+                expr_reads(a, reads);
+                expr_reads(b, reads);
+            }
+            ast::Expr::Cond(c, a, b) => {
+                expr_reads(c, reads);
+                expr_reads(a, reads);
+                expr_reads(b, reads);
+            }
+            ast::Expr::Call(_, args) => args.iter().for_each(|a| expr_reads(a, reads)),
+            ast::Expr::Int(_) | ast::Expr::Bool(_) => {}
+        }
+    }
+    for s in stmts {
+        match s {
+            ast::Stmt::Assign { target, value, .. } => {
+                match target {
+                    ast::Expr::Index(a, i) => {
+                        if let ast::Expr::Name(p) = &**a {
+                            writes.insert(p.name.clone());
+                        }
+                        expr_reads(i, reads);
+                    }
+                    ast::Expr::Name(p) => {
+                        writes.insert(p.name.clone());
+                    }
+                    _ => {}
+                }
+                expr_reads(value, reads);
+            }
+            ast::Stmt::If {
+                cond,
+                then,
+                otherwise,
+            } => {
+                expr_reads(cond, reads);
+                stmt_effects(then, reads, writes);
+                stmt_effects(otherwise, reads, writes);
+            }
+            ast::Stmt::Let { value, .. } => expr_reads(value, reads),
+            ast::Stmt::For { body, .. } => stmt_effects(body, reads, writes),
+            ast::Stmt::Call(_, args) => args.iter().for_each(|a| expr_reads(a, reads)),
+            ast::Stmt::Return(e) => {
+                if let Some(e) = e {
+                    expr_reads(e, reads);
+                }
+            }
+        }
+    }
+}

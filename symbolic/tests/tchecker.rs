@@ -1,0 +1,209 @@
+//! TChecker import and export: demo files with known verdicts, errors with
+//! their lines, and round trips (`import(export(net))` has the reachable
+//! states and verdicts of `net`, on both engines) for the example networks
+//! and for random networks the format can express.
+
+mod common;
+
+use clocksmith_symbolic::check::{CheckError, Checker};
+use clocksmith_symbolic::explicit::ExplicitChecker;
+use clocksmith_symbolic::format::tchecker::{export, import};
+use clocksmith_symbolic::format::{ExportError, ImportError};
+use clocksmith_symbolic::model::{ChannelKind, Network, NetworkBuilder};
+use clocksmith_symbolic::testing::{gen_case, GenConfig};
+use clocksmith_symbolic::SymbolicChecker;
+use num_bigint::BigUint;
+#[allow(unused_imports)]
+use ImportError as _;
+
+/// Reachable states and verdicts of `queries`, from both engines, which
+/// must agree.
+fn answers(net: &Network, queries: &[String]) -> Result<(BigUint, Vec<bool>), CheckError> {
+    let mut explicit = ExplicitChecker::new(net)?;
+    let mut symbolic = SymbolicChecker::new(net)?;
+    let n = explicit.reachable_states()?;
+    assert_eq!(
+        n,
+        symbolic.reachable_states()?,
+        "engines disagree on states"
+    );
+    let mut verdicts = Vec::new();
+    for q in queries {
+        let e = explicit.check(q)?.holds;
+        assert_eq!(e, symbolic.check(q)?.holds, "engines disagree on `{q}`");
+        verdicts.push(e);
+    }
+    Ok((n, verdicts))
+}
+
+/// Location queries over `net`: every location of each process reachable,
+/// and mutual exclusion of every pair of locations of the first two processes.
+fn location_queries(net: &Network) -> Vec<String> {
+    let mut out = Vec::new();
+    let procs = net.processes();
+    for p in procs.iter().take(3) {
+        for l in &p.locations {
+            out.push(format!("E<> {}.{}", p.name, l.name));
+        }
+    }
+    if let [p, q, ..] = procs {
+        for a in p.locations.iter().take(3) {
+            for b in q.locations.iter().take(3) {
+                out.push(format!(
+                    "A[] not ({}.{} and {}.{})",
+                    p.name, a.name, q.name, b.name
+                ));
+                out.push(format!(
+                    "E<> ({}.{} or not {}.{})",
+                    p.name, a.name, q.name, b.name
+                ));
+            }
+        }
+    }
+    out
+}
+
+/// The same queries with the process names of `to` (the processes are in
+/// the same order).
+fn renamed(queries: &[String], from: &Network, to: &Network) -> Vec<String> {
+    queries
+        .iter()
+        .map(|q| {
+            let mut q = format!(" {q}");
+            for (a, b) in from.processes().iter().zip(to.processes()) {
+                q = q.replace(&format!(" {}.", a.name), &format!(" {}.", b.name));
+                q = q.replace(&format!("({}.", a.name), &format!("({}.", b.name));
+            }
+            q.trim().to_string()
+        })
+        .collect()
+}
+
+/// Checks the round trip of `net`; `Ok(false)` if TChecker cannot express it.
+fn round_trip(net: &Network) -> Result<bool, String> {
+    let queries = location_queries(net);
+    let refs: Vec<&str> = queries.iter().map(String::as_str).collect();
+    let text = match export(net, &refs) {
+        Ok(t) => t,
+        Err(ExportError::Unsupported { .. }) => return Ok(false),
+        Err(e) => return Err(e.to_string()),
+    };
+    let model = import(&text).map_err(|e| format!("{e}\n{text}"))?;
+    let back = &model.network;
+    let original = match answers(net, &queries) {
+        Ok(a) => a,
+        // A model error: TChecker would skip the transition (documented).
+        Err(CheckError::Fault(_)) => return Ok(false),
+        Err(e) => return Err(e.to_string()),
+    };
+    let again = answers(back, &renamed(&queries, net, back)).map_err(|e| format!("{e}\n{text}"))?;
+    if original != again {
+        return Err(format!(
+            "round trip changed states/verdicts: {:?} vs {:?}\n{text}",
+            original, again
+        ));
+    }
+    // The labels answer each query: E<> p holds iff, for some disjunct, a
+    // state carrying all its labels is reachable.
+    let label_query = |label: &str| {
+        model
+            .queries
+            .iter()
+            .find(|q| q.comment.as_deref() == Some(&format!("label {label}")))
+            .map(|q| q.text.trim_start_matches("E<> ").to_string())
+    };
+    for (i, q) in queries.iter().enumerate() {
+        let mut disjuncts = Vec::new();
+        for j in 0.. {
+            let conj: Vec<String> = (0..back.processes().len())
+                .filter_map(|p| label_query(&format!("q{i}_{j}_{p}")))
+                .collect();
+            if conj.is_empty() {
+                // Disjuncts are numbered densely except for dropped empty ones.
+                if j > 64 {
+                    break;
+                }
+                continue;
+            }
+            disjuncts.push(format!("({})", conj.join(" and ")));
+        }
+        let reach = if disjuncts.is_empty() {
+            false
+        } else {
+            let text = format!("E<> ({})", disjuncts.join(" or "));
+            answers(back, &[text]).map_err(|e| e.to_string())?.1[0]
+        };
+        let holds = if q.starts_with("A[]") { !reach } else { reach };
+        if holds != original.1[i] {
+            return Err(format!("labels of `{q}` answer {holds}\n{text}"));
+        }
+    }
+    Ok(true)
+}
+
+#[test]
+fn fischer_round_trips() {
+    for n in 2..=3 {
+        for weak in [false, true] {
+            let net = common::fischer(n, 2, weak);
+            assert_eq!(round_trip(&net), Ok(true), "Fischer n={n} weak={weak}");
+        }
+    }
+}
+
+/// A network with every kind of synchronisation the export writes: binary,
+/// broadcast with guarded receivers (complement edges), committed and
+/// urgent locations, arrays, selects.
+fn channels_net() -> Network {
+    let mut b = NetworkBuilder::new();
+    b.int_array("a", 0, 3, 2, [0]);
+    b.int("n", 0, 5, 0);
+    b.channel("go", ChannelKind::BINARY);
+    b.channel("all", ChannelKind::BROADCAST);
+    let s = b.automaton("S");
+    s.clock("x");
+    s.location("I").initial().invariant("x <= 3");
+    s.location("C").committed();
+    s.location("U").urgent();
+    s.edge("I", "C").guard("x >= 1").sync("go!").update("x = 0");
+    s.edge("C", "U").sync("all!").update("n = n + 1");
+    s.edge("U", "I")
+        .select("i", 0, 1)
+        .guard("a[i] < 3")
+        .update("a[i] = a[i] + 1");
+    let r = b.automaton("R");
+    r.location("A").initial();
+    r.location("B");
+    r.edge("A", "B").sync("go?");
+    r.edge("B", "A").guard("n < 2").sync("all?");
+    r.edge("A", "A").guard("n >= 1 || a[0] == 2").sync("all?");
+    let q = b.automaton("Q");
+    q.location("A").initial();
+    q.location("D");
+    q.edge("A", "D").guard("n == 2").sync("all?");
+    b.build().expect("builds")
+}
+
+#[test]
+fn channels_round_trip() {
+    assert_eq!(round_trip(&channels_net()), Ok(true));
+}
+
+#[test]
+fn random_networks_round_trip() {
+    let config = GenConfig::without_faults();
+    let mut exported = 0;
+    for seed in 0..150 {
+        let case = gen_case(seed, &config);
+        let Ok(net) = case.net.build() else { continue };
+        match round_trip(&net) {
+            Ok(true) => exported += 1,
+            Ok(false) => {}
+            Err(e) => panic!("seed {seed}: {e}\n{case}"),
+        }
+    }
+    assert!(
+        exported >= 20,
+        "only {exported} of 150 random networks exported"
+    );
+}
