@@ -13,8 +13,6 @@ use clocksmith_symbolic::model::{ChannelKind, Network, NetworkBuilder};
 use clocksmith_symbolic::testing::{gen_case, GenConfig};
 use clocksmith_symbolic::SymbolicChecker;
 use num_bigint::BigUint;
-#[allow(unused_imports)]
-use ImportError as _;
 
 /// Reachable states and verdicts of `queries`, from both engines, which
 /// must agree.
@@ -206,4 +204,220 @@ fn random_networks_round_trip() {
         exported >= 20,
         "only {exported} of 150 random networks exported"
     );
+}
+
+fn demo(name: &str) -> clocksmith_symbolic::format::Model {
+    let path = format!(
+        "{}/tests/models/tchecker/{name}",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let text = std::fs::read_to_string(&path).expect("demo file");
+    import(&text).unwrap_or_else(|e| panic!("{name}: {e}"))
+}
+
+/// Checks `expected` (query, verdict) on `net` with both engines.
+fn expect(net: &Network, expected: &[(&str, bool)]) -> BigUint {
+    let queries: Vec<String> = expected.iter().map(|(q, _)| q.to_string()).collect();
+    let (n, verdicts) = answers(net, &queries).expect("checks");
+    for ((q, want), got) in expected.iter().zip(verdicts) {
+        assert_eq!(got, *want, "`{q}`");
+    }
+    n
+}
+
+#[test]
+fn demo_fischer() {
+    let model = demo("fischer2.tck");
+    let names: Vec<&str> = model
+        .network
+        .processes()
+        .iter()
+        .map(|p| p.name.as_str())
+        .collect();
+    assert_eq!(names, ["P1", "P2"]);
+    let n = expect(
+        &model.network,
+        &[
+            ("A[] not (P1.cs and P2.cs)", true),
+            ("E<> P1.cs", true),
+            ("E<> (P1.wait and P2.wait and id == 2)", true),
+        ],
+    );
+    // The same protocol built in Rust has the same states.
+    assert_eq!(
+        n,
+        BigUint::from(common::states(&common::fischer(2, 2, false)))
+    );
+    assert_eq!(model.queries.len(), 1);
+    assert_eq!(model.queries[0].text, "E<> (P1.cs or P2.cs)");
+    assert_eq!(model.queries[0].comment.as_deref(), Some("label crit"));
+    assert_eq!(model.queries[0].line, 14);
+    assert_eq!(round_trip(&model.network), Ok(true));
+}
+
+#[test]
+fn demo_handshake() {
+    let model = demo("handshake.tck");
+    expect(
+        &model.network,
+        &[
+            ("E<> (L1.off and L2.off)", true),
+            ("A[] (L1.off imply L2.off)", true),
+            ("A[] (L2.off imply count[1] == 1)", true),
+            ("E<> Ctl.end", true),
+            ("E<> count[2] == 1", true),
+            ("A[] (Work.job imply busy == 1)", true),
+            ("A[] count[0] <= 2", true),
+            ("E<> (Ctl.handed and Work.free)", false),
+            ("E<> deadlock", true),
+        ],
+    );
+    assert_eq!(model.queries[0].text, "E<> (L1.off or L2.off)");
+    assert_eq!(round_trip(&model.network), Ok(true));
+}
+
+#[test]
+fn demo_lamp() {
+    let model = demo("lamp.tck");
+    assert!(!model.network.strict_constraints().is_empty());
+    expect(
+        &model.network,
+        &[
+            ("E<> Lamp.bright", true),
+            ("A[] (Lamp.bright imply level == 2)", true),
+        ],
+    );
+}
+
+fn import_error(text: &str) -> ImportError {
+    match import(text) {
+        Ok(_) => panic!("imported:\n{text}"),
+        Err(e) => e,
+    }
+}
+
+fn line_of(e: &ImportError) -> usize {
+    match e {
+        ImportError::Syntax { line, .. }
+        | ImportError::Unsupported { line, .. }
+        | ImportError::Model { line, .. } => *line,
+        other => panic!("unexpected {other:?}"),
+    }
+}
+
+const HEADER: &str = "system:s\nevent:a\nevent:b\nint:1:0:3:0:i\nclock:1:x\nclock:1:y\nprocess:P\nlocation:P:l0{initial:}\nlocation:P:l1\nprocess:Q\nlocation:Q:l0{initial:}\nprocess:R\nlocation:R:l0{initial:}\n";
+
+#[test]
+fn malformed_input_is_a_syntax_error_with_its_line() {
+    for (tail, line) in [
+        ("edge:P:l0:l1:a{provided: i <= }\n", 14),
+        ("edge:P:l0:l1:a{do: i = 1 +}\n", 14),
+        ("\nedge:P:l0:l1\n", 15),
+        ("int:1:0:3:i\n", 14),
+        ("sync:P@a\n", 14),
+        (
+            "edge:P:l0:l1:a{provided: i == 1 : do: if i then i = 1}\n",
+            14,
+        ),
+    ] {
+        let e = import_error(&format!("{HEADER}{tail}"));
+        assert!(matches!(e, ImportError::Syntax { .. }), "{tail}: {e}");
+        assert_eq!(line_of(&e), line, "{tail}: {e}");
+    }
+    let e = import_error("process:P\n");
+    assert_eq!(line_of(&e), 1, "{e}");
+}
+
+#[test]
+fn unsupported_constructs_name_their_line() {
+    for (tail, line, construct) in [
+        ("sync:P@a:Q@a:R@a\n", 14, "more than two strong"),
+        ("sync:P@a?:Q@a?\n", 14, "weak constraints only"),
+        ("sync:P@a:Q@a:R@b?\n", 14, "more than two strong"),
+        ("edge:P:l0:l1:a{provided: x - y <= 1}\n", 14, "diagonal"),
+        (
+            "edge:P:l0:l1:a{do: while i < 3 do i = i + 1 end}\n",
+            14,
+            "while",
+        ),
+        (
+            "edge:P:l0:l1:a{do: x = y}\n",
+            14,
+            "clock from another clock",
+        ),
+        (
+            "edge:P:l0:l1:a{do: x = y + 1}\n",
+            14,
+            "clock from another clock",
+        ),
+        ("location:P:l2{initial:}\n", 14, "second initial"),
+        (
+            "\nedge:Q:l0:l0:b{provided: i == 1}\nsync:P@a:Q@b?\n",
+            15,
+            "guard on an edge of a weak",
+        ),
+        ("edge:P:l0:l1:a{do: local v[2]}\n", 14, "local arrays"),
+    ] {
+        let e = import_error(&format!("{HEADER}{tail}"));
+        match &e {
+            ImportError::Unsupported { construct: c, .. } => {
+                assert!(c.contains(construct), "{tail}: {e}")
+            }
+            _ => panic!("{tail}: {e}"),
+        }
+        assert_eq!(line_of(&e), line, "{tail}: {e}");
+    }
+}
+
+#[test]
+fn unknown_names_name_their_line() {
+    for (tail, line, name) in [
+        ("edge:P:l0:l1:a{provided: j == 1}\n", 14, "j"),
+        ("edge:P:l0:l1:a{do: j = 1}\n", 14, "j"),
+        ("edge:P:l0:l9:a\n", 14, "l9"),
+        ("edge:P:l0:l1:c\n", 14, "c"),
+        ("\n\nedge:S:l0:l1:a\n", 16, "S"),
+        ("location:S:l0\n", 14, "S"),
+        ("sync:P@a:S@a\n", 14, "S"),
+        ("sync:P@a:Q@zz\n", 14, "zz"),
+    ] {
+        let e = import_error(&format!("{HEADER}{tail}"));
+        match &e {
+            ImportError::Model {
+                error: clocksmith_symbolic::model::ModelError::UnknownName { name: n, .. },
+                ..
+            } => assert_eq!(n, name, "{tail}: {e}"),
+            _ => panic!("{tail}: {e}"),
+        }
+        assert_eq!(line_of(&e), line, "{tail}: {e}");
+    }
+}
+
+#[test]
+fn export_rejects_what_tchecker_cannot_say() {
+    let mut b = NetworkBuilder::new();
+    b.channel("u", ChannelKind::URGENT);
+    let p = b.automaton("P");
+    p.location("A").initial();
+    p.edge("A", "A").sync("u!");
+    let q = b.automaton("Q");
+    q.location("A").initial();
+    q.edge("A", "A").sync("u?");
+    let net = b.build().expect("builds");
+    assert!(matches!(
+        export(&net, &[]),
+        Err(ExportError::Unsupported { .. })
+    ));
+    let net = common::fischer(2, 2, false);
+    for q in [
+        "A<> P(1).cs",
+        "E<> id == 1",
+        "A[] (P(1).cs imply E<> P(2).cs)",
+        "P(1).cs --> P(2).cs",
+    ] {
+        assert!(
+            matches!(export(&net, &[q]), Err(ExportError::Unsupported { .. })),
+            "{q}"
+        );
+    }
 }
