@@ -83,4 +83,5 @@ pub enum ExportError {
     },
 }
 
+pub mod smv;
 pub mod tchecker;

@@ -1,0 +1,938 @@
+//! Writing a network in SMV: expressions are rendered over an environment
+//! (what each variable, clock and location stands for), updates by
+//! symbolic execution, so that every condition is a formula over the
+//! current state.
+
+use super::SMV;
+use crate::ctl::Formula;
+use crate::format::ExportError;
+use crate::model::{
+    BinOp, Builtin, ChannelId, ChannelRef, Direction, EdgeId, Expr, LValue, LocationKind, Network,
+    ProcessId, Stmt, UnOp,
+};
+use std::fmt::Write as _;
+
+/// Beyond this many broadcast combinations or characters, the export is
+/// rejected rather than written.
+const MAX_TRANSITIONS: usize = 20_000;
+const MAX_TEXT: usize = 50_000_000;
+
+fn unsupported(what: impl Into<String>) -> ExportError {
+    ExportError::Unsupported {
+        format: SMV,
+        what: what.into(),
+    }
+}
+
+/// Writes `net` in NuSMV's SMV language with one `SPEC` per query, then
+/// `SPEC AG !err`. See the [module docs](super).
+pub fn export(net: &Network, queries: &[&str]) -> Result<String, ExportError> {
+    let mut formulas = Vec::new();
+    for q in queries {
+        formulas.push(
+            Formula::parse(net, q).map_err(|e| unsupported(format!("the query `{q}`: {e}")))?,
+        );
+    }
+    let mut caps: Vec<i64> = net.clocks().iter().map(|c| c.max_constant + 1).collect();
+    for f in &formulas {
+        for (cap, k) in caps.iter_mut().zip(f.clock_constants(net)) {
+            *cap = (*cap).max(k.saturating_add(1));
+        }
+    }
+    let w = Writer::new(net, caps)?;
+    let text = w.render(queries, &formulas)?;
+    if text.len() > MAX_TEXT {
+        return Err(unsupported("a network whose SMV text exceeds 50 MB"));
+    }
+    Ok(text)
+}
+
+/// One edge with its select values fixed.
+#[derive(Clone, Debug)]
+struct Unrolled {
+    process: ProcessId,
+    edge: EdgeId,
+    frame: Vec<Option<String>>,
+    sync: Option<(ChannelId, Direction)>,
+}
+
+/// An action transition: its participants in update order, its channel,
+/// and for a broadcast the processes that stay out (with no enabled
+/// receiving edge).
+#[derive(Clone, Debug)]
+struct Transition {
+    parts: Vec<usize>,
+    channel: Option<ChannelId>,
+    absent: Vec<ProcessId>,
+}
+
+/// What each name of the network stands for in an SMV expression.
+#[derive(Clone, Debug)]
+struct Env {
+    vars: Vec<String>,
+    clocks: Vec<String>,
+    locs: Vec<String>,
+    frame: Vec<Option<String>>,
+}
+
+const FALSE: &str = "FALSE";
+const TRUE: &str = "TRUE";
+
+fn or(a: &str, b: &str) -> String {
+    match (a, b) {
+        (FALSE, x) | (x, FALSE) => x.to_string(),
+        _ => format!("({a} | {b})"),
+    }
+}
+
+fn and(a: &str, b: &str) -> String {
+    match (a, b) {
+        (FALSE, _) | (_, FALSE) => FALSE.to_string(),
+        (TRUE, x) | (x, TRUE) => x.to_string(),
+        _ => format!("({a} & {b})"),
+    }
+}
+
+fn case(c: &str, a: &str, b: &str) -> String {
+    if a == b {
+        return a.to_string();
+    }
+    format!("(case {c} : {a}; TRUE : {b}; esac)")
+}
+
+fn num(v: i64) -> String {
+    if v < 0 {
+        format!("(-{})", -(v as i128))
+    } else {
+        v.to_string()
+    }
+}
+
+fn is_predicate(e: &Expr) -> bool {
+    match e {
+        Expr::Binary(op, _, _) => op.is_comparison() || op.is_logical(),
+        Expr::Unary(UnOp::Not, _) | Expr::ClockCmp { .. } | Expr::At { .. } => true,
+        Expr::Cond(_, a, b) => is_predicate(a) && is_predicate(b),
+        _ => false,
+    }
+}
+
+fn cmp_symbol(op: BinOp) -> &'static str {
+    match op {
+        BinOp::Eq => "=",
+        other => other.symbol(),
+    }
+}
+
+/// A value and the condition under which computing it faults.
+type Valued = (String, String);
+
+struct Writer<'n> {
+    net: &'n Network,
+    caps: Vec<i64>,
+    unrolled: Vec<Unrolled>,
+    transitions: Vec<Transition>,
+}
+
+impl<'n> Writer<'n> {
+    fn new(net: &'n Network, caps: Vec<i64>) -> Result<Self, ExportError> {
+        let mut w = Writer {
+            net,
+            caps,
+            unrolled: Vec::new(),
+            transitions: Vec::new(),
+        };
+        w.unroll()?;
+        w.combine()?;
+        Ok(w)
+    }
+
+    fn base_env(&self) -> Env {
+        Env {
+            vars: (0..self.net.vars().len())
+                .map(|i| format!("v_{i}"))
+                .collect(),
+            clocks: (0..self.net.clocks().len())
+                .map(|i| format!("c_{i}"))
+                .collect(),
+            locs: (0..self.net.processes().len())
+                .map(|i| format!("l_{i}"))
+                .collect(),
+            frame: Vec::new(),
+        }
+    }
+
+    /// The environment after `k` ticks (clocks capped).
+    fn shifted_env(&self, k: i64) -> Env {
+        let mut env = self.base_env();
+        if k > 0 {
+            for (i, c) in env.clocks.iter_mut().enumerate() {
+                let cap = self.caps[i];
+                *c = case(
+                    &format!("{c} + {k} > {cap}"),
+                    &cap.to_string(),
+                    &format!("({c} + {k})"),
+                );
+            }
+        }
+        env
+    }
+
+    fn unroll(&mut self) -> Result<(), ExportError> {
+        let net = self.net;
+        for p in net.process_ids() {
+            let proc = net.process(p);
+            for (ei, e) in proc.edges.iter().enumerate() {
+                if e.selects.iter().any(|s| s.lo > s.hi) {
+                    continue;
+                }
+                let mut values: Vec<i64> = e.selects.iter().map(|s| s.lo).collect();
+                loop {
+                    let mut frame = vec![None; e.frame.max(e.selects.len())];
+                    for (s, v) in e.selects.iter().zip(&values) {
+                        frame[s.local.index()] = Some(num(*v));
+                    }
+                    let sync = match &e.sync {
+                        None => None,
+                        Some(s) => {
+                            let c = match &s.channel {
+                                ChannelRef::Fixed(c) => *c,
+                                ChannelRef::Indexed { array, index } => {
+                                    let ca = net.channel_array(*array);
+                                    let i = fold(index, &values, e).ok_or_else(|| {
+                                        unsupported(format!(
+                                            "{}: a channel index that depends on the state",
+                                            proc.name
+                                        ))
+                                    })?;
+                                    if !(0..ca.len as i64).contains(&i) {
+                                        return Err(unsupported(format!(
+                                            "{}: channel index {i} out of bounds of `{}`",
+                                            proc.name, ca.name
+                                        )));
+                                    }
+                                    ChannelId(ca.first.0 + i as u32)
+                                }
+                            };
+                            Some((c, s.direction))
+                        }
+                    };
+                    self.unrolled.push(Unrolled {
+                        process: p,
+                        edge: EdgeId(ei as u32),
+                        frame,
+                        sync,
+                    });
+                    if !next_values(&mut values, e) {
+                        break;
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn combine(&mut self) -> Result<(), ExportError> {
+        let net = self.net;
+        let n = self.unrolled.len();
+        for i in 0..n {
+            let u = &self.unrolled[i];
+            match u.sync {
+                None => self.transitions.push(Transition {
+                    parts: vec![i],
+                    channel: None,
+                    absent: Vec::new(),
+                }),
+                Some((_, Direction::Receive)) => {}
+                Some((c, Direction::Send)) => {
+                    let receivers = |q: ProcessId| -> Vec<usize> {
+                        (0..n)
+                            .filter(|&j| {
+                                self.unrolled[j].process == q
+                                    && self.unrolled[j].sync == Some((c, Direction::Receive))
+                            })
+                            .collect()
+                    };
+                    let others: Vec<ProcessId> =
+                        net.process_ids().filter(|&q| q != u.process).collect();
+                    if net.channel(c).kind.broadcast {
+                        // Per other process: one of its receiving edges, or none.
+                        let mut combos: Vec<(Vec<usize>, Vec<ProcessId>)> =
+                            vec![(vec![i], Vec::new())];
+                        for &q in &others {
+                            let rs = receivers(q);
+                            if rs.is_empty() {
+                                continue;
+                            }
+                            let mut next = Vec::new();
+                            for (parts, absent) in &combos {
+                                for &r in &rs {
+                                    let mut p = parts.clone();
+                                    p.push(r);
+                                    next.push((p, absent.clone()));
+                                }
+                                let mut a = absent.clone();
+                                a.push(q);
+                                next.push((parts.clone(), a));
+                            }
+                            combos = next;
+                            if combos.len() > MAX_TRANSITIONS {
+                                return Err(unsupported(format!(
+                                    "the broadcast `{}`: too many sender/receiver combinations",
+                                    net.channel(c).name
+                                )));
+                            }
+                        }
+                        for (parts, absent) in combos {
+                            self.transitions.push(Transition {
+                                parts,
+                                channel: Some(c),
+                                absent,
+                            });
+                        }
+                    } else {
+                        for q in others {
+                            for r in receivers(q) {
+                                self.transitions.push(Transition {
+                                    parts: vec![i, r],
+                                    channel: Some(c),
+                                    absent: Vec::new(),
+                                });
+                            }
+                        }
+                    }
+                }
+            }
+            if self.transitions.len() > MAX_TRANSITIONS {
+                return Err(unsupported(
+                    "a network with more than 20,000 action transitions",
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    // ------------------------------------------------------------- rendering
+
+    fn env_for(&self, base: &Env, u: &Unrolled) -> Env {
+        let mut env = base.clone();
+        env.frame = u.frame.clone();
+        env
+    }
+
+    fn int(&self, e: &Expr, env: &Env) -> Result<Valued, ExportError> {
+        if is_predicate(e) {
+            let (b, f) = self.boolean(e, env)?;
+            return Ok((case(&b, "1", "0"), f));
+        }
+        let net = self.net;
+        Ok(match e {
+            Expr::Const(v) => (num(*v), FALSE.into()),
+            Expr::Var(v) => (env.vars[v.index()].clone(), FALSE.into()),
+            Expr::Local(l) => match env.frame.get(l.index()).cloned().flatten() {
+                Some(v) => (v, FALSE.into()),
+                None => {
+                    return Err(unsupported(
+                        "a function parameter (functions are not exported)",
+                    ))
+                }
+            },
+            Expr::Elem { array, index } => {
+                let a = net.array(*array);
+                let (i, fi) = self.int(index, env)?;
+                let mut value = "0".to_string();
+                for k in (0..a.len).rev() {
+                    let v = &env.vars[(a.first.0 + k) as usize];
+                    value = if k + 1 == a.len {
+                        v.clone()
+                    } else {
+                        case(&format!("{i} = {k}"), v, &value)
+                    };
+                }
+                let out = match index.as_ref() {
+                    Expr::Const(k) if (0..a.len as i64).contains(k) => FALSE.to_string(),
+                    _ => format!("({i} < 0 | {i} >= {})", a.len),
+                };
+                (value, or(&fi, &out))
+            }
+            Expr::Table { table, index } => {
+                let t = net.table(*table);
+                let (i, fi) = self.int(index, env)?;
+                let mut value = num(*t.values.last().unwrap_or(&0));
+                for (k, v) in t.values.iter().enumerate().rev().skip(1) {
+                    value = case(&format!("{i} = {k}"), &num(*v), &value);
+                }
+                let out = match index.as_ref() {
+                    Expr::Const(k) if (0..t.values.len() as i64).contains(k) => FALSE.to_string(),
+                    _ => format!("({i} < 0 | {i} >= {})", t.values.len()),
+                };
+                (value, or(&fi, &out))
+            }
+            Expr::Unary(UnOp::Neg, a) => {
+                let (a, f) = self.int(a, env)?;
+                (format!("(-{a})"), f)
+            }
+            Expr::Binary(op, a, b) if op.is_arithmetic() => {
+                let (a, fa) = self.int(a, env)?;
+                let (b, fb) = self.int(b, env)?;
+                let f = or(&fa, &fb);
+                match op {
+                    BinOp::Div | BinOp::Rem => {
+                        // NuSMV 2.5 folds `x / 0` on branches that are never
+                        // taken and aborts, so only constant divisors are
+                        // written; truncation toward zero comes from the
+                        // quotient of absolute values (whatever NuSMV's
+                        // convention for negative operands).
+                        let Ok(d) = b.trim_matches(|c| c == '(' || c == ')').parse::<i64>() else {
+                            return Err(unsupported(
+                                "a division or remainder by a non-constant (NuSMV 2.5 aborts on \
+                                 `x / 0` even on branches never taken)",
+                            ));
+                        };
+                        if d == 0 {
+                            return Ok(("0".into(), TRUE.into()));
+                        }
+                        let abs = |x: &str| case(&format!("{x} >= 0"), x, &format!("(-{x})"));
+                        let q = format!("({} / {})", abs(&a), d.unsigned_abs());
+                        let quotient =
+                            case(&format!("({a} >= 0) = ({d} > 0)"), &q, &format!("(-{q})"));
+                        let value = if *op == BinOp::Div {
+                            quotient
+                        } else {
+                            format!("({a} - ({} * {quotient}))", num(d))
+                        };
+                        (value, f)
+                    }
+                    _ => (format!("({a} {} {b})", op.symbol()), f),
+                }
+            }
+            Expr::Cond(c, a, b) => {
+                let (c, fc) = self.boolean(c, env)?;
+                let (a, fa) = self.int(a, env)?;
+                let (b, fb) = self.int(b, env)?;
+                let f = or(&fc, &or(&and(&c, &fa), &and(&format!("!{c}"), &fb)));
+                (case(&c, &a, &b), f)
+            }
+            Expr::Builtin(func, args) => {
+                let (a, fa) = self.int(&args[0], env)?;
+                match func {
+                    Builtin::Abs => (case(&format!("{a} >= 0"), &a, &format!("(-{a})")), fa),
+                    Builtin::Min | Builtin::Max => {
+                        let (b, fb) = self.int(&args[1], env)?;
+                        let op = if *func == Builtin::Min { "<=" } else { ">=" };
+                        (case(&format!("{a} {op} {b}"), &a, &b), or(&fa, &fb))
+                    }
+                }
+            }
+            Expr::Call { function, .. } => {
+                return Err(unsupported(format!(
+                    "a call of `{}` (functions are not exported)",
+                    net.function(*function).name
+                )))
+            }
+            _ => return Err(unsupported("an expression SMV cannot write")),
+        })
+    }
+
+    fn boolean(&self, e: &Expr, env: &Env) -> Result<Valued, ExportError> {
+        Ok(match e {
+            Expr::Const(v) => (
+                (if *v != 0 { TRUE } else { FALSE }).to_string(),
+                FALSE.into(),
+            ),
+            Expr::At { process, location } => (
+                format!("({} = {})", env.locs[process.index()], location.index()),
+                FALSE.into(),
+            ),
+            Expr::ClockCmp { clock, op, bound } => {
+                let (b, f) = self.int(bound, env)?;
+                (
+                    format!("({} {} {b})", env.clocks[clock.index()], cmp_symbol(*op)),
+                    f,
+                )
+            }
+            Expr::Unary(UnOp::Not, a) => {
+                let (a, f) = self.boolean(a, env)?;
+                (format!("!{a}"), f)
+            }
+            Expr::Binary(op, a, b) if op.is_comparison() => {
+                let (a, fa) = self.int(a, env)?;
+                let (b, fb) = self.int(b, env)?;
+                (format!("({a} {} {b})", cmp_symbol(*op)), or(&fa, &fb))
+            }
+            Expr::Binary(op, a, b) if op.is_logical() => {
+                let (a, fa) = self.boolean(a, env)?;
+                let (b, fb) = self.boolean(b, env)?;
+                // Short-circuit: the right operand is evaluated only when needed.
+                let (value, needed) = match op {
+                    BinOp::And => (and(&a, &b), a.clone()),
+                    BinOp::Or => (or(&a, &b), format!("!{a}")),
+                    _ => (format!("({a} -> {b})"), a.clone()),
+                };
+                (value, or(&fa, &and(&needed, &fb)))
+            }
+            Expr::Cond(c, a, b) => {
+                let (c, fc) = self.boolean(c, env)?;
+                let (a, fa) = self.boolean(a, env)?;
+                let (b, fb) = self.boolean(b, env)?;
+                let f = or(&fc, &or(&and(&c, &fa), &and(&format!("!{c}"), &fb)));
+                (case(&c, &a, &b), f)
+            }
+            e => {
+                let (v, f) = self.int(e, env)?;
+                (format!("({v} != 0)"), f)
+            }
+        })
+    }
+
+    /// Runs `stmts` on `env` under `path`, adding to `fault` the condition
+    /// under which they fault.
+    fn exec(
+        &self,
+        stmts: &[Stmt],
+        env: &mut Env,
+        path: &str,
+        fault: &mut String,
+    ) -> Result<(), ExportError> {
+        let net = self.net;
+        for s in stmts {
+            match s {
+                Stmt::Assign { target, value } => {
+                    let (v, fv) = self.int(value, env)?;
+                    match target {
+                        LValue::Var(x) => {
+                            let var = net.var(*x);
+                            let out = format!("({v} < {} | {v} > {})", num(var.lo), num(var.hi));
+                            *fault = or(fault, &and(path, &or(&fv, &out)));
+                            env.vars[x.index()] = v;
+                        }
+                        LValue::Elem { array, index } => {
+                            let a = net.array(*array);
+                            let (i, fi) = self.int(index, env)?;
+                            let mut bad = format!("({i} < 0 | {i} >= {})", a.len);
+                            for k in 0..a.len {
+                                let var = net.var(crate::model::VarId(a.first.0 + k));
+                                bad = or(
+                                    &bad,
+                                    &format!(
+                                        "({i} = {k} & ({v} < {} | {v} > {}))",
+                                        num(var.lo),
+                                        num(var.hi)
+                                    ),
+                                );
+                            }
+                            *fault = or(fault, &and(path, &or(&or(&fv, &fi), &bad)));
+                            for k in 0..a.len {
+                                let slot = (a.first.0 + k) as usize;
+                                env.vars[slot] = case(&format!("{i} = {k}"), &v, &env.vars[slot]);
+                            }
+                        }
+                        LValue::Local(l) => {
+                            *fault = or(fault, &and(path, &fv));
+                            if env.frame.len() <= l.index() {
+                                env.frame.resize(l.index() + 1, None);
+                            }
+                            env.frame[l.index()] = Some(v);
+                        }
+                    }
+                }
+                Stmt::Reset { clock, value } => {
+                    let (v, fv) = self.int(value, env)?;
+                    *fault = or(fault, &and(path, &or(&fv, &format!("({v} < 0)"))));
+                    let cap = self.caps[clock.index()];
+                    env.clocks[clock.index()] = case(&format!("{v} > {cap}"), &cap.to_string(), &v);
+                }
+                Stmt::If {
+                    cond,
+                    then,
+                    otherwise,
+                } => {
+                    let (c, fc) = self.boolean(cond, env)?;
+                    *fault = or(fault, &and(path, &fc));
+                    let mut te = env.clone();
+                    self.exec(then, &mut te, &and(path, &c), fault)?;
+                    let mut oe = env.clone();
+                    self.exec(otherwise, &mut oe, &and(path, &format!("!{c}")), fault)?;
+                    let merge = |a: &[String], b: &[String]| -> Vec<String> {
+                        a.iter().zip(b).map(|(x, y)| case(&c, x, y)).collect()
+                    };
+                    env.vars = merge(&te.vars, &oe.vars);
+                    env.clocks = merge(&te.clocks, &oe.clocks);
+                    let width = te.frame.len().max(oe.frame.len());
+                    te.frame.resize(width, None);
+                    oe.frame.resize(width, None);
+                    env.frame = te
+                        .frame
+                        .iter()
+                        .zip(&oe.frame)
+                        .map(|(x, y)| match (x, y) {
+                            (Some(x), Some(y)) => Some(case(&c, x, y)),
+                            (x, y) => x.clone().or(y.clone()),
+                        })
+                        .collect();
+                }
+                Stmt::For {
+                    local,
+                    lo,
+                    hi,
+                    body,
+                } => {
+                    for v in *lo..=*hi {
+                        if env.frame.len() <= local.index() {
+                            env.frame.resize(local.index() + 1, None);
+                        }
+                        env.frame[local.index()] = Some(num(v));
+                        self.exec(body, env, path, fault)?;
+                    }
+                }
+                Stmt::Call { function, .. } => {
+                    return Err(unsupported(format!(
+                        "a call of `{}` (functions are not exported)",
+                        net.function(*function).name
+                    )))
+                }
+                Stmt::Return(_) => return Err(unsupported("`return` outside a function")),
+            }
+        }
+        Ok(())
+    }
+
+    /// `l = loc -> invariant` for every location with an invariant, over `env`.
+    fn invariants(&self, env: &Env, fixed: &[(ProcessId, usize)]) -> Result<String, ExportError> {
+        let mut out = TRUE.to_string();
+        for p in self.net.process_ids() {
+            let proc = self.net.process(p);
+            let at = fixed.iter().find(|(q, _)| *q == p).map(|&(_, l)| l);
+            for (li, l) in proc.locations.iter().enumerate() {
+                let Some(inv) = &l.invariant else { continue };
+                if at.is_some_and(|a| a != li) {
+                    continue;
+                }
+                let (v, f) = self.boolean(inv, env)?;
+                if f != FALSE {
+                    return Err(unsupported(format!(
+                        "the invariant of {}.{}: it may fault (division, index)",
+                        proc.name, l.name
+                    )));
+                }
+                out = and(
+                    &out,
+                    &if at.is_some() {
+                        v
+                    } else {
+                        format!("(({} = {li}) -> {v})", env.locs[p.index()])
+                    },
+                );
+            }
+        }
+        Ok(out)
+    }
+
+    fn any_at(&self, env: &Env, kind: LocationKind) -> String {
+        let mut out = FALSE.to_string();
+        for p in self.net.process_ids() {
+            for (li, l) in self.net.process(p).locations.iter().enumerate() {
+                if l.kind == kind {
+                    out = or(&out, &format!("({} = {li})", env.locs[p.index()]));
+                }
+            }
+        }
+        out
+    }
+
+    /// Guard of an unrolled edge at its source, with its fault condition.
+    fn ready(&self, u: &Unrolled, env: &Env) -> Result<(String, String), ExportError> {
+        let e = &self.net.process(u.process).edges[u.edge.index()];
+        let uenv = self.env_for(env, u);
+        let (g, f) = self.boolean(&e.guard, &uenv)?;
+        let at = format!("({} = {})", env.locs[u.process.index()], e.source.index());
+        Ok((and(&at, &g), and(&at, &f)))
+    }
+
+    /// For transition `t` over `env`: (before invariants, update fault,
+    /// enabled, the environment after).
+    fn transition(
+        &self,
+        t: &Transition,
+        env: &Env,
+    ) -> Result<(String, String, String, Env), ExportError> {
+        let net = self.net;
+        let mut pre = TRUE.to_string();
+        for &i in &t.parts {
+            pre = and(&pre, &self.ready(&self.unrolled[i], env)?.0);
+        }
+        let committed = self.any_at(env, LocationKind::Committed);
+        if committed != FALSE {
+            let mut part_committed = FALSE.to_string();
+            for &i in &t.parts {
+                let p = self.unrolled[i].process;
+                for (li, l) in net.process(p).locations.iter().enumerate() {
+                    if l.kind == LocationKind::Committed {
+                        part_committed = or(
+                            &part_committed,
+                            &format!("({} = {li})", env.locs[p.index()]),
+                        );
+                    }
+                }
+            }
+            pre = and(&pre, &format!("(!{committed} | {part_committed})"));
+        }
+        if let Some(c) = t.channel {
+            for &q in &t.absent {
+                for u in self
+                    .unrolled
+                    .iter()
+                    .filter(|u| u.process == q && u.sync == Some((c, Direction::Receive)))
+                {
+                    pre = and(&pre, &format!("!{}", self.ready(u, env)?.0));
+                }
+            }
+        }
+        let mut after = env.clone();
+        let mut fault = FALSE.to_string();
+        let mut fixed = Vec::new();
+        for &i in &t.parts {
+            let u = &self.unrolled[i];
+            let e = &net.process(u.process).edges[u.edge.index()];
+            after.frame = u.frame.clone();
+            self.exec(&e.update, &mut after, TRUE, &mut fault)?;
+            fixed.push((u.process, e.target.index()));
+        }
+        for &(p, l) in &fixed {
+            after.locs[p.index()] = l.to_string();
+        }
+        let inv = self.invariants(&after, &fixed)?;
+        let enabled = and(&and(&pre, &format!("!{fault}")), &inv);
+        Ok((pre, fault, enabled, after))
+    }
+
+    /// Whether time may pass and the tick is enabled, over `env` (whose
+    /// enabled action transitions are `enabled`).
+    fn tick(&self, env: &Env, next: &Env, enabled: &[String]) -> Result<String, ExportError> {
+        let mut out = format!(
+            "!{} & !{}",
+            self.any_at(env, LocationKind::Committed),
+            self.any_at(env, LocationKind::Urgent)
+        );
+        for (t, en) in self.transitions.iter().zip(enabled) {
+            if t.channel.is_some_and(|c| self.net.channel(c).kind.urgent) {
+                out = format!("{out} & !{en}");
+            }
+        }
+        Ok(and(&format!("({out})"), &self.invariants(next, &[])?))
+    }
+
+    fn render(&self, queries: &[&str], formulas: &[Formula]) -> Result<String, ExportError> {
+        let net = self.net;
+        let env = self.base_env();
+        let mut out = String::new();
+        let _ = writeln!(out, "-- Written by clocksmith: the same discrete-time semantics (see docs/tchecker-nusmv.md).");
+        let _ = writeln!(out, "MODULE main");
+        let _ = writeln!(out, "VAR");
+        for (i, p) in net.processes().iter().enumerate() {
+            let names: Vec<String> = p
+                .locations
+                .iter()
+                .enumerate()
+                .map(|(k, l)| format!("{k} = {}", l.name))
+                .collect();
+            let _ = writeln!(
+                out,
+                "  l_{i} : 0..{}; -- locations of {}: {}",
+                p.locations.len() - 1,
+                p.name,
+                names.join(", ")
+            );
+        }
+        for (i, v) in net.vars().iter().enumerate() {
+            let _ = writeln!(out, "  v_{i} : {}..{}; -- {}", v.lo, v.hi, v.name);
+        }
+        for (i, c) in net.clocks().iter().enumerate() {
+            let _ = writeln!(
+                out,
+                "  c_{i} : 0..{}; -- clock {}, capped",
+                self.caps[i], c.name
+            );
+        }
+        let _ = writeln!(out, "  err : boolean; -- a model error happened");
+        let mut steps = vec![
+            "tick".to_string(),
+            "fault".to_string(),
+            "stutter".to_string(),
+        ];
+        steps.extend((0..self.transitions.len()).map(|t| format!("t{t}")));
+        let _ = writeln!(out, "IVAR\n  step : {{{}}};", steps.join(", "));
+
+        let mut init = vec!["!err".to_string()];
+        for (i, p) in net.processes().iter().enumerate() {
+            init.push(format!("l_{i} = {}", p.initial.index()));
+        }
+        for (i, v) in net.vars().iter().enumerate() {
+            init.push(format!("v_{i} = {}", num(v.init)));
+        }
+        for i in 0..net.clocks().len() {
+            init.push(format!("c_{i} = 0"));
+        }
+        let _ = writeln!(out, "INIT\n  {};", init.join(" & "));
+
+        let _ = writeln!(out, "DEFINE");
+        let mut guard_fault = FALSE.to_string();
+        for u in &self.unrolled {
+            guard_fault = or(&guard_fault, &self.ready(u, &env)?.1);
+        }
+        let _ = writeln!(out, "  guard_fault := {guard_fault};");
+        let mut flt = FALSE.to_string();
+        let mut enabled = Vec::new();
+        let mut afters = Vec::new();
+        for (k, t) in self.transitions.iter().enumerate() {
+            let (pre, fault, en, after) = self.transition(t, &env)?;
+            let _ = writeln!(out, "  pre_t{k} := {pre};");
+            let _ = writeln!(out, "  flt_t{k} := {fault};");
+            let _ = writeln!(out, "  en_t{k} := !err & !fault_now & {en};");
+            flt = or(&flt, &format!("(pre_t{k} & flt_t{k})"));
+            enabled.push(format!("en_t{k}"));
+            afters.push(after);
+        }
+        let _ = writeln!(out, "  fault_now := !err & (guard_fault | {flt});");
+        let tick = self.tick(&env, &self.shifted_env(1), &enabled)?;
+        let _ = writeln!(out, "  tick_en := !err & !fault_now & {tick};");
+        let any = enabled.iter().fold(FALSE.to_string(), |a, e| or(&a, e));
+        let _ = writeln!(out, "  no_succ := !fault_now & !tick_en & !{any};");
+        if formulas.iter().any(uses_deadlock) {
+            let _ = writeln!(out, "  dl := {};", self.deadlock()?);
+        }
+
+        let unchanged = |skip_locs: &[usize], vars: bool, clocks: bool| {
+            let mut v = Vec::new();
+            for i in 0..net.processes().len() {
+                if !skip_locs.contains(&i) {
+                    v.push(format!("next(l_{i}) = l_{i}"));
+                }
+            }
+            if vars {
+                v.extend((0..net.vars().len()).map(|i| format!("next(v_{i}) = v_{i}")));
+            }
+            if clocks {
+                v.extend((0..net.clocks().len()).map(|i| format!("next(c_{i}) = c_{i}")));
+            }
+            v
+        };
+        let _ = writeln!(out, "TRANS");
+        let mut clauses = Vec::new();
+        for (k, after) in afters.iter().enumerate() {
+            let mut body = vec![format!("en_t{k}"), "!next(err)".to_string()];
+            for (i, l) in after.locs.iter().enumerate() {
+                body.push(format!("next(l_{i}) = {l}"));
+            }
+            for (i, v) in after.vars.iter().enumerate() {
+                body.push(format!("next(v_{i}) = {v}"));
+            }
+            for (i, c) in after.clocks.iter().enumerate() {
+                body.push(format!("next(c_{i}) = {c}"));
+            }
+            clauses.push(format!("(step = t{k} -> ({}))", body.join(" & ")));
+        }
+        let mut body = vec!["tick_en".to_string(), "!next(err)".to_string()];
+        body.extend(unchanged(&[], true, false));
+        for (i, c) in self.shifted_env(1).clocks.iter().enumerate() {
+            body.push(format!("next(c_{i}) = {c}"));
+        }
+        clauses.push(format!("(step = tick -> ({}))", body.join(" & ")));
+        let mut body = vec!["fault_now".to_string(), "next(err)".to_string()];
+        body.extend(unchanged(&[], true, true));
+        clauses.push(format!("(step = fault -> ({}))", body.join(" & ")));
+        let mut body = vec!["no_succ".to_string(), "next(err) = err".to_string()];
+        body.extend(unchanged(&[], true, true));
+        clauses.push(format!("(step = stutter -> ({}))", body.join(" & ")));
+        let _ = writeln!(out, "  {};", clauses.join("\n  & "));
+
+        for (q, f) in queries.iter().zip(formulas) {
+            let _ = writeln!(out, "-- {q}");
+            let _ = writeln!(out, "SPEC {};", self.ctl(f, &env)?);
+        }
+        let _ = writeln!(
+            out,
+            "-- no model error is reachable (false where clocksmith reports one)"
+        );
+        let _ = writeln!(out, "SPEC AG !err;");
+        Ok(out)
+    }
+
+    /// `deadlock`: along the chain of ticks (at most the largest cap long),
+    /// no action transition is ever enabled.
+    fn deadlock(&self) -> Result<String, ExportError> {
+        let k_max = self.caps.iter().copied().max().unwrap_or(0);
+        let mut out = TRUE.to_string();
+        let mut reach = TRUE.to_string();
+        for k in 0..=k_max {
+            let env = self.shifted_env(k);
+            let mut enabled = Vec::new();
+            for t in &self.transitions {
+                enabled.push(self.transition(t, &env)?.2);
+            }
+            let any = enabled.iter().fold(FALSE.to_string(), |a, e| or(&a, e));
+            out = and(&out, &format!("({reach} -> !{any})"));
+            let tick = self.tick(&env, &self.shifted_env(k + 1), &enabled)?;
+            reach = and(&reach, &format!("({tick})"));
+        }
+        Ok(out)
+    }
+
+    fn ctl(&self, f: &Formula, env: &Env) -> Result<String, ExportError> {
+        let un = |op: &str, a: &Formula| -> Result<String, ExportError> {
+            Ok(format!("{op} ({})", self.ctl(a, env)?))
+        };
+        Ok(match f {
+            Formula::Atom(e) => self.boolean(e, env)?.0,
+            Formula::Deadlock => "dl".into(),
+            Formula::Not(a) => format!("!({})", self.ctl(a, env)?),
+            Formula::And(a, b) => format!("(({}) & ({}))", self.ctl(a, env)?, self.ctl(b, env)?),
+            Formula::Or(a, b) => format!("(({}) | ({}))", self.ctl(a, env)?, self.ctl(b, env)?),
+            Formula::Imply(a, b) => format!("(({}) -> ({}))", self.ctl(a, env)?, self.ctl(b, env)?),
+            Formula::Ex(a) => un("EX", a)?,
+            Formula::Ax(a) => un("AX", a)?,
+            Formula::Ef(a) => un("EF", a)?,
+            Formula::Af(a) => un("AF", a)?,
+            Formula::Eg(a) => un("EG", a)?,
+            Formula::Ag(a) => un("AG", a)?,
+            Formula::Eu(a, b) => format!("E [ ({}) U ({}) ]", self.ctl(a, env)?, self.ctl(b, env)?),
+            Formula::Au(a, b) => format!("A [ ({}) U ({}) ]", self.ctl(a, env)?, self.ctl(b, env)?),
+            Formula::LeadsTo(a, b) => {
+                format!("AG (({}) -> AF ({}))", self.ctl(a, env)?, self.ctl(b, env)?)
+            }
+        })
+    }
+}
+
+fn uses_deadlock(f: &Formula) -> bool {
+    matches!(f, Formula::Deadlock) || f.children().into_iter().any(uses_deadlock)
+}
+
+/// The value of a channel index made of constants and select values.
+fn fold(e: &Expr, values: &[i64], edge: &crate::model::Edge) -> Option<i64> {
+    match e {
+        Expr::Const(v) => Some(*v),
+        Expr::Local(l) => edge
+            .selects
+            .iter()
+            .zip(values)
+            .find(|(s, _)| s.local == *l)
+            .map(|(_, v)| *v),
+        Expr::Unary(UnOp::Neg, a) => fold(a, values, edge)?.checked_neg(),
+        Expr::Binary(op, a, b) => {
+            crate::model::apply_binop(*op, fold(a, values, edge)?, fold(b, values, edge)?).ok()
+        }
+        _ => None,
+    }
+}
+
+fn next_values(values: &mut [i64], edge: &crate::model::Edge) -> bool {
+    for (v, s) in values.iter_mut().zip(&edge.selects).rev() {
+        if *v < s.hi {
+            *v += 1;
+            return true;
+        }
+        *v = s.lo;
+    }
+    false
+}
