@@ -421,3 +421,16 @@ fn export_rejects_what_tchecker_cannot_say() {
         );
     }
 }
+
+#[test]
+fn bad_declarations_name_their_line() {
+    for tail in [
+        "\nint:1:3:0:0:k\n",
+        "\nint:1:0:3:7:k\n",
+        "\nint:1:0:3:0:i\n",
+    ] {
+        let e = import_error(&format!("{HEADER}{tail}"));
+        assert!(matches!(e, ImportError::Model { .. }), "{tail}: {e}");
+        assert_eq!(line_of(&e), 15, "{tail}: {e}");
+    }
+}

@@ -252,6 +252,21 @@ impl Reader {
                 .expect("grammar: int name")
                 .as_str()
                 .to_string();
+            let at = format!("line {line}");
+            if lo > hi {
+                let error = ModelError::EmptyRange { at, name, lo, hi };
+                return Err(model_error(line, error));
+            }
+            if !(lo..=hi).contains(&init) {
+                let error = ModelError::InitOutOfRange {
+                    at,
+                    name,
+                    value: init,
+                    lo,
+                    hi,
+                };
+                return Err(model_error(line, error));
+            }
             if size == 1 {
                 self.builder.int(&name, lo, hi, init);
             } else {
