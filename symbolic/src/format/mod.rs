@@ -84,3 +84,6 @@ pub enum ExportError {
         what: String,
     },
 }
+
+pub mod smv;
+pub mod tchecker;
