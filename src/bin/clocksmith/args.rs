@@ -1,0 +1,133 @@
+//! The command line, declared with clap.
+
+use clap::{Args as ClapArgs, Parser, Subcommand, ValueEnum};
+use clocksmith::format::Format;
+use std::path::PathBuf;
+
+/// Check networks of timed automata (UPPAAL XML or TChecker files) against
+/// CTL queries, and convert them to UPPAAL, TChecker and NuSMV.
+#[derive(Parser, Debug)]
+#[command(name = "clocksmith", version, about)]
+pub struct Args {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Check queries: the file's own, or those given with -q.
+    ///
+    /// Exit status: 0 when every query holds, 1 when one fails, 2 on an error.
+    Check(CheckArgs),
+    /// Write the model (and its queries) in another tool's format, on stdout.
+    Export(ExportArgs),
+    /// Describe the model: processes, variables, clocks, queries.
+    Info(InfoArgs),
+}
+
+/// The model file and how to read it.
+#[derive(ClapArgs, Debug)]
+pub struct Input {
+    /// The model file: UPPAAL XML (`.xml`) or TChecker (`.tck`, `.txt`).
+    pub model: PathBuf,
+    /// Read the file in this format instead of guessing from its name and contents.
+    #[arg(long, value_enum)]
+    pub from: Option<InputFormat>,
+}
+
+#[derive(ClapArgs, Debug)]
+pub struct CheckArgs {
+    #[command(flatten)]
+    pub input: Input,
+    /// A query to check instead of the file's; repeat for several.
+    #[arg(short = 'q', long = "query", value_name = "QUERY")]
+    pub queries: Vec<String>,
+    /// The engine.
+    #[arg(long, value_enum, default_value_t = Engine::Symbolic)]
+    pub engine: Engine,
+    /// Print exactly one JSON object on stdout.
+    #[arg(long)]
+    pub json: bool,
+    /// Show the witness or counterexample of each query that has one.
+    #[arg(long)]
+    pub trace: bool,
+    /// Quantify over time-divergent runs only (infinitely many ticks).
+    #[arg(long)]
+    pub time_divergence: bool,
+    /// Give up on a query after this many seconds.
+    #[arg(long, value_name = "SECONDS")]
+    pub timeout: Option<f64>,
+    /// The explicit engine's limit on stored states.
+    #[arg(long, value_name = "N")]
+    pub max_states: Option<usize>,
+    /// The symbolic engine's limit on BDD nodes.
+    #[arg(long, value_name = "N")]
+    pub max_nodes: Option<usize>,
+}
+
+#[derive(ClapArgs, Debug)]
+pub struct ExportArgs {
+    #[command(flatten)]
+    pub input: Input,
+    /// The target format.
+    #[arg(long, value_enum)]
+    pub to: OutputFormat,
+    /// Queries to export instead of the file's; repeat for several.
+    #[arg(short = 'q', long = "query", value_name = "QUERY")]
+    pub queries: Vec<String>,
+    /// Write here instead of stdout.
+    #[arg(short, long, value_name = "FILE")]
+    pub output: Option<PathBuf>,
+}
+
+#[derive(ClapArgs, Debug)]
+pub struct InfoArgs {
+    #[command(flatten)]
+    pub input: Input,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Engine {
+    /// BDDs: the whole state space as sets, every operator a fixpoint.
+    Symbolic,
+    /// State by state: the reference oracle, for small models.
+    Explicit,
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+pub enum InputFormat {
+    /// UPPAAL's XML.
+    Uppaal,
+    /// TChecker's text format.
+    Tchecker,
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+pub enum OutputFormat {
+    /// NuSMV's SMV language.
+    Smv,
+    /// TChecker's text format.
+    Tchecker,
+    /// UPPAAL's XML.
+    Uppaal,
+}
+
+impl From<InputFormat> for Format {
+    fn from(f: InputFormat) -> Format {
+        match f {
+            InputFormat::Uppaal => Format::Uppaal,
+            InputFormat::Tchecker => Format::TChecker,
+        }
+    }
+}
+
+impl From<OutputFormat> for Format {
+    fn from(f: OutputFormat) -> Format {
+        match f {
+            OutputFormat::Smv => Format::Smv,
+            OutputFormat::Tchecker => Format::TChecker,
+            OutputFormat::Uppaal => Format::Uppaal,
+        }
+    }
+}

@@ -1,0 +1,288 @@
+//! The `check` command: every query, a verdict each, as a table or as JSON.
+
+use crate::args::{CheckArgs, Engine};
+use crate::load;
+use clocksmith::check::{CheckError, Checker, Options, TraceKind};
+use clocksmith::ctl::Formula;
+use clocksmith::model::Network;
+use clocksmith::semantics::{State, Trace};
+use clocksmith::{ExplicitChecker, SymbolicChecker, SymbolicOptions};
+use indicatif::{ProgressBar, ProgressStyle};
+use serde::Serialize;
+use serde_json::{Map, Value};
+use std::process::ExitCode;
+use std::time::{Duration, Instant};
+
+/// The JSON object printed with `--json`.
+#[derive(Serialize)]
+struct Report {
+    model: String,
+    engine: Engine,
+    /// A number, or a decimal string when it does not fit in 64 bits.
+    reachable_states: Value,
+    queries: Vec<QueryReport>,
+}
+
+#[derive(Serialize)]
+struct QueryReport {
+    query: String,
+    /// `null` when the query could not be checked (see `error`).
+    holds: Option<bool>,
+    seconds: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    error: Option<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    trace: Option<TraceReport>,
+}
+
+#[derive(Serialize)]
+struct TraceReport {
+    /// `witness` or `counterexample`.
+    kind: &'static str,
+    /// Index into `states` of the state a lasso returns to.
+    loop_start: Option<usize>,
+    /// The initial state first; each later state with the transition into it.
+    states: Vec<StepReport>,
+}
+
+#[derive(Serialize)]
+struct StepReport {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    transition: Option<String>,
+    state: Map<String, Value>,
+}
+
+/// What checking one query gave.
+enum Outcome {
+    Verdict {
+        holds: bool,
+        trace: Option<(TraceKind, Trace)>,
+    },
+    Error(String),
+}
+
+pub fn run(args: &CheckArgs) -> Result<ExitCode, String> {
+    let (model, _) = load::read(&args.input)?;
+    let net = &model.network;
+    let queries = load::queries(&args.queries, &model);
+    let progress = Progress::new();
+
+    let mut checker = make_checker(args, net).map_err(|e| explain(net, &e))?;
+    progress.say("reachable states");
+    let reachable = checker
+        .reachable_states()
+        .map_err(|e| explain(net, &e))?;
+
+    let mut results = Vec::new();
+    for (i, text) in queries.iter().enumerate() {
+        progress.say(&format!("query {}/{}: {text}", i + 1, queries.len()));
+        let start = Instant::now();
+        let outcome = match Formula::parse(net, text) {
+            Err(e) => Outcome::Error(format!("bad query: {e}")),
+            Ok(f) => match checker.check_formula(text, &f) {
+                Ok(v) => Outcome::Verdict {
+                    holds: v.holds,
+                    trace: v.trace,
+                },
+                Err(e) => Outcome::Error(explain(net, &e)),
+            },
+        };
+        results.push((text.clone(), outcome, start.elapsed().as_secs_f64()));
+    }
+    progress.done();
+
+    if args.json {
+        print_json(args, net, &reachable, &results)?;
+    } else {
+        print_table(args, net, &reachable, &results);
+    }
+    let failed = results
+        .iter()
+        .any(|(_, o, _)| matches!(o, Outcome::Verdict { holds: false, .. }));
+    let erred = results.iter().any(|(_, o, _)| matches!(o, Outcome::Error(_)));
+    Ok(if erred {
+        ExitCode::from(2)
+    } else if failed {
+        ExitCode::from(1)
+    } else {
+        ExitCode::SUCCESS
+    })
+}
+
+fn make_checker<'n>(
+    args: &CheckArgs,
+    net: &'n Network,
+) -> Result<Box<dyn Checker + 'n>, CheckError> {
+    let mut options = Options::new().time_divergence(args.time_divergence);
+    if let Some(s) = args.timeout {
+        options = options.timeout(Duration::from_secs_f64(s.max(0.0)));
+    }
+    if let Some(n) = args.max_states {
+        options = options.max_states(n);
+    }
+    if let Some(n) = args.max_nodes {
+        options = options.max_nodes(n);
+    }
+    Ok(match args.engine {
+        Engine::Explicit => Box::new(ExplicitChecker::with_options(net, options)?),
+        Engine::Symbolic => Box::new(SymbolicChecker::with_options(
+            net,
+            options,
+            SymbolicOptions::default(),
+        )?),
+    })
+}
+
+/// A check error as a message; a model error shows the run that reaches it.
+fn explain(net: &Network, e: &CheckError) -> String {
+    match e {
+        CheckError::Fault(report) => format!(
+            "model error: {report}\n{}",
+            indent(&report.trace.display(net).to_string())
+        ),
+        e => e.to_string(),
+    }
+}
+
+fn print_table(
+    args: &CheckArgs,
+    net: &Network,
+    reachable: &num_bigint::BigUint,
+    results: &[(String, Outcome, f64)],
+) {
+    println!("{}: {reachable} reachable states", args.input.model.display());
+    if results.is_empty() {
+        println!("no queries: the file has none and none were given with -q");
+    }
+    for (text, outcome, seconds) in results {
+        match outcome {
+            Outcome::Verdict { holds, trace } => {
+                let word = if *holds { "holds" } else { "FAILS" };
+                println!("  {word:<6} {seconds:>8.3} s  {text}");
+                if let (true, Some((kind, trace))) = (args.trace, trace) {
+                    println!("    {}:", kind_name(*kind));
+                    print!("{}", indent(&trace.display(net).to_string()));
+                }
+            }
+            Outcome::Error(message) => {
+                println!("  error  {seconds:>8.3} s  {text}");
+                print!("{}", indent(message));
+            }
+        }
+    }
+}
+
+fn print_json(
+    args: &CheckArgs,
+    net: &Network,
+    reachable: &num_bigint::BigUint,
+    results: &[(String, Outcome, f64)],
+) -> Result<(), String> {
+    let reachable_states = match u64::try_from(reachable) {
+        Ok(n) => Value::from(n),
+        Err(_) => Value::from(reachable.to_string()),
+    };
+    let queries = results
+        .iter()
+        .map(|(text, outcome, seconds)| match outcome {
+            Outcome::Verdict { holds, trace } => QueryReport {
+                query: text.clone(),
+                holds: Some(*holds),
+                seconds: *seconds,
+                error: None,
+                trace: trace
+                    .as_ref()
+                    .filter(|_| args.trace)
+                    .map(|(kind, t)| trace_report(net, *kind, t)),
+            },
+            Outcome::Error(message) => QueryReport {
+                query: text.clone(),
+                holds: None,
+                seconds: *seconds,
+                error: Some(message.clone()),
+                trace: None,
+            },
+        })
+        .collect();
+    let report = Report {
+        model: args.input.model.display().to_string(),
+        engine: args.engine,
+        reachable_states,
+        queries,
+    };
+    let text = serde_json::to_string(&report).map_err(|e| e.to_string())?;
+    println!("{text}");
+    Ok(())
+}
+
+fn trace_report(net: &Network, kind: TraceKind, trace: &Trace) -> TraceReport {
+    let mut states = vec![StepReport {
+        transition: None,
+        state: state_map(net, &trace.initial),
+    }];
+    states.extend(trace.steps.iter().map(|(t, s)| StepReport {
+        transition: Some(t.display(net).to_string()),
+        state: state_map(net, s),
+    }));
+    TraceReport {
+        kind: kind_name(kind),
+        loop_start: trace.loop_start,
+        states,
+    }
+}
+
+/// A state as `{"P1": "req", "id": 1, "P1.x": 0, ...}`: each process's
+/// location by its name, then variables (booleans as booleans) and clocks.
+fn state_map(net: &Network, s: &State) -> Map<String, Value> {
+    let mut m = Map::new();
+    for (p, l) in net.processes().iter().zip(&s.locations) {
+        m.insert(p.name.clone(), Value::from(p.location(*l).name.clone()));
+    }
+    for (v, x) in net.vars().iter().zip(&s.vars) {
+        let value = match v.ty {
+            clocksmith::model::Type::Bool => Value::from(*x != 0),
+            clocksmith::model::Type::Int => Value::from(*x),
+        };
+        m.insert(v.name.clone(), value);
+    }
+    for (c, x) in net.clocks().iter().zip(&s.clocks) {
+        m.insert(c.name.clone(), Value::from(*x));
+    }
+    m
+}
+
+fn kind_name(kind: TraceKind) -> &'static str {
+    match kind {
+        TraceKind::Witness => "witness",
+        TraceKind::Counterexample => "counterexample",
+    }
+}
+
+fn indent(text: &str) -> String {
+    text.lines().map(|l| format!("      {l}\n")).collect()
+}
+
+/// A spinner on stderr saying what is being checked, shown only on a terminal.
+struct Progress(ProgressBar);
+
+impl Progress {
+    /// The spinner goes to stderr, so stdout stays a table or a single JSON
+    /// object; indicatif draws nothing when stderr is not a terminal.
+    fn new() -> Progress {
+        let bar = ProgressBar::new_spinner();
+        bar.set_style(
+            ProgressStyle::with_template("{spinner} {elapsed:>4} {msg}")
+                .unwrap_or_else(|_| ProgressStyle::default_spinner()),
+        );
+        bar.enable_steady_tick(Duration::from_millis(120));
+        Progress(bar)
+    }
+
+    fn say(&self, what: &str) {
+        self.0.set_message(what.to_string());
+    }
+
+    fn done(&self) {
+        self.0.finish_and_clear();
+    }
+}

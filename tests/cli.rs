@@ -1,0 +1,183 @@
+//! The `clocksmith` command line: verdicts, JSON, traces, exports and exit
+//! codes, on small model files written for these tests (`tests/cli/`).
+
+use clocksmith::check::Checker;
+use clocksmith::models::fischer;
+use clocksmith::ExplicitChecker;
+use serde_json::Value;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn model(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/cli").join(name)
+}
+
+fn clocksmith(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_clocksmith"))
+        .args(args)
+        .output()
+        .expect("the clocksmith binary runs")
+}
+
+fn json(out: &Output) -> Value {
+    let text = String::from_utf8_lossy(&out.stdout);
+    serde_json::from_str(text.trim()).unwrap_or_else(|e| panic!("not one JSON object ({e}): {text}"))
+}
+
+fn explicit_count(net: &clocksmith::model::Network) -> u64 {
+    let n = ExplicitChecker::new(net).unwrap().reachable_states().unwrap();
+    u64::try_from(&n).unwrap()
+}
+
+#[test]
+fn the_files_queries_hold_exit_0_and_the_count_is_the_builders() {
+    let path = model("fischer.xml");
+    let out = clocksmith(&["check", path.to_str().unwrap(), "--json"]);
+    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    let report = json(&out);
+    assert_eq!(report["engine"], "symbolic");
+    assert_eq!(report["model"], path.to_str().unwrap());
+    let expected = explicit_count(&fischer(3, 2, false).unwrap());
+    assert_eq!(report["reachable_states"], expected);
+    let queries = report["queries"].as_array().unwrap();
+    assert_eq!(queries.len(), 2);
+    assert_eq!(
+        queries[0]["query"],
+        "A[] not ((P(1).cs and P(2).cs) or (P(1).cs and P(3).cs) or (P(2).cs and P(3).cs))"
+    );
+    assert!(queries.iter().all(|q| q["holds"] == true));
+    assert!(queries.iter().all(|q| q["seconds"].is_f64()));
+}
+
+#[test]
+fn a_failing_query_exits_1_with_a_counterexample_on_both_engines() {
+    let path = model("fischer_weak.xml");
+    for engine in ["symbolic", "explicit"] {
+        let out = clocksmith(&[
+            "check",
+            path.to_str().unwrap(),
+            "--engine",
+            engine,
+            "--json",
+            "--trace",
+        ]);
+        assert_eq!(out.status.code(), Some(1), "engine {engine}");
+        let report = json(&out);
+        assert_eq!(report["engine"], engine);
+        let expected = explicit_count(&fischer(3, 2, true).unwrap());
+        assert_eq!(report["reachable_states"], expected);
+        let mutex = &report["queries"][0];
+        assert_eq!(mutex["holds"], false);
+        let trace = &mutex["trace"];
+        assert_eq!(trace["kind"], "counterexample");
+        let states = trace["states"].as_array().unwrap();
+        let last = states.last().unwrap();
+        let in_cs = ["P(1)", "P(2)", "P(3)"]
+            .iter()
+            .filter(|p| last["state"][**p] == "cs")
+            .count();
+        assert_eq!(in_cs, 2, "the counterexample ends with two processes in cs: {last}");
+        assert!(states[1]["transition"].is_string());
+    }
+}
+
+#[test]
+fn queries_from_the_command_line_replace_the_files() {
+    let path = model("fischer.xml");
+    let out = clocksmith(&[
+        "check",
+        path.to_str().unwrap(),
+        "-q",
+        "E<> P(2).cs",
+        "-q",
+        "A[] P(1).x <= 3",
+    ]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    // x is unbounded outside req: A[] x <= 3 fails.
+    assert_eq!(out.status.code(), Some(1), "{text}");
+    assert!(text.contains("holds") && text.contains("E<> P(2).cs"), "{text}");
+    assert!(text.contains("FAILS") && text.contains("A[] P(1).x <= 3"), "{text}");
+}
+
+#[test]
+fn tchecker_files_keep_their_process_names() {
+    let path = model("mutex.tck");
+    let out = clocksmith(&[
+        "check",
+        path.to_str().unwrap(),
+        "-q",
+        "A[] not (P1.cs and P2.cs)",
+        "-q",
+        "E<> P2.cs",
+        "--json",
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    let report = json(&out);
+    // idle/idle, cs/idle, idle/cs: the lock is determined by the locations.
+    assert_eq!(report["reachable_states"], 3);
+}
+
+#[test]
+fn errors_in_the_input_exit_2_and_name_the_line() {
+    let broken = model("broken.xml");
+    let out = clocksmith(&["check", broken.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("broken.xml") && err.contains("line 11"), "{err}");
+
+    let missing = model("no_such_file.xml");
+    let out = clocksmith(&["check", missing.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+
+    let path = model("fischer.xml");
+    let out = clocksmith(&["check", path.to_str().unwrap(), "-q", "E<> P(1).nowhere", "--json"]);
+    assert_eq!(out.status.code(), Some(2));
+    let report = json(&out);
+    assert!(report["queries"][0]["holds"].is_null());
+    assert!(report["queries"][0]["error"].as_str().unwrap().contains("nowhere"));
+}
+
+#[test]
+fn exports_read_back_with_the_same_verdicts() {
+    let path = model("fischer.xml");
+    let dir = std::env::temp_dir().join(format!("clocksmith-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for (to, file) in [("uppaal", "fischer.xml"), ("tchecker", "fischer.tck")] {
+        let exported = dir.join(file);
+        let out = clocksmith(&[
+            "export",
+            path.to_str().unwrap(),
+            "--to",
+            to,
+            "-o",
+            exported.to_str().unwrap(),
+            "-q",
+            "E<> P(1).cs",
+        ]);
+        assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+        let out = clocksmith(&["check", exported.to_str().unwrap(), "--json"]);
+        let report = json(&out);
+        assert_eq!(
+            report["reachable_states"],
+            explicit_count(&fischer(3, 2, false).unwrap()),
+            "export to {to}"
+        );
+    }
+    let out = clocksmith(&["export", path.to_str().unwrap(), "--to", "smv"]);
+    assert_eq!(out.status.code(), Some(0));
+    let smv = String::from_utf8_lossy(&out.stdout);
+    assert!(smv.contains("MODULE main"), "{smv}");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn info_describes_the_model() {
+    let path = model("fischer.xml");
+    let out = clocksmith(&["info", path.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(0));
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("3 processes"), "{text}");
+    assert!(text.contains("P(2): A, req, wait, cs"), "{text}");
+    assert!(text.contains("strict clock constraints"), "{text}");
+    assert!(text.contains("2 queries"), "{text}");
+}
