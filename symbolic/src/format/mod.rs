@@ -84,3 +84,5 @@ pub enum ExportError {
         what: String,
     },
 }
+
+pub mod tchecker;
