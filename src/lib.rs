@@ -67,7 +67,7 @@
 //! - [`models`]: ready-made networks (Fischer's protocol).
 #![warn(missing_docs)]
 
-pub use clocksmith_symbolic::{check, ctl, explicit, model, semantics, syntax, trace};
+pub use clocksmith_symbolic::{check, ctl, explicit, format, model, semantics, syntax, trace};
 pub use clocksmith_symbolic::{SymbolicChecker, SymbolicOptions};
 pub use explicit::ExplicitChecker;
 

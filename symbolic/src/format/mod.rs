@@ -9,6 +9,8 @@
 //! construct clocksmith does not support, naming it and its line, and an
 //! exporter rejects a network or query the target cannot express.
 
+pub mod smv;
+pub mod tchecker;
 pub mod uppaal;
 
 use crate::model::{ModelError, Network};
@@ -85,4 +87,69 @@ pub enum ExportError {
     },
 }
 
-pub mod tchecker;
+
+/// A model-file format clocksmith reads or writes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Format {
+    /// UPPAAL's XML (`.xml`): read and written.
+    Uppaal,
+    /// TChecker's text format (`.tck`): read and written.
+    TChecker,
+    /// NuSMV's SMV language (`.smv`): written only.
+    Smv,
+}
+
+impl Format {
+    /// The format's name, as the tool calls itself.
+    pub fn name(self) -> &'static str {
+        match self {
+            Format::Uppaal => "UPPAAL",
+            Format::TChecker => "TChecker",
+            Format::Smv => "NuSMV",
+        }
+    }
+
+    /// The format of a file, from its extension, or failing that from its
+    /// contents: XML is UPPAAL's, a `system:` declaration TChecker's.
+    pub fn detect(path: &std::path::Path, text: &str) -> Option<Format> {
+        let by_name = match path.extension().and_then(|e| e.to_str()) {
+            Some("xml") => Some(Format::Uppaal),
+            Some("tck" | "ta" | "tchecker") => Some(Format::TChecker),
+            Some("smv") => Some(Format::Smv),
+            _ => None,
+        };
+        by_name.or_else(|| {
+            if text.trim_start().starts_with('<') {
+                Some(Format::Uppaal)
+            } else if text.lines().any(|l| l.trim_start().starts_with("system:")) {
+                Some(Format::TChecker)
+            } else {
+                None
+            }
+        })
+    }
+}
+
+/// Reads a model in `format`.
+pub fn import(format: Format, text: &str) -> Result<Model, ImportError> {
+    match format {
+        Format::Uppaal => uppaal::import(text),
+        Format::TChecker => tchecker::import(text),
+        Format::Smv => Err(ImportError::Unsupported {
+            line: 1,
+            construct: "an SMV model".to_string(),
+            why: "clocksmith writes NuSMV's language but does not read it; \
+                  give it a UPPAAL or TChecker file"
+                .to_string(),
+        }),
+    }
+}
+
+/// Writes `net` and `queries` in `format`.
+pub fn export(format: Format, net: &Network, queries: &[&str]) -> Result<String, ExportError> {
+    match format {
+        Format::Uppaal => uppaal::export(net, queries),
+        Format::TChecker => tchecker::export(net, queries),
+        Format::Smv => smv::export(net, queries),
+    }
+}
