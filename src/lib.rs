@@ -67,7 +67,7 @@
 //! - [`models`]: ready-made networks (Fischer's protocol).
 #![warn(missing_docs)]
 
-pub use clocksmith_symbolic::{check, ctl, explicit, model, semantics, syntax, trace};
+pub use clocksmith_symbolic::{check, ctl, explicit, model, semantics, syntax, synthesis, trace};
 pub use clocksmith_symbolic::{SymbolicChecker, SymbolicOptions};
 pub use explicit::ExplicitChecker;
 
@@ -79,11 +79,12 @@ pub use assert::__assert_ctl;
 
 /// The names a model and a check need.
 pub mod prelude {
-    pub use crate::check::{CheckError, Checker, Options, Verdict};
+    pub use crate::check::{CheckError, Checker, Options, Synthesis, Verdict};
     pub use crate::ctl::Formula;
     pub use crate::explicit::ExplicitChecker;
     pub use crate::model::{
         ChannelKind, FunctionSpec, LocationKind, ModelError, Network, NetworkBuilder, Type,
+        Valuation,
     };
     pub use crate::network;
     pub use crate::{assert_ctl, assert_not_ctl, SymbolicChecker, SymbolicOptions};

@@ -47,6 +47,53 @@ pub fn fischer(n: i64, k: i64, weak: bool) -> Result<Network, ModelError> {
     b.build()
 }
 
+/// Fischer's protocol with its two delays as network parameters: `REQ` in
+/// `lo_req..=hi_req`, the bound of the invariant `x <= REQ` of `req` (the
+/// most a process may take to write `id`), and `WAIT` in `lo_wait..=hi_wait`,
+/// the bound of the guard `x > WAIT` of `wait -> cs` (`x >= WAIT` with
+/// `weak`). Otherwise as [`fischer`], which is this network with
+/// `REQ = WAIT = k`.
+///
+/// ```
+/// use clocksmith::prelude::*;
+/// let net = clocksmith::models::fischer_parametric(2, (1, 2), (1, 2), false).unwrap();
+/// let mut checker = SymbolicChecker::new(&net).unwrap();
+/// let safe = checker.synthesize(&clocksmith::models::fischer_mutex_query(2)).unwrap();
+/// assert_eq!(safe.count(), 3); // REQ <= WAIT
+/// ```
+pub fn fischer_parametric(
+    n: i64,
+    (lo_req, hi_req): (i64, i64),
+    (lo_wait, hi_wait): (i64, i64),
+    weak: bool,
+) -> Result<Network, ModelError> {
+    let mut b = NetworkBuilder::new();
+    b.constant("N", n);
+    b.parameter("REQ", lo_req, hi_req)
+        .parameter("WAIT", lo_wait, hi_wait);
+    b.int("id", 0, "N", 0);
+    let p = b.template("P");
+    p.param("pid", 1, "N");
+    p.clock("x");
+    p.location("A").initial();
+    p.location("req").invariant("x <= REQ");
+    p.location("wait");
+    p.location("cs");
+    p.edge("A", "req").guard("id == 0").update("x = 0");
+    p.edge("req", "wait")
+        .guard("x <= REQ")
+        .update("x = 0; id = pid");
+    p.edge("wait", "req").guard("id == 0").update("x = 0");
+    p.edge("wait", "cs").guard(if weak {
+        "x >= WAIT && id == pid"
+    } else {
+        "x > WAIT && id == pid"
+    });
+    p.edge("cs", "A").update("id = 0");
+    b.instances("P");
+    b.build()
+}
+
 /// The query for mutual exclusion in [`fischer`] with `n` processes:
 /// no two processes are in `cs` at once.
 pub fn fischer_mutex_query(n: i64) -> String {

@@ -3,9 +3,10 @@
 //! and must agree on every answer.
 
 use crate::ctl::{Formula, QueryError};
-use crate::model::Network;
+use crate::model::{ModelError, Network, Valuation};
 pub use crate::semantics::FaultReport;
 use crate::semantics::Trace;
+pub use crate::synthesis::{Synthesis, ValuationBox};
 use num_bigint::BigUint;
 use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
@@ -191,6 +192,9 @@ pub enum CheckError {
         /// How far the check got, in words.
         progress: String,
     },
+    /// A valuation that does not fit the network's parameters.
+    #[error("{0}")]
+    Valuation(ModelError),
     /// A bug in clocksmith: an engine produced a trace the semantics rejects,
     /// or the engines' internal invariants failed. Please report it.
     #[error("internal error (a bug in clocksmith, please report it): {0}")]
@@ -198,6 +202,10 @@ pub enum CheckError {
 }
 
 /// A model checker for CTL over a network's discrete-time semantics.
+///
+/// On a network with parameters, `check` holds when the query holds for
+/// every valuation, and the counts are over all valuations; see
+/// [`crate::synthesis`] for the meaning and for [`Checker::synthesize`].
 pub trait Checker {
     /// The network being checked.
     fn network(&self) -> &Network;
@@ -217,4 +225,40 @@ pub trait Checker {
 
     /// The number of reachable states.
     fn reachable_states(&mut self) -> Result<BigUint, CheckError>;
+
+    /// The parameter valuations for which `query` holds in the initial
+    /// state (see [`crate::synthesis`]).
+    fn synthesize(&mut self, query: &str) -> Result<Synthesis, CheckError> {
+        let f = Formula::parse(self.network(), query)?;
+        self.synthesize_formula(query, &f)
+    }
+
+    /// [`Checker::synthesize`] for a resolved formula; `text` names it.
+    fn synthesize_formula(&mut self, text: &str, f: &Formula) -> Result<Synthesis, CheckError>;
+
+    /// The verdict of `query` for the parameter valuation `v` alone: its
+    /// trace starts in `v`'s initial state, its count is of `v`'s states.
+    fn check_valuation(&mut self, query: &str, v: &Valuation) -> Result<Verdict, CheckError> {
+        let f = Formula::parse(self.network(), query)?;
+        self.check_valuation_formula(query, &f, v)
+    }
+
+    /// [`Checker::check_valuation`] for a resolved formula.
+    fn check_valuation_formula(
+        &mut self,
+        text: &str,
+        f: &Formula,
+        v: &Valuation,
+    ) -> Result<Verdict, CheckError>;
+}
+
+/// An error unless `v` is a valuation of `net`'s parameters.
+pub fn valuation_of(net: &Network, v: &Valuation) -> Result<(), CheckError> {
+    if net.is_valuation(v) {
+        Ok(())
+    } else {
+        net.with_valuation(v)
+            .map(|_| ())
+            .map_err(CheckError::Valuation)
+    }
 }

@@ -20,6 +20,7 @@ pub mod model;
 pub mod relation;
 pub mod semantics;
 pub mod syntax;
+pub mod synthesis;
 #[cfg(feature = "testing")]
 pub mod testing;
 pub mod trace;

@@ -4,10 +4,12 @@
 use super::fixpoint::{Fail, Space, Work};
 use super::Formula;
 use crate::bdd::{Backend, BddOptions};
-use crate::check::{CheckError, Checker, FaultReport, Options, Stats, TraceKind, Verdict};
+use crate::check::{
+    valuation_of, CheckError, Checker, FaultReport, Options, Stats, Synthesis, TraceKind, Verdict,
+};
 use crate::encode::expr::{Env, Evaluator};
 use crate::encode::{Encoding, Layout, OrderHint};
-use crate::model::Network;
+use crate::model::{Network, Valuation};
 use crate::relation::{build_relation, PreImage, Relation, StateSet};
 use crate::semantics::{Semantics, StepError};
 use crate::trace::extract::Extractor;
@@ -291,12 +293,14 @@ impl<'n> SymbolicChecker<'n> {
         }
     }
 
-    /// Satisfaction set of `f` and whether it holds initially, with a trace.
+    /// Satisfaction set of `f` and whether it holds initially (in the
+    /// initial state of valuation `only` if given), with a trace.
     fn run_check(
         &mut self,
         f: &Formula,
         work: &mut Work,
         want_trace: bool,
+        only: Option<&Valuation>,
     ) -> Result<(StateSet, bool, Option<Evidence>), CheckError> {
         self.raise_caps(f);
         self.ensure_reach(work)?;
@@ -328,14 +332,22 @@ impl<'n> SymbolicChecker<'n> {
         };
         let result = (|| -> Result<_, Fail> {
             let sat = sat(&mut space, &ev, &mut model.memo, f)?;
-            let init = StateSet::from_bdd(model.rel.initial.clone());
+            let init = match only {
+                None => StateSet::from_bdd(model.rel.initial.clone()),
+                Some(v) => {
+                    StateSet::from_bdd(model.enc.state_bdd(&Semantics::new(net).initial_at(v))?)
+                }
+            };
             let holds = init.is_subset(m, &sat)?;
             let trace = if want_trace {
+                // A counterexample starts where the query fails.
+                let initial = if holds { init } else { init.minus(m, &sat)? };
                 let mut ex = Extractor {
                     net,
                     caps: &caps,
                     enc: &model.enc,
                     space: &mut space,
+                    initial,
                 };
                 ex.trace_for(f, holds, &ev, &mut model.memo)?
             } else {
@@ -506,11 +518,13 @@ fn sat(
             let bad = StateSet::from_bdd(fault).intersect(m, space.reach)?;
             if !bad.is_empty() {
                 let caps = ev.enc.layout.caps.clone();
+                let initial = StateSet::from_bdd(space.rel.initial.clone());
                 let mut ex = Extractor {
                     net: ev.net,
                     caps: &caps,
                     enc: ev.enc,
                     space,
+                    initial,
                 };
                 let err = crate::trace::extract::query_fault(&mut ex, e, &bad)?;
                 return Err(Fail::Check(err));
@@ -598,7 +612,7 @@ impl Checker for SymbolicChecker<'_> {
 
     fn check_formula(&mut self, text: &str, f: &Formula) -> Result<Verdict, CheckError> {
         let mut work = Work::new(&self.options);
-        let (_, holds, trace) = self.run_check(f, &mut work, true)?;
+        let (_, holds, trace) = self.run_check(f, &mut work, true, None)?;
         let reachable_states = self.reachable_count()?;
         let stats = self.finish_stats(&work);
         Ok(Verdict::new(
@@ -613,7 +627,7 @@ impl Checker for SymbolicChecker<'_> {
 
     fn count_satisfying(&mut self, f: &Formula) -> Result<BigUint, CheckError> {
         let mut work = Work::new(&self.options);
-        let (s, _, _) = self.run_check(f, &mut work, false)?;
+        let (s, _, _) = self.run_check(f, &mut work, false, None)?;
         let model = self
             .model
             .as_ref()
@@ -634,10 +648,74 @@ impl Checker for SymbolicChecker<'_> {
         r?;
         self.reachable_count()
     }
+
+    /// One fixpoint over all valuations at once: the parameters are state
+    /// variables no transition writes and the initial set holds one state
+    /// per valuation, so `f`'s satisfaction set restricted to the initial
+    /// states, read on the parameters, is the answer.
+    fn synthesize_formula(&mut self, text: &str, f: &Formula) -> Result<Synthesis, CheckError> {
+        let mut work = Work::new(&self.options);
+        let (sat, _, _) = self.run_check(f, &mut work, false, None)?;
+        let holding = self.initially_in(&sat)?;
+        let stats = self.finish_stats(&work);
+        let total = self.net.valuation_count();
+        Ok(Synthesis::new(
+            text,
+            self.net.parameters(),
+            holding,
+            total,
+            stats,
+        ))
+    }
+
+    fn check_valuation_formula(
+        &mut self,
+        text: &str,
+        f: &Formula,
+        v: &Valuation,
+    ) -> Result<Verdict, CheckError> {
+        valuation_of(self.net, v)?;
+        let mut work = Work::new(&self.options);
+        let (_, holds, trace) = self.run_check(f, &mut work, true, Some(v))?;
+        let reachable_states = self.reachable_count_at(Some(v))?;
+        let stats = self.finish_stats(&work);
+        Ok(Verdict::new(
+            self.net,
+            text,
+            holds,
+            reachable_states,
+            trace,
+            stats,
+        ))
+    }
 }
 
 impl SymbolicChecker<'_> {
     fn reachable_count(&self) -> Result<BigUint, CheckError> {
+        self.reachable_count_at(None)
+    }
+
+    /// The valuations whose initial state lies in `sat`.
+    fn initially_in(&self, sat: &StateSet) -> Result<Vec<Valuation>, CheckError> {
+        let model = self
+            .model
+            .as_ref()
+            .ok_or_else(|| CheckError::Internal("no model".into()))?;
+        let (m, sem) = (&model.enc.manager, Semantics::new(self.net));
+        let bdd = |e: crate::bdd::BddError| CheckError::Internal(e.to_string());
+        let inside = m.and(&model.rel.initial, sat.bdd()).map_err(bdd)?;
+        let mut out = Vec::new();
+        for v in self.net.valuations() {
+            let init = model.enc.state_bdd(&sem.initial_at(&v)).map_err(bdd)?;
+            if !m.and(&init, &inside).map_err(bdd)?.is_false() {
+                out.push(v);
+            }
+        }
+        Ok(out)
+    }
+
+    /// The number of reachable states (of valuation `only`, if given).
+    fn reachable_count_at(&self, only: Option<&Valuation>) -> Result<BigUint, CheckError> {
         let model = self
             .model
             .as_ref()
@@ -649,11 +727,21 @@ impl SymbolicChecker<'_> {
         if let Some(f) = &reach.fault {
             return Err(CheckError::Fault(f.clone()));
         }
-        model
-            .enc
-            .manager
-            .sat_count(reach.all.bdd(), &model.enc.current)
-            .map_err(|e| CheckError::Internal(e.to_string()))
+        let (m, enc) = (&model.enc.manager, &model.enc);
+        let bdd = |e: crate::bdd::BddError| CheckError::Internal(e.to_string());
+        let mut set = reach.all.bdd().clone();
+        for (p, &x) in self
+            .net
+            .parameters()
+            .iter()
+            .zip(only.map_or(&[][..], |v| &v.0))
+        {
+            let eq = enc
+                .slot_eq(enc.layout.var_slot[p.var.index()], x, false)
+                .map_err(bdd)?;
+            set = m.and(&set, &eq).map_err(bdd)?;
+        }
+        m.sat_count(&set, &enc.current).map_err(bdd)
     }
 
     /// The number of breadth-first layers of the reachable set (its

@@ -24,6 +24,12 @@
 //! graph, which can be more than before for the same model. The answers
 //! to earlier queries do not change (capping is exact either way).
 //!
+//! **Parameters.** On a network with parameters the checker is a sweep: one
+//! checker per valuation, each on the network with the parameters fixed
+//! ([`Network::with_valuation`]). A query holds when it holds for every
+//! valuation (the counterexample is the first failing valuation's), counts
+//! are sums, and [`Checker::synthesize`] lists the valuations where it holds.
+//!
 //! ```
 //! use clocksmith_symbolic::check::Checker;
 //! use clocksmith_symbolic::ctl::Formula;
@@ -56,9 +62,9 @@ mod scc;
 mod store;
 mod witness;
 
-use crate::check::{CheckError, Checker, Options, Stats, Verdict};
+use crate::check::{valuation_of, CheckError, Checker, Options, Stats, Synthesis, Verdict};
 use crate::ctl::{Formula, QueryError};
-use crate::model::{ModelError, Network};
+use crate::model::{ModelError, Network, Valuation};
 use crate::semantics::Semantics;
 use graph::{Budget, Graph};
 use label::Labeller;
@@ -76,6 +82,9 @@ pub struct ExplicitChecker {
     graph: Option<Graph>,
     /// The fault met building the graph for `caps`, if any.
     fault: Option<CheckError>,
+    /// With parameters: one checker per valuation, in lexicographic order
+    /// (this checker then only delegates).
+    sweep: Vec<(Valuation, ExplicitChecker)>,
 }
 
 impl ExplicitChecker {
@@ -90,13 +99,49 @@ impl ExplicitChecker {
     /// query; `max_states` to the graph; `timeout` and `cancel` to each call
     /// separately (exploration included).
     pub fn with_options(net: &Network, options: Options) -> Result<Self, CheckError> {
+        let mut sweep = Vec::new();
+        if !net.parameters().is_empty() {
+            for v in net.valuations() {
+                let fixed = net.with_valuation(&v).map_err(CheckError::Valuation)?;
+                sweep.push((v, ExplicitChecker::with_options(&fixed, options.clone())?));
+            }
+        }
         Ok(ExplicitChecker {
             net: net.clone(),
             options,
             caps: Semantics::model_caps(net),
             graph: None,
             fault: None,
+            sweep,
         })
+    }
+
+    /// The checker of valuation `v` (this one without parameters).
+    fn instance(&mut self, v: &Valuation) -> Result<&mut ExplicitChecker, CheckError> {
+        valuation_of(&self.net, v)?;
+        if self.sweep.is_empty() {
+            return Ok(self);
+        }
+        let i = self
+            .sweep
+            .binary_search_by(|(w, _)| w.cmp(v))
+            .map_err(|_| CheckError::Internal("explicit sweep: valuation missing".into()))?;
+        Ok(&mut self.sweep[i].1)
+    }
+
+    /// Sums `count` over the sweep.
+    fn sum(
+        &mut self,
+        mut count: impl FnMut(&mut ExplicitChecker) -> Result<usize, CheckError>,
+    ) -> Result<usize, CheckError> {
+        let mut total = 0;
+        for (_, c) in &mut self.sweep {
+            total += count(c)?;
+        }
+        if let Some((_, c)) = self.sweep.first() {
+            self.caps = c.caps.clone();
+        }
+        Ok(total)
     }
 
     /// The options.
@@ -114,6 +159,9 @@ impl ExplicitChecker {
     /// The number of edges of the reachable graph (distinct pairs of states
     /// joined by a transition, a time-lock's self-loop included).
     pub fn reachable_edges(&mut self) -> Result<usize, CheckError> {
+        if !self.sweep.is_empty() {
+            return self.sum(|c| c.reachable_edges());
+        }
         let options = self.options.clone();
         let mut budget = Budget::new(&options);
         let caps = self.caps.clone();
@@ -123,6 +171,9 @@ impl ExplicitChecker {
     /// The number of reachable time-locks: states without any successor
     /// (no action and no tick), which paths treat as looping on themselves.
     pub fn time_locked_states(&mut self) -> Result<usize, CheckError> {
+        if !self.sweep.is_empty() {
+            return self.sum(|c| c.time_locked_states());
+        }
         let options = self.options.clone();
         let mut budget = Budget::new(&options);
         let caps = self.caps.clone();
@@ -205,6 +256,9 @@ impl Checker for ExplicitChecker {
     }
 
     fn check_formula(&mut self, text: &str, f: &Formula) -> Result<Verdict, CheckError> {
+        if !self.sweep.is_empty() {
+            return self.check_sweep(text, f);
+        }
         let start = Instant::now();
         let options = self.options.clone();
         let mut budget = Budget::new(&options);
@@ -237,6 +291,15 @@ impl Checker for ExplicitChecker {
     }
 
     fn count_satisfying(&mut self, f: &Formula) -> Result<BigUint, CheckError> {
+        if !self.sweep.is_empty() {
+            self.check_belongs(f)?;
+            let mut total = BigUint::default();
+            for (_, c) in &mut self.sweep {
+                total += c.count_satisfying(f)?;
+            }
+            self.caps = self.caps_for(f);
+            return Ok(total);
+        }
         let options = self.options.clone();
         let mut budget = Budget::new(&options);
         self.check_belongs(f)?;
@@ -247,9 +310,99 @@ impl Checker for ExplicitChecker {
     }
 
     fn reachable_states(&mut self) -> Result<BigUint, CheckError> {
+        if !self.sweep.is_empty() {
+            let mut total = BigUint::default();
+            for (_, c) in &mut self.sweep {
+                total += c.reachable_states()?;
+            }
+            return Ok(total);
+        }
         let options = self.options.clone();
         let mut budget = Budget::new(&options);
         let caps = self.caps.clone();
         Ok(BigUint::from(self.graph(&caps, &mut budget)?.1.len()))
+    }
+
+    fn synthesize_formula(&mut self, text: &str, f: &Formula) -> Result<Synthesis, CheckError> {
+        let start = Instant::now();
+        self.check_belongs(f)?;
+        let mut holding = Vec::new();
+        let mut iterations = 0;
+        if self.sweep.is_empty() {
+            let v = self.check_formula(text, f)?;
+            iterations += v.stats.iterations;
+            if v.holds {
+                holding.push(Valuation(Vec::new()));
+            }
+        } else {
+            for (valuation, c) in &mut self.sweep {
+                let v = c.check_formula(text, f)?;
+                iterations += v.stats.iterations;
+                if v.holds {
+                    holding.push(valuation.clone());
+                }
+            }
+            self.caps = self.caps_for(f);
+        }
+        let stats = Stats {
+            seconds: start.elapsed().as_secs_f64(),
+            iterations,
+            peak_nodes: 0,
+        };
+        let total = self.net.valuation_count();
+        Ok(Synthesis::new(
+            text,
+            self.net.parameters(),
+            holding,
+            total,
+            stats,
+        ))
+    }
+
+    fn check_valuation_formula(
+        &mut self,
+        text: &str,
+        f: &Formula,
+        v: &Valuation,
+    ) -> Result<Verdict, CheckError> {
+        self.check_belongs(f)?;
+        let verdict = self.instance(v)?.check_formula(text, f);
+        if !self.sweep.is_empty() {
+            self.caps = self.caps_for(f);
+        }
+        verdict
+    }
+}
+
+impl ExplicitChecker {
+    /// [`Checker::check_formula`] with parameters: every valuation's verdict,
+    /// combined.
+    fn check_sweep(&mut self, text: &str, f: &Formula) -> Result<Verdict, CheckError> {
+        let start = Instant::now();
+        self.check_belongs(f)?;
+        let mut count = BigUint::default();
+        let mut iterations = 0;
+        let mut first: Option<Verdict> = None;
+        let mut failing: Option<Verdict> = None;
+        for (_, c) in &mut self.sweep {
+            let v = c.check_formula(text, f)?;
+            count += &v.reachable_states;
+            iterations += v.stats.iterations;
+            if !v.holds && failing.is_none() {
+                failing = Some(v);
+            } else if first.is_none() {
+                first = Some(v);
+            }
+        }
+        self.caps = self.caps_for(f);
+        let holds = failing.is_none();
+        let shown = failing.or(first);
+        let trace = shown.and_then(|v| v.trace);
+        let stats = Stats {
+            seconds: start.elapsed().as_secs_f64(),
+            iterations,
+            peak_nodes: 0,
+        };
+        Ok(Verdict::new(&self.net, text, holds, count, trace, stats))
     }
 }

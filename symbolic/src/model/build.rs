@@ -7,8 +7,8 @@ use super::resolve::{Context, Entity, Resolver, Scope};
 use super::{
     Array, ArrayId, Channel, ChannelArray, ChannelArrayId, ChannelId, ChannelKind, ChannelRef,
     Clock, ClockId, Constant, Direction, Edge, Expr, Function, FunctionId, Interval, Location,
-    LocationId, LocationKind, Network, Process, ProcessId, Select, Sync, Table, TableId, Type, Var,
-    VarId,
+    LocationId, LocationKind, Network, Parameter, Process, ProcessId, Select, Sync, Table, TableId,
+    Type, Var, VarId,
 };
 use crate::syntax::{self, ast};
 
@@ -124,6 +124,7 @@ struct VarDecl {
 #[derive(Clone, Debug)]
 enum Decl {
     Const(String, ExprSource),
+    Param(String, ExprSource, ExprSource),
     Table(String, Vec<i64>),
     Var(VarDecl),
     Clock(String),
@@ -481,6 +482,21 @@ impl NetworkBuilder {
 
     declaration_methods!();
 
+    /// Declares a network parameter ranging over `lo..=hi` (constant
+    /// expressions): an integer fixed for a run but unknown, usable wherever
+    /// a constant is except where a single value is needed (array lengths,
+    /// ranges, initial values, `select` and `for` bounds), and never
+    /// assigned. The network then has one initial state per valuation; see
+    /// [`Network::parameters`] and [`Network::with_valuation`]. A parameter
+    /// whose range holds one value is exactly a constant. Not to be confused
+    /// with [`TemplateBuilder::param`], a template's instance parameter.
+    pub fn parameter(&mut self, name: &str, lo: impl IntoExpr, hi: impl IntoExpr) -> &mut Self {
+        self.decls
+            .0
+            .push(Decl::Param(name.into(), lo.into_source(), hi.into_source()));
+        self
+    }
+
     /// Adds an automaton (a template without parameters, instantiated once
     /// under its own name unless the system says otherwise).
     pub fn automaton(&mut self, name: &str) -> &mut TemplateBuilder {
@@ -549,6 +565,7 @@ impl NetworkBuilder {
             channel_arrays: Vec::new(),
             functions: Vec::new(),
             processes: Vec::new(),
+            parameters: Vec::new(),
             scopes: Vec::new(),
             global_scope: Scope::default(),
         };
@@ -738,6 +755,44 @@ fn declare(
                 net.constants.push(Constant {
                     name: qualified(prefix, name),
                     value: v,
+                });
+            }
+            Decl::Param(name, lo, hi) => {
+                let at = format!("{owner_desc} of parameter `{name}`");
+                let lo = scoped_constant(net, scope, pid, &at, lo)?;
+                let hi = scoped_constant(net, scope, pid, &at, hi)?;
+                if lo > hi {
+                    return Err(ModelError::EmptyRange {
+                        at,
+                        name: name.clone(),
+                        lo,
+                        hi,
+                    });
+                }
+                if lo == hi {
+                    scope.declare(&at, name, Entity::Const(lo))?;
+                    net.constants.push(Constant {
+                        name: qualified(prefix, name),
+                        value: lo,
+                    });
+                    continue;
+                }
+                let var = VarId(net.vars.len() as u32);
+                scope.declare(&at, name, Entity::NetParam(var))?;
+                net.vars.push(Var {
+                    name: qualified(prefix, name),
+                    ty: Type::Int,
+                    lo,
+                    hi,
+                    init: lo,
+                    owner: pid,
+                    array: None,
+                });
+                net.parameters.push(Parameter {
+                    name: qualified(prefix, name),
+                    var,
+                    lo,
+                    hi,
                 });
             }
             Decl::Table(name, values) => {

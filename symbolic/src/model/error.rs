@@ -224,4 +224,12 @@ pub enum ModelError {
         /// The constraint.
         constraint: String,
     },
+    /// A parameter valuation that does not fit the network's parameters.
+    #[error("{valuation:?} is not a valuation of the parameters ({parameters})")]
+    BadValuation {
+        /// The values given.
+        valuation: Vec<i64>,
+        /// The parameters and their ranges, in order.
+        parameters: String,
+    },
 }

@@ -116,6 +116,41 @@ pub struct Constant {
     pub value: i64,
 }
 
+/// A network parameter: a bounded integer fixed for a run but unknown
+/// (`param K: 1..=4;`). It is stored as the variable [`Parameter::var`],
+/// which no update may assign, so it keeps its value along every run; each
+/// initial state fixes one value (see [`Network::valuations`]). A parameter
+/// with a single value is a plain [`Constant`] instead and is not listed.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Parameter {
+    /// Its name.
+    pub name: String,
+    /// The variable holding its value.
+    pub var: VarId,
+    /// Smallest value.
+    pub lo: i64,
+    /// Largest value (clock caps count it).
+    pub hi: i64,
+}
+
+/// One value for each parameter of a network, in [`Network::parameters`]
+/// order.
+#[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub struct Valuation(pub Vec<i64>);
+
+impl Valuation {
+    /// The value of the `i`th parameter.
+    pub fn get(&self, i: usize) -> Option<i64> {
+        self.0.get(i).copied()
+    }
+}
+
+impl From<Vec<i64>> for Valuation {
+    fn from(v: Vec<i64>) -> Self {
+        Valuation(v)
+    }
+}
+
 /// A lookup table: a constant integer array.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Table {
@@ -514,6 +549,7 @@ pub struct Network {
     pub(crate) channel_arrays: Vec<ChannelArray>,
     pub(crate) functions: Vec<Function>,
     pub(crate) processes: Vec<Process>,
+    pub(crate) parameters: Vec<Parameter>,
     /// Per process: names visible in its scope, used to resolve query names.
     pub(crate) scopes: Vec<resolve::Scope>,
     pub(crate) global_scope: resolve::Scope,
@@ -523,6 +559,78 @@ impl Network {
     /// Named constants, in declaration order.
     pub fn constants(&self) -> &[Constant] {
         &self.constants
+    }
+    /// Network parameters (with more than one value), in declaration order.
+    pub fn parameters(&self) -> &[Parameter] {
+        &self.parameters
+    }
+    /// Whether `v` holds a parameter.
+    pub fn is_parameter(&self, v: VarId) -> bool {
+        self.parameters.iter().any(|p| p.var == v)
+    }
+    /// Every valuation of the parameters, in lexicographic order (one, the
+    /// empty valuation, for a network without parameters).
+    pub fn valuations(&self) -> Vec<Valuation> {
+        let mut all = vec![Vec::new()];
+        for p in &self.parameters {
+            all = all
+                .into_iter()
+                .flat_map(|prefix| {
+                    (p.lo..=p.hi).map(move |v| {
+                        let mut next = prefix.clone();
+                        next.push(v);
+                        next
+                    })
+                })
+                .collect();
+        }
+        all.into_iter().map(Valuation).collect()
+    }
+    /// The number of valuations: the product of the parameters' range sizes.
+    pub fn valuation_count(&self) -> u128 {
+        self.parameters
+            .iter()
+            .map(|p| (p.hi - p.lo + 1) as u128)
+            .product()
+    }
+    /// Whether `v` gives each parameter a value within its range.
+    pub fn is_valuation(&self, v: &Valuation) -> bool {
+        v.0.len() == self.parameters.len()
+            && self
+                .parameters
+                .iter()
+                .zip(&v.0)
+                .all(|(p, x)| (p.lo..=p.hi).contains(x))
+    }
+    /// This network with every parameter fixed at its value in `v`: each
+    /// parameter's variable gets the single value, the parameter list is
+    /// empty, and everything else (the clock caps included, computed for
+    /// the parameters' largest values) stays as it is. The fixed networks
+    /// of all valuations together have exactly the runs of this one.
+    ///
+    /// # Errors
+    /// [`ModelError::BadValuation`] if `v` is not a valuation of this network.
+    pub fn with_valuation(&self, v: &Valuation) -> Result<Network, ModelError> {
+        if !self.is_valuation(v) {
+            return Err(ModelError::BadValuation {
+                valuation: v.0.clone(),
+                parameters: self
+                    .parameters
+                    .iter()
+                    .map(|p| format!("{}: {}..={}", p.name, p.lo, p.hi))
+                    .collect::<Vec<_>>()
+                    .join(", "),
+            });
+        }
+        let mut net = self.clone();
+        for (p, &x) in self.parameters.iter().zip(&v.0) {
+            let var = &mut net.vars[p.var.index()];
+            var.lo = x;
+            var.hi = x;
+            var.init = x;
+        }
+        net.parameters.clear();
+        Ok(net)
     }
     /// Lookup tables.
     pub fn tables(&self) -> &[Table] {

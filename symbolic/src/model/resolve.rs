@@ -16,6 +16,8 @@ use std::collections::HashMap;
 pub(crate) enum Entity {
     Const(i64),
     Param(i64),
+    /// A network parameter: read like a variable, never assigned.
+    NetParam(VarId),
     Table(TableId),
     Var(VarId),
     Array(ArrayId),
@@ -32,6 +34,7 @@ impl Entity {
         match self {
             Entity::Const(_) => "constant",
             Entity::Param(_) => "template parameter",
+            Entity::NetParam(_) => "parameter",
             Entity::Table(_) => "table",
             Entity::Var(_) => "variable",
             Entity::Array(_) => "array",
@@ -260,6 +263,7 @@ impl<'a> Resolver<'a> {
                 Lookup::Entity(ent) => match ent {
                     Entity::Const(v) | Entity::Param(v) => Ok((Expr::Const(v), Type::Int)),
                     Entity::Var(v) => Ok((Expr::Var(v), self.net.var(v).ty)),
+                    Entity::NetParam(v) => Ok((Expr::Var(v), Type::Int)),
                     Entity::Clock(c) => Err(ModelError::ClockAsInteger {
                         at: self.at.clone(),
                         clock: self.net.clock(c).name.clone(),

@@ -8,7 +8,7 @@ use crate::encode::{EncodeError, Encoding, SlotId};
 use crate::model::{
     ChannelId, ChannelRef, Direction, LocationId, LocationKind, Network, ProcessId,
 };
-use crate::semantics::{Participant, State, Transition};
+use crate::semantics::{Participant, Semantics, Transition};
 use std::collections::BTreeSet;
 
 /// At most this many select valuations per edge.
@@ -154,7 +154,11 @@ pub fn build_relation(net: &Network, enc: &Encoding) -> Result<Relation, EncodeE
         }
     }
 
-    let initial = enc.state_bdd(&initial_state(net))?;
+    // One initial state per parameter valuation.
+    let mut initial = m.ff();
+    for s in Semantics::new(net).initial_states() {
+        initial = m.or(&initial, &enc.state_bdd(&s)?)?;
+    }
     let mut builder = PartitionBuilder {
         net,
         enc,
@@ -296,15 +300,6 @@ pub fn build_relation(net: &Network, enc: &Encoding) -> Result<Relation, EncodeE
         initial,
         action_enabled,
     })
-}
-
-/// The initial state: initial locations and values, clocks at 0.
-pub fn initial_state(net: &Network) -> State {
-    State {
-        locations: net.processes().iter().map(|p| p.initial).collect(),
-        vars: net.vars().iter().map(|v| v.init).collect(),
-        clocks: vec![0; net.clocks().len()],
-    }
 }
 
 struct PartitionBuilder<'a> {

@@ -122,7 +122,7 @@ pub struct Relation {
     /// current location, updates and invariants of kept transitions,
     /// invariants after a tick when time may pass).
     pub fault: Bdd,
-    /// The initial state.
+    /// The initial states (one per parameter valuation).
     pub initial: Bdd,
     /// States where some action transition exists: `⋁ en` over the action partitions.
     pub action_enabled: Bdd,

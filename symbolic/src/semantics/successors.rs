@@ -113,13 +113,48 @@ impl<'n> Semantics<'n> {
 
     /// The initial state: every process in its initial location, every
     /// variable at its initial value, every clock at 0. Invariants are not
-    /// checked in it.
+    /// checked in it. With parameters, this is the initial state of their
+    /// least values; see [`Semantics::initial_states`].
     pub fn initial(&self) -> State {
         State {
             locations: self.net.processes().iter().map(|p| p.initial).collect(),
             vars: self.net.vars().iter().map(|v| v.init).collect(),
             clocks: vec![0; self.net.clocks().len()],
         }
+    }
+
+    /// The initial state of valuation `v` of the network's parameters: as
+    /// [`Semantics::initial`], each parameter at its value in `v` (values
+    /// beyond the parameters are ignored, missing ones stay at the least).
+    pub fn initial_at(&self, v: &crate::model::Valuation) -> State {
+        let mut s = self.initial();
+        for (p, &x) in self.net.parameters().iter().zip(&v.0) {
+            s.vars[p.var.index()] = x;
+        }
+        s
+    }
+
+    /// The initial states, one per parameter valuation in the order of
+    /// [`Network::valuations`] (just [`Semantics::initial`] without parameters).
+    pub fn initial_states(&self) -> Vec<State> {
+        self.net
+            .valuations()
+            .iter()
+            .map(|v| self.initial_at(v))
+            .collect()
+    }
+
+    /// Whether `s` is an initial state: [`Semantics::initial`] except that
+    /// each parameter may have any value of its range.
+    pub fn is_initial(&self, s: &State) -> bool {
+        let mut expected = self.initial();
+        for p in self.net.parameters() {
+            match s.vars.get(p.var.index()) {
+                Some(&x) if (p.lo..=p.hi).contains(&x) => expected.vars[p.var.index()] = x,
+                _ => return false,
+            }
+        }
+        *s == expected
     }
 
     /// Checks that `s` is a state of this network with these caps.

@@ -4,9 +4,9 @@
 use super::print::query_text;
 use super::shrink::{shrink, Shrunk};
 use super::{gen_case, Case, GenConfig};
-use crate::check::{CheckError, Checker, TraceKind, Verdict};
+use crate::check::{CheckError, Checker, Synthesis, TraceKind, Verdict};
 use crate::ctl::Formula;
-use crate::model::{ChannelRef, Direction, ModelError, Network};
+use crate::model::{ChannelRef, Direction, ModelError, Network, Valuation};
 use crate::semantics::{FaultSite, Semantics, State, StepError, Trace, Transition};
 use crate::trace::replay;
 use num_bigint::BigUint;
@@ -77,6 +77,17 @@ impl Checker for Failed<'_> {
         Err(self.error.clone())
     }
     fn reachable_states(&mut self) -> Result<BigUint, CheckError> {
+        Err(self.error.clone())
+    }
+    fn synthesize_formula(&mut self, _: &str, _: &Formula) -> Result<Synthesis, CheckError> {
+        Err(self.error.clone())
+    }
+    fn check_valuation_formula(
+        &mut self,
+        _: &str,
+        _: &Formula,
+        _: &Valuation,
+    ) -> Result<Verdict, CheckError> {
         Err(self.error.clone())
     }
 }

@@ -5,7 +5,7 @@ use super::gen_net::QUERY_CLOCK_CONSTANT;
 use super::*;
 use crate::check::{CheckError, Checker, FaultReport, TraceKind, Verdict};
 use crate::ctl::Formula;
-use crate::model::{ChannelRef, EdgeId, LocationId, Network, ProcessId};
+use crate::model::{ChannelRef, EdgeId, LocationId, Network, ProcessId, Valuation};
 use crate::semantics::{Fault, FaultKind, FaultSite, Participant, State, Trace, Transition};
 use crate::syntax::ast::{BinOp, Expr, Query};
 use num_bigint::BigUint;
@@ -325,6 +325,33 @@ impl Checker for Fake<'_> {
     fn reachable_states(&mut self) -> Result<BigUint, CheckError> {
         Ok(BigUint::from(self.shape()))
     }
+    fn synthesize_formula(
+        &mut self,
+        text: &str,
+        f: &Formula,
+    ) -> Result<crate::check::Synthesis, CheckError> {
+        let holds = self.check_formula(text, f)?.holds;
+        let holding = if holds {
+            vec![Valuation(vec![])]
+        } else {
+            vec![]
+        };
+        Ok(crate::check::Synthesis::new(
+            text,
+            &[],
+            holding,
+            1,
+            Default::default(),
+        ))
+    }
+    fn check_valuation_formula(
+        &mut self,
+        text: &str,
+        f: &Formula,
+        _: &Valuation,
+    ) -> Result<Verdict, CheckError> {
+        self.check_formula(text, f)
+    }
 }
 
 fn fake(name: &str, wrong_on_broadcast: bool, bad_trace: bool) -> Engine {
@@ -411,6 +438,21 @@ impl Checker for Faulty<'_> {
         self.fault()
     }
     fn reachable_states(&mut self) -> Result<BigUint, CheckError> {
+        self.fault()
+    }
+    fn synthesize_formula(
+        &mut self,
+        _: &str,
+        _: &Formula,
+    ) -> Result<crate::check::Synthesis, CheckError> {
+        self.fault()
+    }
+    fn check_valuation_formula(
+        &mut self,
+        _: &str,
+        _: &Formula,
+        _: &Valuation,
+    ) -> Result<Verdict, CheckError> {
         self.fault()
     }
 }

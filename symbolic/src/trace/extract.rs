@@ -127,7 +127,7 @@ pub(crate) fn query_fault(
     bad: &StateSet,
 ) -> Result<CheckError, Fail> {
     let internal = |m: &str| Fail::Check(CheckError::Internal(m.into()));
-    let init = ex.init()?;
+    let init = ex.initial.clone();
     let reach = ex.space.reach.clone();
     let path = ex
         .shortest(&init, &reach, bad)?
@@ -159,15 +159,15 @@ pub(crate) struct Extractor<'a, 's> {
     pub caps: &'a [i64],
     pub enc: &'a Encoding,
     pub space: &'a mut Space<'s>,
+    /// The initial states traces may start from: all of them, or (for a
+    /// counterexample) those where the query fails.
+    pub initial: StateSet,
 }
 
 impl Extractor<'_, '_> {
+    /// One of the initial states traces may start from.
     pub fn init(&self) -> Result<State, Fail> {
-        pick(
-            self.net,
-            self.enc,
-            &StateSet::from_bdd(self.space.rel.initial.clone()),
-        )
+        pick(self.net, self.enc, &self.initial)
     }
 
     fn fair(&self, s: &StateSet) -> Result<StateSet, Fail> {
@@ -177,17 +177,18 @@ impl Extractor<'_, '_> {
         })
     }
 
-    /// A shortest sequence of states from `from` through `through` to `to`
-    /// (the last state in `to`, every earlier one in `through`).
+    /// A shortest sequence of states from a state of `from` through
+    /// `through` to `to` (the last state in `to`, every earlier one in
+    /// `through`).
     pub fn shortest(
         &mut self,
-        from: &State,
+        from: &StateSet,
         through: &StateSet,
         to: &StateSet,
     ) -> Result<Option<Vec<State>>, Fail> {
         let m = self.space.m;
         let rel = self.space.rel;
-        let start = StateSet::from_bdd(self.enc.state_bdd(from)?);
+        let start = from.clone();
         let mut layers = vec![start.clone()];
         let mut seen = start;
         loop {
@@ -271,8 +272,9 @@ impl Extractor<'_, '_> {
                 return Ok((states, k));
             }
             seen.insert(cur.clone(), states.len() - 1);
+            let from = StateSet::from_bdd(self.enc.state_bdd(&cur)?);
             let path = self
-                .shortest(&cur, z, &q)?
+                .shortest(&from, z, &q)?
                 .ok_or_else(|| internal("a fair EG state without a path to a tick"))?;
             states.extend(path.into_iter().skip(1));
             let before = states
@@ -299,6 +301,7 @@ impl Extractor<'_, '_> {
         let m = self.space.m;
         let reach = self.space.reach.clone();
         let init = self.init()?;
+        let starts = self.initial.clone();
         let mut sat = |g: &Formula, space: &mut Space<'_>| sat_of(space, ev, memo, g);
         let (kind, states, loop_start) = match (f, holds) {
             (Formula::Ef(p), true) | (Formula::Ag(p), false) => {
@@ -310,7 +313,7 @@ impl Extractor<'_, '_> {
                 } else {
                     TraceKind::Counterexample
                 };
-                let Some(path) = self.shortest(&init, &reach, &target)? else {
+                let Some(path) = self.shortest(&starts, &reach, &target)? else {
                     return Ok(None);
                 };
                 (kind, path, None)
@@ -319,7 +322,7 @@ impl Extractor<'_, '_> {
                 let sp = sat(p, self.space)?;
                 let sq = sat(q, self.space)?;
                 let target = self.fair(&sq)?;
-                let Some(path) = self.shortest(&init, &sp, &target)? else {
+                let Some(path) = self.shortest(&starts, &sp, &target)? else {
                     return Ok(None);
                 };
                 (TraceKind::Witness, path, None)
@@ -373,7 +376,7 @@ impl Extractor<'_, '_> {
                 let nq = self.space.not(&sq)?;
                 let stuck = self.space.not(&sp)?.intersect(m, &nq)?;
                 let stuck = self.fair(&stuck)?;
-                match self.shortest(&init, &nq, &stuck)? {
+                match self.shortest(&starts, &nq, &stuck)? {
                     Some(path) => (TraceKind::Counterexample, path, None),
                     None => {
                         let z = self.space.eg(&nq)?;
@@ -388,7 +391,7 @@ impl Extractor<'_, '_> {
                 let nq = self.space.not(&sq)?;
                 let z = self.space.eg(&nq)?;
                 let bad = sp.intersect(m, &z)?;
-                let Some(prefix) = self.shortest(&init, &reach, &bad)? else {
+                let Some(prefix) = self.shortest(&starts, &reach, &bad)? else {
                     return Ok(None);
                 };
                 let (states, k) = self.lasso(prefix, &z)?;

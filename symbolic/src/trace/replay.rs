@@ -7,7 +7,7 @@ use thiserror::Error;
 /// Why a trace is not a run of the network.
 #[derive(Clone, Debug, PartialEq, Eq, Error)]
 pub enum ReplayError {
-    /// The first state is not the initial state.
+    /// The first state is not an initial state (one per parameter valuation).
     #[error("the trace does not start in the initial state")]
     NotInitial,
     /// A state of the trace is not a state of the network.
@@ -51,8 +51,8 @@ pub enum ReplayError {
 }
 
 /// Checks that `trace` is a run of `net` under the semantics with clock
-/// caps `caps` (see [`Semantics::with_caps`]): it starts in the initial
-/// state, every step is a transition enabled in the state before it and
+/// caps `caps` (see [`Semantics::with_caps`]): it starts in an initial
+/// state (the initial state of some parameter valuation), every step is a transition enabled in the state before it and
 /// leads to the state after it ([`Transition::Stutter`](crate::semantics::Transition::Stutter) only in a
 /// time-lock, back to the same state), and, for a lasso, the last state
 /// equals the state at `loop_start` with at least one step in between.
@@ -66,7 +66,7 @@ pub fn replay(net: &Network, caps: &[i64], trace: &Trace) -> Result<(), ReplayEr
         sem.validate(s)
             .map_err(|error| ReplayError::InvalidState { index, error })?;
     }
-    if trace.initial != sem.initial() {
+    if !sem.is_initial(&trace.initial) {
         return Err(ReplayError::NotInitial);
     }
     let mut prev = &trace.initial;
