@@ -25,10 +25,10 @@
 //! BDD backend.
 
 use clocksmith_symbolic::bdd::Backend;
-use clocksmith_symbolic::check::{CheckError, Checker, Options, Verdict};
+use clocksmith_symbolic::check::{CheckError, Checker, Options, Synthesis, Verdict};
 use clocksmith_symbolic::ctl::{Formula, QueryError, Reachability};
 use clocksmith_symbolic::explicit::ExplicitChecker;
-use clocksmith_symbolic::model::Network;
+use clocksmith_symbolic::model::{Network, Valuation};
 use clocksmith_symbolic::relation::PreImage;
 use clocksmith_symbolic::syntax::ast::{BinOp, Expr, Path, ProcRef, Query};
 use clocksmith_symbolic::testing::{
@@ -112,6 +112,17 @@ impl Checker for FreshPerQuestion<'_> {
     }
     fn reachable_states(&mut self) -> Result<BigUint, CheckError> {
         self.checker()?.reachable_states()
+    }
+    fn synthesize_formula(&mut self, text: &str, f: &Formula) -> Result<Synthesis, CheckError> {
+        self.checker()?.synthesize_formula(text, f)
+    }
+    fn check_valuation_formula(
+        &mut self,
+        text: &str,
+        f: &Formula,
+        v: &Valuation,
+    ) -> Result<Verdict, CheckError> {
+        self.checker()?.check_valuation_formula(text, f, v)
     }
 }
 

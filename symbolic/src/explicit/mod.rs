@@ -129,19 +129,43 @@ impl ExplicitChecker {
         Ok(&mut self.sweep[i].1)
     }
 
-    /// Sums `count` over the sweep.
-    fn sum(
+    /// `ask` of every valuation's checker, with its valuation. A model
+    /// error in any valuation is the answer, reported for the one closest to
+    /// its initial state (the first such valuation on a tie), as the
+    /// symbolic checker, which searches all valuations at once, reports it.
+    fn each<T>(
         &mut self,
-        mut count: impl FnMut(&mut ExplicitChecker) -> Result<usize, CheckError>,
-    ) -> Result<usize, CheckError> {
-        let mut total = 0;
-        for (_, c) in &mut self.sweep {
-            total += count(c)?;
+        mut ask: impl FnMut(&mut ExplicitChecker) -> Result<T, CheckError>,
+    ) -> Result<Vec<(Valuation, T)>, CheckError> {
+        let mut out = Vec::new();
+        let mut fault: Option<CheckError> = None;
+        for (v, c) in &mut self.sweep {
+            match ask(c) {
+                Ok(t) => out.push((v.clone(), t)),
+                Err(CheckError::Fault(r)) => {
+                    let closer = match &fault {
+                        Some(CheckError::Fault(f)) => r.trace.steps.len() < f.trace.steps.len(),
+                        _ => true,
+                    };
+                    if closer {
+                        fault = Some(CheckError::Fault(r));
+                    }
+                }
+                Err(e) => return Err(e),
+            }
         }
         if let Some((_, c)) = self.sweep.first() {
             self.caps = c.caps.clone();
         }
-        Ok(total)
+        fault.map_or(Ok(out), Err)
+    }
+
+    /// Sums `count` over the sweep.
+    fn sum(
+        &mut self,
+        count: impl FnMut(&mut ExplicitChecker) -> Result<usize, CheckError>,
+    ) -> Result<usize, CheckError> {
+        Ok(self.each(count)?.into_iter().map(|(_, n)| n).sum())
     }
 
     /// The options.
@@ -293,12 +317,8 @@ impl Checker for ExplicitChecker {
     fn count_satisfying(&mut self, f: &Formula) -> Result<BigUint, CheckError> {
         if !self.sweep.is_empty() {
             self.check_belongs(f)?;
-            let mut total = BigUint::default();
-            for (_, c) in &mut self.sweep {
-                total += c.count_satisfying(f)?;
-            }
-            self.caps = self.caps_for(f);
-            return Ok(total);
+            let counts = self.each(|c| c.count_satisfying(f))?;
+            return Ok(counts.into_iter().map(|(_, n)| n).sum());
         }
         let options = self.options.clone();
         let mut budget = Budget::new(&options);
@@ -311,11 +331,8 @@ impl Checker for ExplicitChecker {
 
     fn reachable_states(&mut self) -> Result<BigUint, CheckError> {
         if !self.sweep.is_empty() {
-            let mut total = BigUint::default();
-            for (_, c) in &mut self.sweep {
-                total += c.reachable_states()?;
-            }
-            return Ok(total);
+            let counts = self.each(|c| c.reachable_states())?;
+            return Ok(counts.into_iter().map(|(_, n)| n).sum());
         }
         let options = self.options.clone();
         let mut budget = Budget::new(&options);
@@ -335,14 +352,12 @@ impl Checker for ExplicitChecker {
                 holding.push(Valuation(Vec::new()));
             }
         } else {
-            for (valuation, c) in &mut self.sweep {
-                let v = c.check_formula(text, f)?;
+            for (valuation, v) in self.each(|c| c.check_formula(text, f))? {
                 iterations += v.stats.iterations;
                 if v.holds {
-                    holding.push(valuation.clone());
+                    holding.push(valuation);
                 }
             }
-            self.caps = self.caps_for(f);
         }
         let stats = Stats {
             seconds: start.elapsed().as_secs_f64(),
@@ -384,8 +399,7 @@ impl ExplicitChecker {
         let mut iterations = 0;
         let mut first: Option<Verdict> = None;
         let mut failing: Option<Verdict> = None;
-        for (_, c) in &mut self.sweep {
-            let v = c.check_formula(text, f)?;
+        for (_, v) in self.each(|c| c.check_formula(text, f))? {
             count += &v.reachable_states;
             iterations += v.stats.iterations;
             if !v.holds && failing.is_none() {
@@ -394,7 +408,6 @@ impl ExplicitChecker {
                 first = Some(v);
             }
         }
-        self.caps = self.caps_for(f);
         let holds = failing.is_none();
         let shown = failing.or(first);
         let trace = shown.and_then(|v| v.trace);

@@ -551,7 +551,14 @@ pub fn check_trace(
         })
         .collect();
     let caps = &bound[..];
-    let init = initial_state(net);
+    // With parameters, any valuation's initial state.
+    let mut init = initial_state(net);
+    for p in net.parameters() {
+        match trace.initial.vars.get(p.var.index()) {
+            Some(&x) if (p.lo..=p.hi).contains(&x) => init.vars[p.var.index()] = x,
+            _ => {}
+        }
+    }
     if trace.initial != init {
         return Err(format!(
             "starts in {:?}, not the initial state {init:?}",

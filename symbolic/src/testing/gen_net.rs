@@ -88,6 +88,8 @@ struct Scope {
     folded: Vec<(String, i64, i64)>,
     /// Read-only integers known only at run time (selects, function parameters).
     locals: Vec<(String, i64, i64)>,
+    /// Network parameters (read-only, fixed per run), also clock bounds.
+    params: Vec<(String, i64, i64)>,
     tables: Vec<(String, i64)>,
     int_fn: Option<String>,
     bool_fn: Option<String>,
@@ -138,6 +140,7 @@ impl Gen<'_> {
             if s.folded.is_empty() { 0 } else { 1 },
             if s.locals.is_empty() { 0 } else { 2 },
             3,
+            if s.params.is_empty() { 0 } else { 3 },
         ];
         match self.weighted(&w) {
             0 => name(&self.pick(&s.ints).name),
@@ -148,7 +151,8 @@ impl Gen<'_> {
             }
             2 => name(&self.pick(&s.folded).0),
             3 => name(&self.pick(&s.locals).0),
-            _ => int(self.int(-2, 3)),
+            4 => int(self.int(-2, 3)),
+            _ => name(&self.pick(&s.params).0),
         }
     }
 
@@ -235,7 +239,9 @@ impl Gen<'_> {
             .filter(|v| v.hi <= MODEL_CLOCK_CONSTANT)
             .cloned()
             .collect::<Vec<_>>();
-        let bound = if !small_var.is_empty() && self.chance(0.2) {
+        let bound = if !s.params.is_empty() && self.chance(0.4) {
+            name(&self.pick(&s.params).0)
+        } else if !small_var.is_empty() && self.chance(0.2) {
             name(&self.pick(&small_var).name)
         } else {
             int(self.int(0, MODEL_CLOCK_CONSTANT))
@@ -746,6 +752,20 @@ pub fn gen_network(rng: &mut StdRng, config: &GenConfig) -> NetDesc {
         });
     }
 
+    // Parameters: one or two, small ranges within the clock constants.
+    if config.parameters {
+        for name in ["PA", "PB"] {
+            let (lo, hi) = g.pick(&[(0, 1), (1, 2), (0, 2), (1, 3)]);
+            if (name == "PA" || g.chance(0.5)) && budget.take((hi - lo + 1) as u64) {
+                net.decls.push(DeclDesc::Param {
+                    name: name.into(),
+                    lo,
+                    hi,
+                });
+            }
+        }
+    }
+
     // Constants, a table, channels.
     if g.chance(0.3) {
         net.decls.push(DeclDesc::Const {
@@ -932,6 +952,7 @@ fn add_decls(s: &mut Scope, decls: &[DeclDesc]) {
     for d in decls {
         match d {
             DeclDesc::Const { name, value } => s.folded.push((name.clone(), *value, *value)),
+            DeclDesc::Param { name, lo, hi } => s.params.push((name.clone(), *lo, *hi)),
             DeclDesc::Int { name, lo, hi, .. } => s.ints.push(IntVar {
                 name: name.clone(),
                 lo: *lo,

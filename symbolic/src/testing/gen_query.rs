@@ -27,7 +27,9 @@ fn vocab(net: &NetDesc) -> Vocab {
             })
         };
         match d {
-            DeclDesc::Int { name, lo, hi, .. } => v.ints.push((path(name), *lo, *hi)),
+            DeclDesc::Int { name, lo, hi, .. } | DeclDesc::Param { name, lo, hi } => {
+                v.ints.push((path(name), *lo, *hi))
+            }
             DeclDesc::Bool { name, .. } => v.bools.push(path(name)),
             DeclDesc::IntArray { name, lo, hi, init } => {
                 for i in 0..init.len() {

@@ -42,6 +42,8 @@ macro_rules! impl_declare {
                     DeclDesc::Const { name, value } => {
                         self.constant(name, *value);
                     }
+                    // Network-level only: lowered by `NetDesc::load`.
+                    DeclDesc::Param { .. } => {}
                     DeclDesc::Int { name, lo, hi, init } => {
                         self.int(name, *lo, *hi, *init);
                     }
@@ -104,7 +106,12 @@ impl NetDesc {
     fn load(&self, form: Form) -> NetworkBuilder {
         let mut b = NetworkBuilder::new();
         for d in &self.decls {
-            b.declare(d, form);
+            match d {
+                DeclDesc::Param { name, lo, hi } => {
+                    b.parameter(name, *lo, *hi);
+                }
+                _ => b.declare(d, form),
+            }
         }
         for t in &self.templates {
             let tb = b.template(&t.name);

@@ -101,6 +101,15 @@ pub enum DeclDesc {
         /// Value.
         value: i64,
     },
+    /// A network parameter `param name: lo..=hi` (global only).
+    Param {
+        /// Name.
+        name: String,
+        /// Smallest value.
+        lo: i64,
+        /// Largest value.
+        hi: i64,
+    },
     /// A bounded integer `name: lo..=hi = init`.
     Int {
         /// Name.
@@ -176,6 +185,7 @@ impl DeclDesc {
     pub fn name(&self) -> &str {
         match self {
             DeclDesc::Const { name, .. }
+            | DeclDesc::Param { name, .. }
             | DeclDesc::Int { name, .. }
             | DeclDesc::Bool { name, .. }
             | DeclDesc::IntArray { name, .. }
@@ -270,6 +280,10 @@ pub struct GenConfig {
     pub queries: usize,
     /// Maximum nesting depth of CTL operators in a query.
     pub query_depth: u32,
+    /// Whether networks get one or two network parameters (read in guards,
+    /// invariants, clock bounds, updates and queries). Off by default, so
+    /// that the seeds of the other campaigns keep their cases.
+    pub parameters: bool,
 }
 
 impl Default for GenConfig {
@@ -279,11 +293,20 @@ impl Default for GenConfig {
             state_budget: 20_000,
             queries: 4,
             query_depth: 3,
+            parameters: false,
         }
     }
 }
 
 impl GenConfig {
+    /// The default configuration with network parameters (for synthesis).
+    pub fn with_parameters() -> Self {
+        GenConfig {
+            parameters: true,
+            ..GenConfig::default()
+        }
+    }
+
     /// The default configuration without model errors (for law tests).
     pub fn without_faults() -> Self {
         GenConfig {

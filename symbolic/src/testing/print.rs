@@ -225,6 +225,9 @@ fn type_text(t: Type) -> &'static str {
 fn write_decl(out: &mut String, on: &str, d: &DeclDesc) {
     let _ = match d {
         DeclDesc::Const { name, value } => writeln!(out, "{on}.constant({name:?}, {value});"),
+        DeclDesc::Param { name, lo, hi } => {
+            writeln!(out, "{on}.parameter({name:?}, {lo}, {hi});")
+        }
         DeclDesc::Int { name, lo, hi, init } => {
             writeln!(out, "{on}.int({name:?}, {lo}, {hi}, {init});")
         }
