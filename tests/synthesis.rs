@@ -196,3 +196,54 @@ fn parameters_cannot_be_assigned_or_size_an_array() {
     assert_eq!(s.valuations(), e.valuations());
     assert_eq!(s.valuations(), &[Valuation(vec![0]), Valuation(vec![2])]);
 }
+
+#[test]
+fn the_dsl_declares_parameters_like_the_builder() {
+    let top = 3;
+    let dsl = clocksmith::network! {
+        const LO: i32 = 1;
+        param REQ: LO..={ top };
+        param WAIT: 1..=3;
+        param ONE: 2..=2;
+        var id: 0..=2 = 0;
+        template P(pid: 1..=2) {
+            clock x;
+            init location A;
+            location req { invariant: x <= REQ }
+            location wait;
+            location cs;
+            edge A -> req { guard: id == 0, update: { x = 0; } }
+            edge req -> wait { guard: x <= REQ, update: { x = 0; id = pid; } }
+            edge wait -> req { guard: id == 0, update: { x = 0; } }
+            edge wait -> cs { guard: x > WAIT && id == pid && ONE == 2 }
+            edge cs -> A { update: { id = 0; } }
+        }
+    }
+    .unwrap();
+    let mut b = NetworkBuilder::new();
+    b.constant("LO", 1)
+        .parameter("REQ", "LO", 3)
+        .parameter("WAIT", 1, 3)
+        .parameter("ONE", 2, 2)
+        .int("id", 0, 2, 0);
+    let p = b.template("P");
+    p.param("pid", 1, 2);
+    p.clock("x");
+    p.location("A").initial();
+    p.location("req").invariant("x <= REQ");
+    p.location("wait");
+    p.location("cs");
+    p.edge("A", "req").guard("id == 0").update("x = 0");
+    p.edge("req", "wait")
+        .guard("x <= REQ")
+        .update("x = 0; id = pid");
+    p.edge("wait", "req").guard("id == 0").update("x = 0");
+    p.edge("wait", "cs")
+        .guard("x > WAIT && id == pid && ONE == 2");
+    p.edge("cs", "A").update("id = 0");
+    b.instances("P");
+    assert_eq!(dsl, b.build().unwrap());
+    assert_eq!(dsl.parameters().len(), 2);
+    let safe = synthesize(&dsl, &fischer_mutex_query(2));
+    assert_eq!(safe.count(), 6); // REQ <= WAIT over 1..=3
+}

@@ -75,6 +75,7 @@ pub struct Network {
 /// A declaration, global or local to a template.
 pub enum Decl {
     Const(ConstDecl),
+    Param(ParamDecl),
     Table(TableDecl),
     Var(Box<VarDecl>),
     Clock(Ident),
@@ -87,6 +88,7 @@ impl Decl {
     pub fn name(&self) -> &Ident {
         match self {
             Decl::Const(c) => &c.name,
+            Decl::Param(p) => &p.name,
             Decl::Table(t) => &t.name,
             Decl::Var(v) => &v.name,
             Decl::Clock(c) => c,
@@ -100,6 +102,12 @@ impl Decl {
 pub struct ConstDecl {
     pub name: Ident,
     pub value: Expr,
+}
+
+/// `param NAME: LO..=HI;`: a network parameter.
+pub struct ParamDecl {
+    pub name: Ident,
+    pub range: Range,
 }
 
 /// `const NAME: [i32; LEN] = [..] | [v; n] | { rust };`

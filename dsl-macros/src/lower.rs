@@ -153,6 +153,7 @@ impl Lower<'_> {
         let n = lit(name, name.span());
         let kind = match d {
             Decl::Const(_) | Decl::Table(_) => "constant",
+            Decl::Param(_) => "parameter",
             Decl::Var(_) => "variable",
             Decl::Clock(_) => "clock",
             Decl::Chan(_) => "channel",
@@ -194,6 +195,10 @@ impl Lower<'_> {
                     }
                 };
                 quote!(table(#n, #values))
+            }
+            Decl::Param(param) => {
+                let (lo, hi) = self.bounds(&param.range);
+                quote!(parameter(#n, #lo, #hi))
             }
             Decl::Var(v) => self.var(&n, v),
             Decl::Clock(_) => quote!(clock(#n)),

@@ -14,6 +14,7 @@ use syn::{braced, bracketed, parenthesized, Ident, Token};
 
 mod kw {
     syn::custom_keyword!(var);
+    syn::custom_keyword!(param);
     syn::custom_keyword!(clock);
     syn::custom_keyword!(chan);
     syn::custom_keyword!(broadcast);
@@ -71,6 +72,7 @@ impl Parse for Network {
             } else {
                 la.peek(Token![const]);
                 la.peek(kw::var);
+                la.peek(kw::param);
                 la.peek(kw::clock);
                 la.peek(kw::chan);
                 la.peek(Token![fn]);
@@ -91,6 +93,7 @@ impl Parse for Network {
 fn starts_decl(input: ParseStream) -> bool {
     input.peek(Token![const])
         || input.peek(kw::var)
+        || input.peek(kw::param)
         || input.peek(kw::clock)
         || input.peek(kw::chan)
         || input.peek(kw::broadcast)
@@ -104,6 +107,9 @@ fn parse_decl(input: ParseStream, cx: &mut Cx) -> syn::Result<Vec<Decl>> {
     }
     if input.peek(kw::var) {
         return parse_var(input, cx).map(|d| vec![Decl::Var(Box::new(d))]);
+    }
+    if input.peek(kw::param) {
+        return parse_param(input, cx).map(|d| vec![Decl::Param(d)]);
     }
     if input.peek(kw::clock) {
         input.parse::<kw::clock>()?;
@@ -172,6 +178,24 @@ fn parse_const(input: ParseStream, cx: &mut Cx) -> syn::Result<Decl> {
     input.parse::<Token![;]>()?;
     let value = expr(cx, &value);
     Ok(Decl::Const(ConstDecl { name, value }))
+}
+
+/// `param NAME: LO..=HI;` (or `LO..HI`).
+fn parse_param(input: ParseStream, cx: &mut Cx) -> syn::Result<ParamDecl> {
+    input.parse::<kw::param>()?;
+    let name: Ident = input.parse()?;
+    input.parse::<Token![:]>()?;
+    let range: syn::Expr = input.parse()?;
+    input.parse::<Token![;]>()?;
+    let message =
+        format!("the values of parameter `{name}` are a range: write `param {name}: lo..=hi;`");
+    match strip(&range) {
+        syn::Expr::Range(r) if r.start.is_some() && r.end.is_some() => {
+            let range = self::range(cx, r).ok_or_else(|| syn::Error::new_spanned(r, &message))?;
+            Ok(ParamDecl { name, range })
+        }
+        other => Err(syn::Error::new_spanned(other, message)),
+    }
 }
 
 fn check_int_type(cx: &mut Cx, ty: &Ident, message: &str) {

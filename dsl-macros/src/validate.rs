@@ -112,6 +112,11 @@ enum LocalKind {
 enum Entity {
     Const(Option<i64>),
     Param,
+    /// A network parameter; `known` if its range is known now (and has
+    /// more than one value: a single value makes it a constant).
+    NetParam {
+        known: bool,
+    },
     Table(Option<i64>),
     Var {
         ty: Ty,
@@ -136,6 +141,7 @@ impl Entity {
         match self {
             Entity::Const(_) => "a constant",
             Entity::Param => "a template parameter",
+            Entity::NetParam { .. } => "a network parameter, fixed for a run",
             Entity::Table(_) => "a table",
             Entity::Var { array: Some(_), .. } => "an array",
             Entity::Var { .. } => "a variable",
@@ -360,6 +366,23 @@ impl Validator {
             Decl::Const(c) => {
                 self.integer(&cx, &c.value);
                 Entity::Const(cx.fold(&c.value))
+            }
+            Decl::Param(p) => {
+                if global.is_some() {
+                    self.error(
+                        Sp::of(&p.name),
+                        format!(
+                            "parameter `{}` is declared in a template: network parameters are \
+                             global, declare it before the automata",
+                            p.name
+                        ),
+                    );
+                }
+                match self.range(&cx, &p.range, &p.name) {
+                    Some((lo, hi)) if lo == hi => Entity::Const(Some(lo)),
+                    Some(_) => Entity::NetParam { known: true },
+                    None => Entity::NetParam { known: false },
+                }
             }
             Decl::Table(t) => self.table(&cx, t),
             Decl::Var(v) => self.var(&cx, v),
@@ -1312,6 +1335,18 @@ impl Validator {
                 T::Any
             }
             Some(Entity::Const(_)) | Some(Entity::Param) => T::Int,
+            Some(Entity::NetParam { known }) => {
+                if cx.mode == Mode::Constant && *known {
+                    self.error(
+                        Sp::of(n),
+                        format!(
+                            "`{n}` is a network parameter with more than one value; a value \
+                             known when the model is built is needed here"
+                        ),
+                    );
+                }
+                T::Int
+            }
             Some(Entity::Local { ty, .. }) => {
                 let ty = *ty;
                 if cx.mode == Mode::Constant {

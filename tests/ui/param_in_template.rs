@@ -1,0 +1,10 @@
+use clocksmith::network;
+
+fn main() {
+    let _ = network! {
+        automaton A {
+            param K: 1..=3;
+            init location L;
+        }
+    };
+}

@@ -1,0 +1,10 @@
+use clocksmith::network;
+
+fn main() {
+    let _ = network! {
+        param K: 3;
+        automaton A {
+            init location L;
+        }
+    };
+}
