@@ -10,6 +10,8 @@
 //! cargo run --release --example line_tracer -- --los 170 --ros 170
 //! cargo run --release --example line_tracer -- --ds 4 --plot ds4.svg --plot-query 8
 //! cargo run --release --example line_tracer -- --interleave --json
+//! cargo run --release --example line_tracer -- --synthesize --synthesize-plot safe.svg
+//! cargo run --release --example line_tracer -- --synthesize-bench 5
 //! ```
 
 use clap::{Parser, ValueEnum};
@@ -73,6 +75,18 @@ struct Args {
     /// Transitions of the simulated run to plot.
     #[arg(long, value_name = "N", default_value_t = 1200)]
     steps: usize,
+    /// Instead of the table: the valuations of ds ∈ 1..=6, da ∈ 1..=4 and
+    /// the sensor distance ∈ 100..=200 (step 10, both sensors) for which
+    /// query 8 and `A[] not C.unwanted` hold (parameter synthesis).
+    #[arg(long)]
+    synthesize: bool,
+    /// With --synthesize: draw the safe region to this SVG file.
+    #[arg(long, value_name = "FILE.svg", requires = "synthesize")]
+    synthesize_plot: Option<PathBuf>,
+    /// Instead of the table: time the synthesis on both engines, N runs
+    /// each, and print the medians and their ratio.
+    #[arg(long, value_name = "N", conflicts_with = "synthesize")]
+    synthesize_bench: Option<usize>,
     /// Seed of the simulated run (it matters only with --interleave: the
     /// model with the tie-break has one run).
     #[arg(long, value_name = "N", default_value_t = 1)]
@@ -219,6 +233,16 @@ fn checker(engine: Engine, net: &Network) -> Result<Box<dyn Checker + '_>, Check
 fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     let start = Instant::now();
     let p = params(args);
+    if args.synthesize {
+        return Ok(synthesis::run(
+            args.engine,
+            &p,
+            args.synthesize_plot.as_deref(),
+        )?);
+    }
+    if let Some(n) = args.synthesize_bench {
+        return Ok(synthesis::bench(&p, n)?);
+    }
     let net = line_tracer(&p).map_err(|e| format!("the parameters make no model: {e}"))?;
     // The paper's verdicts are about parameters; MODEL.md's about this model
     // with the tie-break.
@@ -483,6 +507,9 @@ fn print_table(
     println!();
     println!("reachable states: {reachable} (explored in {reachability_seconds:.3} s)");
 }
+
+#[path = "line_tracer/synthesis.rs"]
+mod synthesis;
 
 /// The robot's path in the plane, drawn with plotters.
 mod plot {

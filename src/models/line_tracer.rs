@@ -7,7 +7,9 @@
 //! pseudo-sine table [`SIN`].
 //!
 //! [`line_tracer`] builds the network for a [`Params`] (whose default is the
-//! paper's Table 5); [`queries`] lists the paper's ten queries and this
+//! paper's Table 5); [`line_tracer_space`] the same network with the sensor
+//! delay, the actuator delay and the sensor distance as network parameters
+//! over a [`Space`], for parameter synthesis; [`queries`] lists the paper's ten queries and this
 //! crate's extras, each with the paper's verdict and the verdict MODEL.md §3
 //! gives for the three parameter sets of [`ParamSet`].
 //!
@@ -163,6 +165,46 @@ impl fmt::Display for ParamSet {
     }
 }
 
+/// The parameter ranges of [`line_tracer_space`]: the sensor delay `DS`,
+/// the actuator delay `DA` and `K`, with both sensors at distance
+/// `step * K` (so that a step of 10 is expressible).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Space {
+    /// Range of `DS`, inclusive.
+    pub ds: (i64, i64),
+    /// Range of `DA`, inclusive.
+    pub da: (i64, i64),
+    /// Range of `K`, inclusive.
+    pub k: (i64, i64),
+    /// The sensor distance per unit of `K`.
+    pub step: i64,
+}
+
+impl Space {
+    /// The grid of the synthesis experiment: ds ∈ 1..=6, da ∈ 1..=4 and
+    /// the sensor distance ∈ 100..=200 in steps of 10 (K ∈ 10..=20).
+    pub const PAPER: Space = Space {
+        ds: (1, 6),
+        da: (1, 4),
+        k: (10, 20),
+        step: 10,
+    };
+
+    /// The sensor distance of `k`.
+    pub fn distance(&self, k: i64) -> i64 {
+        self.step * k
+    }
+}
+
+/// How the sensor distances enter the model: `step * K + offset` for each
+/// sensor, with `K` in `k`. A single valuation (`k` one value) is a constant.
+#[derive(Clone, Copy, Debug)]
+struct Distances {
+    k: (i64, i64),
+    left: (i64, i64),
+    right: (i64, i64),
+}
+
 /// The colour (`BLACK` = 1, `WHITE` = 0) under a sensor at `s` from the
 /// pose `(y, theta)`, as the model's `updateL`/`updateR` compute it.
 fn colour(p: &Params, y: i64, theta: i64, s: Sensor) -> i64 {
@@ -183,8 +225,74 @@ fn colour(p: &Params, y: i64, theta: i64, s: Sensor) -> i64 {
 /// A [`ModelError`] when the parameters do not make a model: an initial
 /// pose outside the variables' ranges, a negative delay, a zero wheel base.
 pub fn line_tracer(p: &Params) -> Result<Network, ModelError> {
-    let sl0 = colour(p, p.y0, p.theta0, p.left_sensor);
-    let sr0 = colour(p, p.y0, p.theta0, p.right_sensor);
+    let d = Distances {
+        k: (0, 0),
+        left: (0, p.left_sensor.distance),
+        right: (0, p.right_sensor.distance),
+    };
+    build(p, (p.ds, p.ds), (p.da, p.da), d)
+}
+
+/// The line tracer of [`line_tracer`] with network parameters `DS` (the
+/// sensor delay), `DA` (the actuator delay) and `K` (both sensors at
+/// distance `space.step * K`) over `space`; every other value from `p`
+/// (whose `ds`, `da` and sensor distances are ignored). A parameter whose
+/// range has one value is a constant, so `DS = p.ds`, `DA = p.da` and
+/// `step * K` equal to `p`'s distances give exactly [`line_tracer`]'s runs.
+///
+/// ```
+/// use clocksmith::models::line_tracer::{line_tracer_space, Params, Space};
+/// let space = Space { ds: (1, 6), da: (1, 1), k: (18, 18), step: 10 };
+/// let net = line_tracer_space(&Params::default(), &space).unwrap();
+/// assert_eq!(net.parameters().len(), 1); // DS; DA and K are constants
+/// ```
+///
+/// # Errors
+/// As [`line_tracer`]; and a [`ModelError::ConstantEvaluation`] if the
+/// colour under a sensor at the initial pose is not the same for every
+/// distance of the range (the initial colours are constants of the model).
+pub fn line_tracer_space(p: &Params, space: &Space) -> Result<Network, ModelError> {
+    let d = Distances {
+        k: space.k,
+        left: (space.step, 0),
+        right: (space.step, 0),
+    };
+    build(p, space.ds, space.da, d)
+}
+
+/// The colour under `sensor` (at `distance(k)`) at the initial pose, the
+/// same for every `k` of the range.
+fn initial_colour(
+    p: &Params,
+    name: &str,
+    sensor: Sensor,
+    (step, offset): (i64, i64),
+    (lo, hi): (i64, i64),
+) -> Result<i64, ModelError> {
+    let at = |k: i64| {
+        let s = Sensor {
+            distance: step * k + offset,
+            ..sensor
+        };
+        colour(p, p.y0, p.theta0, s)
+    };
+    let first = at(lo);
+    match (lo..=hi).find(|&k| at(k) != first) {
+        None => Ok(first),
+        Some(k) => Err(ModelError::ConstantEvaluation {
+            at: format!("line tracer, initial colour under the {name} sensor"),
+            expr: format!("distance {} * K + {}", step, offset),
+            reason: format!(
+                "the colour at the initial pose differs between K = {lo} and K = {k}; \
+                 the initial colours must not depend on the parameters"
+            ),
+        }),
+    }
+}
+
+fn build(p: &Params, ds: (i64, i64), da: (i64, i64), d: Distances) -> Result<Network, ModelError> {
+    let sl0 = initial_colour(p, "left", p.left_sensor, d.left, d.k)?;
+    let sr0 = initial_colour(p, "right", p.right_sensor, d.right, d.k)?;
     let sin: &[i64] = &SIN;
     // `({ p.interleave } || u == 0)` is the controller's tie-break `u == 0`
     // (K11), or `true` in the plain-interleaving variant. It comes first in
@@ -194,14 +302,18 @@ pub fn line_tracer(p: &Params) -> Result<Network, ModelError> {
         // ---- constants (Table 5; LL/LA = los, RL/RA = ros) ----
         const WC: i32 = { p.track_width };      // black iff |y| <= WC/2
         const W: i32 = { p.wheel_base };        // distance between the wheels
-        const LL: i32 = { p.left_sensor.distance };
+        // Sensor distances `LSTEP * K + LOFF` and `RSTEP * K + ROFF`.
+        const LSTEP: i32 = { d.left.0 };
+        const LOFF: i32 = { d.left.1 };
+        const RSTEP: i32 = { d.right.0 };
+        const ROFF: i32 = { d.right.1 };
         const LA: i32 = { p.left_sensor.angle };
-        const RL: i32 = { p.right_sensor.distance };
         const RA: i32 = { p.right_sensor.angle };
         const HS: i32 = { p.high_speed };
         const LS: i32 = { p.low_speed };
-        const DS: i32 = { p.ds };               // sensor delay
-        const DA: i32 = { p.da };               // actuator delay
+        param DS: { ds.0 }..={ ds.1 };          // sensor delay
+        param DA: { da.0 }..={ da.1 };          // actuator delay
+        param K: { d.k.0 }..={ d.k.1 };         // sensor distance, see LSTEP
         const DT: i32 = { p.dt };               // sleep time of the control loop
         const P: i32 = 1;                       // period of the update automaton
         const PI100: i32 = 314;                 // 100 * pi
@@ -243,8 +355,8 @@ pub fn line_tracer(p: &Params) -> Result<Network, ModelError> {
         }
         // The sensors' x coordinates (slx, srx) do not matter on a straight
         // course: only their y coordinates decide the colours.
-        fn update_l() { sl = on_line(y + LL * sin_t(norm(theta + LA)) / 100); }
-        fn update_r() { sr = on_line(y + RL * sin_t(norm(theta + RA)) / 100); }
+        fn update_l() { sl = on_line(y + (LSTEP * K + LOFF) * sin_t(norm(theta + LA)) / 100); }
+        fn update_r() { sr = on_line(y + (RSTEP * K + ROFF) * sin_t(norm(theta + RA)) / 100); }
 
         // The controller: sample, (ds) decide, (da) motors react, sleep dt.
         automaton C {

@@ -14,7 +14,11 @@
 //!   valuations (the sum of the instances' counts);
 //! - `synthesize(q)` gives the valuations where `q` holds, and
 //!   [`Synthesis::counterexample`] the run showing why it fails for one
-//!   outside the set.
+//!   outside the set. A valuation whose instance commits a model error (an
+//!   update out of range, …) is not in the set: it is listed apart
+//!   ([`Synthesis::faulty`]), and its "counterexample" is the model error
+//!   with its trace. (`check` on the whole network reports such an error
+//!   instead of a verdict.)
 //!
 //! Clock caps are computed once for the parameters' largest values, so
 //! every instance is checked with the same caps.
@@ -31,6 +35,8 @@ pub struct Synthesis {
     parameters: Vec<Parameter>,
     /// Sorted, without duplicates.
     holding: Vec<Valuation>,
+    /// Valuations with a reachable model error; sorted.
+    faulty: Vec<Valuation>,
     total: u128,
     /// Figures of the whole synthesis.
     pub stats: Stats,
@@ -66,23 +72,33 @@ impl ValuationBox {
 
 impl Synthesis {
     /// The synthesis result for `query` over `parameters`: `holding` are the
-    /// valuations where it holds (any order), `total` the number of valuations.
+    /// valuations where it holds and `faulty` those with a model error (any
+    /// order), `total` the number of valuations.
     pub fn new(
         query: &str,
         parameters: &[Parameter],
         mut holding: Vec<Valuation>,
+        mut faulty: Vec<Valuation>,
         total: u128,
         stats: Stats,
     ) -> Synthesis {
         holding.sort();
         holding.dedup();
+        faulty.sort();
+        faulty.dedup();
         Synthesis {
             query: query.to_string(),
             parameters: parameters.to_vec(),
             holding,
+            faulty,
             total,
             stats,
         }
+    }
+
+    /// The valuations whose instance commits a model error (never in the set).
+    pub fn faulty(&self) -> &[Valuation] {
+        &self.faulty
     }
 
     /// The query synthesized for.
@@ -115,7 +131,8 @@ impl Synthesis {
         self.holding.binary_search(v).is_ok()
     }
 
-    /// The valuations outside the set, in lexicographic order.
+    /// The valuations outside the set (the faulty ones included), in
+    /// lexicographic order.
     pub fn failing(&self) -> Vec<Valuation> {
         all_valuations(&self.parameters)
             .into_iter()
@@ -192,7 +209,8 @@ impl Synthesis {
     }
 
     /// The verdict of the query for `v` alone, with its counterexample (or
-    /// `None` if the query holds for `v`). `checker` must be a checker of
+    /// `None` if the query holds for `v`); for a [faulty](Self::faulty) `v`,
+    /// the model error with its trace, as [`CheckError::Fault`]. `checker` must be a checker of
     /// the network this synthesis is about.
     ///
     /// # Errors
@@ -261,6 +279,9 @@ impl fmt::Display for Synthesis {
             self.count(),
             self.total
         )?;
+        if !self.faulty.is_empty() {
+            write!(f, " ({} with a model error)", self.faulty.len())?;
+        }
         for b in self.boxes() {
             f.write_str("\n  ")?;
             if b.ranges.is_empty() {
@@ -307,7 +328,7 @@ mod tests {
             .into_iter()
             .filter(|v| v.0[0] <= v.0[1])
             .collect();
-        let s = Synthesis::new("q", &ps, holding.clone(), 9, Stats::default());
+        let s = Synthesis::new("q", &ps, holding.clone(), vec![], 9, Stats::default());
         assert_eq!(s.count(), 6);
         assert_eq!(s.failing().len(), 3);
         let boxes = s.boxes();

@@ -45,7 +45,7 @@ fn kind(e: &CheckError) -> &'static str {
 fn symbolic_synthesis_equals_the_explicit_sweep() {
     let (first, cases) = (first_seed_from_env(), cases_from_env(CASES));
     let config = GenConfig::with_parameters();
-    let (mut parametric, mut compared, mut split) = (0, 0, 0);
+    let (mut parametric, mut compared, mut split, mut faulty) = (0, 0, 0, 0);
     for seed in first..first + cases {
         let case = gen_case(seed, &config);
         let net = case
@@ -70,11 +70,25 @@ fn symbolic_synthesis_equals_the_explicit_sweep() {
             };
             compared += 1;
             assert_eq!(s.valuations(), e.valuations(), "{}", here());
+            assert_eq!(s.faulty(), e.faulty(), "{}", here());
+            // A faulty valuation: the same model error, as close, on both.
+            if let Some(v) = s.faulty().first() {
+                let depth = |c: &mut dyn Checker| match c.check_valuation_formula(&text, &f, v) {
+                    Err(CheckError::Fault(r)) => r.trace.steps.len(),
+                    other => panic!("{}: {other:?}", here()),
+                };
+                assert_eq!(depth(&mut sym), depth(&mut exp), "{}", here());
+            }
             assert_eq!(s.total(), e.total(), "{}", here());
             split += (s.count() > 0 && (s.count() as u128) < s.total()) as u32;
+            faulty += (!s.faulty().is_empty() && s.faulty().len() as u128 != s.total()) as u32;
             // The first valuation outside the set: same verdict and count
             // on both engines, and a counterexample run of that valuation.
-            let Some(v) = s.failing().into_iter().next() else {
+            let Some(v) = s
+                .failing()
+                .into_iter()
+                .find(|v| s.faulty().binary_search(v).is_err())
+            else {
                 continue;
             };
             let a = s.counterexample(&mut sym, &v).unwrap().unwrap();
@@ -93,7 +107,7 @@ fn symbolic_synthesis_equals_the_explicit_sweep() {
     }
     eprintln!(
         "{cases} cases, {parametric} with parameters, {compared} syntheses compared, \
-         {split} with valuations on both sides"
+         {split} with valuations on both sides, {faulty} with some valuations faulty"
     );
     // The generator must actually exercise parameters.
     assert!(cases < 50 || parametric as u64 * 2 > cases);

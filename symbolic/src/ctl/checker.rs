@@ -272,8 +272,9 @@ impl<'n> SymbolicChecker<'n> {
             return Ok(());
         }
         let m = &model.enc.manager;
+        let init = StateSet::from_bdd(model.rel.initial.clone());
         let r = reachability(
-            net, &caps, &model.enc, &model.rel, work, time_div, how, strategy,
+            net, &caps, &model.enc, &model.rel, init, work, time_div, how, strategy,
         );
         match r {
             Ok(reach) => {
@@ -293,14 +294,12 @@ impl<'n> SymbolicChecker<'n> {
         }
     }
 
-    /// Satisfaction set of `f` and whether it holds initially (in the
-    /// initial state of valuation `only` if given), with a trace.
+    /// Satisfaction set of `f` and whether it holds initially, with a trace.
     fn run_check(
         &mut self,
         f: &Formula,
         work: &mut Work,
         want_trace: bool,
-        only: Option<&Valuation>,
     ) -> Result<(StateSet, bool, Option<Evidence>), CheckError> {
         self.raise_caps(f);
         self.ensure_reach(work)?;
@@ -332,12 +331,7 @@ impl<'n> SymbolicChecker<'n> {
         };
         let result = (|| -> Result<_, Fail> {
             let sat = sat(&mut space, &ev, &mut model.memo, f)?;
-            let init = match only {
-                None => StateSet::from_bdd(model.rel.initial.clone()),
-                Some(v) => {
-                    StateSet::from_bdd(model.enc.state_bdd(&Semantics::new(net).initial_at(v))?)
-                }
-            };
+            let init = StateSet::from_bdd(model.rel.initial.clone());
             let holds = init.is_subset(m, &sat)?;
             let trace = if want_trace {
                 // A counterexample starts where the query fails.
@@ -369,9 +363,14 @@ fn work_error(m: &crate::bdd::Manager, f: Fail) -> CheckError {
 /// partitions in turn, `N := N ∪ (post_p(N) ∖ R)`, `R := R ∪ N`, starting
 /// from the previous iteration's new states; it stops when an iteration
 /// adds nothing.
-fn chained(enc: &Encoding, rel: &Relation, work: &mut Work) -> Result<StateSet, Fail> {
+fn chained(
+    enc: &Encoding,
+    rel: &Relation,
+    init: &StateSet,
+    work: &mut Work,
+) -> Result<StateSet, Fail> {
     let m = &enc.manager;
-    let mut all = StateSet::from_bdd(rel.initial.clone());
+    let mut all = init.clone();
     let mut frontier = all.clone();
     let mut k = 0usize;
     while !frontier.is_empty() {
@@ -398,20 +397,20 @@ fn reachability(
     caps: &[i64],
     enc: &Encoding,
     rel: &Relation,
+    init: StateSet,
     work: &mut Work,
     time_divergence: bool,
     how: PreImage,
     strategy: Reachability,
 ) -> Result<Reach, Fail> {
     let m = &enc.manager;
-    let init = StateSet::from_bdd(rel.initial.clone());
     let fault = StateSet::from_bdd(rel.fault.clone());
     let mut all = init.clone();
     let mut frontier = init.clone();
-    let mut layers = vec![init];
+    let mut layers = vec![init.clone()];
     let mut done = false;
     if strategy == Reachability::Chaining {
-        let r = chained(enc, rel, work)?;
+        let r = chained(enc, rel, &init, work)?;
         if r.intersect(m, &fault)?.is_empty() {
             all = r;
             done = true;
@@ -612,7 +611,7 @@ impl Checker for SymbolicChecker<'_> {
 
     fn check_formula(&mut self, text: &str, f: &Formula) -> Result<Verdict, CheckError> {
         let mut work = Work::new(&self.options);
-        let (_, holds, trace) = self.run_check(f, &mut work, true, None)?;
+        let (_, holds, trace) = self.run_check(f, &mut work, true)?;
         let reachable_states = self.reachable_count()?;
         let stats = self.finish_stats(&work);
         Ok(Verdict::new(
@@ -627,7 +626,7 @@ impl Checker for SymbolicChecker<'_> {
 
     fn count_satisfying(&mut self, f: &Formula) -> Result<BigUint, CheckError> {
         let mut work = Work::new(&self.options);
-        let (s, _, _) = self.run_check(f, &mut work, false, None)?;
+        let (s, _, _) = self.run_check(f, &mut work, false)?;
         let model = self
             .model
             .as_ref()
@@ -653,16 +652,40 @@ impl Checker for SymbolicChecker<'_> {
     /// variables no transition writes and the initial set holds one state
     /// per valuation, so `f`'s satisfaction set restricted to the initial
     /// states, read on the parameters, is the answer.
+    ///
+    /// Where some valuations commit a model error, those are found by one
+    /// forward search that stops at faults, and the fixpoint is computed
+    /// from the other valuations' initial states.
     fn synthesize_formula(&mut self, text: &str, f: &Formula) -> Result<Synthesis, CheckError> {
         let mut work = Work::new(&self.options);
-        let (sat, _, _) = self.run_check(f, &mut work, false, None)?;
-        let holding = self.initially_in(&sat)?;
+        self.raise_caps(f);
+        self.ensure_reach(&mut work)?;
+        let faults = self
+            .model
+            .as_ref()
+            .and_then(|m| m.reach.as_ref())
+            .is_some_and(|r| r.fault.is_some());
+        let (holding, faulty) = if faults {
+            let faulty = self.faulting_valuations(&mut work)?;
+            let clean: Vec<Valuation> = self
+                .net
+                .valuations()
+                .into_iter()
+                .filter(|v| faulty.binary_search(v).is_err())
+                .collect();
+            let (sat, ..) = self.check_from(f, &mut work, &clean, false)?;
+            (self.initially_in(&sat)?, faulty)
+        } else {
+            let (sat, _, _) = self.run_check(f, &mut work, false)?;
+            (self.initially_in(&sat)?, Vec::new())
+        };
         let stats = self.finish_stats(&work);
         let total = self.net.valuation_count();
         Ok(Synthesis::new(
             text,
             self.net.parameters(),
             holding,
+            faulty,
             total,
             stats,
         ))
@@ -676,8 +699,8 @@ impl Checker for SymbolicChecker<'_> {
     ) -> Result<Verdict, CheckError> {
         valuation_of(self.net, v)?;
         let mut work = Work::new(&self.options);
-        let (_, holds, trace) = self.run_check(f, &mut work, true, Some(v))?;
-        let reachable_states = self.reachable_count_at(Some(v))?;
+        let (_, holds, reachable_states, trace) =
+            self.check_from(f, &mut work, std::slice::from_ref(v), true)?;
         let stats = self.finish_stats(&work);
         Ok(Verdict::new(
             self.net,
@@ -691,8 +714,122 @@ impl Checker for SymbolicChecker<'_> {
 }
 
 impl SymbolicChecker<'_> {
-    fn reachable_count(&self) -> Result<BigUint, CheckError> {
-        self.reachable_count_at(None)
+    /// `f` checked from the initial states of `valuations` alone: their
+    /// reachable set, the satisfaction set within it, whether every one of
+    /// them satisfies `f`, the number of their reachable states, and a
+    /// trace (if `want_trace`) from one where `f` fails (or any, if it
+    /// holds). The cached reachable set is not used, so a model error
+    /// reachable only from other valuations does not matter.
+    fn check_from(
+        &mut self,
+        f: &Formula,
+        work: &mut Work,
+        valuations: &[Valuation],
+        want_trace: bool,
+    ) -> Result<(StateSet, bool, BigUint, Option<Evidence>), CheckError> {
+        self.raise_caps(f);
+        self.ensure_model(work)?;
+        let (net, caps) = (self.net, self.caps.clone());
+        let (time_div, how) = (self.options.time_divergence, self.symbolic.pre_image);
+        let strategy = self.symbolic.reachability;
+        let model = self
+            .model
+            .as_ref()
+            .ok_or_else(|| CheckError::Internal("no model after encoding".into()))?;
+        let (m, enc) = (&model.enc.manager, &model.enc);
+        let result = (|| -> Result<_, Fail> {
+            let sem = Semantics::new(net);
+            let mut init = m.ff();
+            for v in valuations {
+                init = m.or(&init, &enc.state_bdd(&sem.initial_at(v))?)?;
+            }
+            let init = StateSet::from_bdd(init);
+            let reach = reachability(
+                net,
+                &caps,
+                enc,
+                &model.rel,
+                init.clone(),
+                work,
+                time_div,
+                how,
+                strategy,
+            )?;
+            if let Some(fault) = reach.fault {
+                return Err(Fail::Check(CheckError::Fault(fault)));
+            }
+            let count = m.sat_count(reach.all.bdd(), &enc.current)?;
+            let mut space = Space {
+                m,
+                rel: &model.rel,
+                reach: &reach.all,
+                dead: &reach.dead,
+                fair: reach.fair.as_ref(),
+                how,
+                work,
+            };
+            let ev = Evaluator { net, enc };
+            let mut memo = HashMap::new();
+            let sat = sat(&mut space, &ev, &mut memo, f)?;
+            let holds = init.is_subset(m, &sat)?;
+            let trace = if want_trace {
+                let initial = if holds { init } else { init.minus(m, &sat)? };
+                let mut ex = Extractor {
+                    net,
+                    caps: &caps,
+                    enc,
+                    space: &mut space,
+                    initial,
+                };
+                ex.trace_for(f, holds, &ev, &mut memo)?
+            } else {
+                None
+            };
+            Ok((sat, holds, count, trace))
+        })();
+        result.map_err(|e| work_error(m, e))
+    }
+
+    /// The valuations from whose initial state a model error is reachable
+    /// (sorted): one forward search over all valuations that does not expand
+    /// the states where a transition faults.
+    fn faulting_valuations(&mut self, work: &mut Work) -> Result<Vec<Valuation>, CheckError> {
+        let model = self
+            .model
+            .as_ref()
+            .ok_or_else(|| CheckError::Internal("no model".into()))?;
+        let (m, enc, rel) = (&model.enc.manager, &model.enc, &model.rel);
+        let result = (|| -> Result<_, Fail> {
+            let fault = StateSet::from_bdd(rel.fault.clone());
+            let mut all = StateSet::from_bdd(rel.initial.clone());
+            let mut frontier = all.clone();
+            let mut bad = StateSet::from_bdd(m.ff());
+            let mut k = 0usize;
+            while !frontier.is_empty() {
+                k += 1;
+                work.step(m, || format!("fault search layer {k}"))?;
+                bad = bad.union(m, &frontier.intersect(m, &fault)?)?;
+                let expand = frontier.minus(m, &fault)?;
+                let new = rel.post_of(m, &rel.partitions, &expand)?.minus(m, &all)?;
+                all = all.union(m, &new)?;
+                frontier = new;
+            }
+            // Parameters never change: a bad state's parameters are its
+            // valuation's.
+            let mut out = Vec::new();
+            for v in self.net.valuations() {
+                let mut at = bad.bdd().clone();
+                for (p, &x) in self.net.parameters().iter().zip(&v.0) {
+                    let eq = enc.slot_eq(enc.layout.var_slot[p.var.index()], x, false)?;
+                    at = m.and(&at, &eq)?;
+                }
+                if !at.is_false() {
+                    out.push(v);
+                }
+            }
+            Ok(out)
+        })();
+        result.map_err(|e| work_error(m, e))
     }
 
     /// The valuations whose initial state lies in `sat`.
@@ -714,8 +851,7 @@ impl SymbolicChecker<'_> {
         Ok(out)
     }
 
-    /// The number of reachable states (of valuation `only`, if given).
-    fn reachable_count_at(&self, only: Option<&Valuation>) -> Result<BigUint, CheckError> {
+    fn reachable_count(&self) -> Result<BigUint, CheckError> {
         let model = self
             .model
             .as_ref()
@@ -727,21 +863,11 @@ impl SymbolicChecker<'_> {
         if let Some(f) = &reach.fault {
             return Err(CheckError::Fault(f.clone()));
         }
-        let (m, enc) = (&model.enc.manager, &model.enc);
-        let bdd = |e: crate::bdd::BddError| CheckError::Internal(e.to_string());
-        let mut set = reach.all.bdd().clone();
-        for (p, &x) in self
-            .net
-            .parameters()
-            .iter()
-            .zip(only.map_or(&[][..], |v| &v.0))
-        {
-            let eq = enc
-                .slot_eq(enc.layout.var_slot[p.var.index()], x, false)
-                .map_err(bdd)?;
-            set = m.and(&set, &eq).map_err(bdd)?;
-        }
-        m.sat_count(&set, &enc.current).map_err(bdd)
+        model
+            .enc
+            .manager
+            .sat_count(reach.all.bdd(), &model.enc.current)
+            .map_err(|e| CheckError::Internal(e.to_string()))
     }
 
     /// The number of breadth-first layers of the reachable set (its

@@ -343,21 +343,33 @@ impl Checker for ExplicitChecker {
     fn synthesize_formula(&mut self, text: &str, f: &Formula) -> Result<Synthesis, CheckError> {
         let start = Instant::now();
         self.check_belongs(f)?;
-        let mut holding = Vec::new();
+        let (mut holding, mut faulty) = (Vec::new(), Vec::new());
         let mut iterations = 0;
         if self.sweep.is_empty() {
-            let v = self.check_formula(text, f)?;
-            iterations += v.stats.iterations;
-            if v.holds {
-                holding.push(Valuation(Vec::new()));
+            match self.check_formula(text, f) {
+                Ok(v) => {
+                    iterations += v.stats.iterations;
+                    if v.holds {
+                        holding.push(Valuation(Vec::new()));
+                    }
+                }
+                Err(CheckError::Fault(_)) => faulty.push(Valuation(Vec::new())),
+                Err(e) => return Err(e),
             }
         } else {
-            for (valuation, v) in self.each(|c| c.check_formula(text, f))? {
-                iterations += v.stats.iterations;
-                if v.holds {
-                    holding.push(valuation);
+            for (valuation, c) in &mut self.sweep {
+                match c.check_formula(text, f) {
+                    Ok(v) => {
+                        iterations += v.stats.iterations;
+                        if v.holds {
+                            holding.push(valuation.clone());
+                        }
+                    }
+                    Err(CheckError::Fault(_)) => faulty.push(valuation.clone()),
+                    Err(e) => return Err(e),
                 }
             }
+            self.caps = self.caps_for(f);
         }
         let stats = Stats {
             seconds: start.elapsed().as_secs_f64(),
@@ -369,6 +381,7 @@ impl Checker for ExplicitChecker {
             text,
             self.net.parameters(),
             holding,
+            faulty,
             total,
             stats,
         ))

@@ -340,6 +340,7 @@ impl Checker for Fake<'_> {
             text,
             &[],
             holding,
+            vec![],
             1,
             Default::default(),
         ))
