@@ -4,10 +4,12 @@
 use super::fixpoint::{Fail, Space, Work};
 use super::Formula;
 use crate::bdd::{Backend, BddOptions};
-use crate::check::{CheckError, Checker, FaultReport, Options, Stats, TraceKind, Verdict};
+use crate::check::{
+    valuation_of, CheckError, Checker, FaultReport, Options, Stats, Synthesis, TraceKind, Verdict,
+};
 use crate::encode::expr::{Env, Evaluator};
 use crate::encode::{Encoding, Layout, OrderHint};
-use crate::model::Network;
+use crate::model::{Network, Valuation};
 use crate::relation::{build_relation, PreImage, Relation, StateSet};
 use crate::semantics::{Semantics, StepError};
 use crate::trace::extract::Extractor;
@@ -270,8 +272,9 @@ impl<'n> SymbolicChecker<'n> {
             return Ok(());
         }
         let m = &model.enc.manager;
+        let init = StateSet::from_bdd(model.rel.initial.clone());
         let r = reachability(
-            net, &caps, &model.enc, &model.rel, work, time_div, how, strategy,
+            net, &caps, &model.enc, &model.rel, init, work, time_div, how, strategy,
         );
         match r {
             Ok(reach) => {
@@ -331,11 +334,14 @@ impl<'n> SymbolicChecker<'n> {
             let init = StateSet::from_bdd(model.rel.initial.clone());
             let holds = init.is_subset(m, &sat)?;
             let trace = if want_trace {
+                // A counterexample starts where the query fails.
+                let initial = if holds { init } else { init.minus(m, &sat)? };
                 let mut ex = Extractor {
                     net,
                     caps: &caps,
                     enc: &model.enc,
                     space: &mut space,
+                    initial,
                 };
                 ex.trace_for(f, holds, &ev, &mut model.memo)?
             } else {
@@ -357,9 +363,14 @@ fn work_error(m: &crate::bdd::Manager, f: Fail) -> CheckError {
 /// partitions in turn, `N := N ∪ (post_p(N) ∖ R)`, `R := R ∪ N`, starting
 /// from the previous iteration's new states; it stops when an iteration
 /// adds nothing.
-fn chained(enc: &Encoding, rel: &Relation, work: &mut Work) -> Result<StateSet, Fail> {
+fn chained(
+    enc: &Encoding,
+    rel: &Relation,
+    init: &StateSet,
+    work: &mut Work,
+) -> Result<StateSet, Fail> {
     let m = &enc.manager;
-    let mut all = StateSet::from_bdd(rel.initial.clone());
+    let mut all = init.clone();
     let mut frontier = all.clone();
     let mut k = 0usize;
     while !frontier.is_empty() {
@@ -386,20 +397,20 @@ fn reachability(
     caps: &[i64],
     enc: &Encoding,
     rel: &Relation,
+    init: StateSet,
     work: &mut Work,
     time_divergence: bool,
     how: PreImage,
     strategy: Reachability,
 ) -> Result<Reach, Fail> {
     let m = &enc.manager;
-    let init = StateSet::from_bdd(rel.initial.clone());
     let fault = StateSet::from_bdd(rel.fault.clone());
     let mut all = init.clone();
     let mut frontier = init.clone();
-    let mut layers = vec![init];
+    let mut layers = vec![init.clone()];
     let mut done = false;
     if strategy == Reachability::Chaining {
-        let r = chained(enc, rel, work)?;
+        let r = chained(enc, rel, &init, work)?;
         if r.intersect(m, &fault)?.is_empty() {
             all = r;
             done = true;
@@ -506,11 +517,13 @@ fn sat(
             let bad = StateSet::from_bdd(fault).intersect(m, space.reach)?;
             if !bad.is_empty() {
                 let caps = ev.enc.layout.caps.clone();
+                let initial = StateSet::from_bdd(space.rel.initial.clone());
                 let mut ex = Extractor {
                     net: ev.net,
                     caps: &caps,
                     enc: ev.enc,
                     space,
+                    initial,
                 };
                 let err = crate::trace::extract::query_fault(&mut ex, e, &bad)?;
                 return Err(Fail::Check(err));
@@ -634,9 +647,210 @@ impl Checker for SymbolicChecker<'_> {
         r?;
         self.reachable_count()
     }
+
+    /// One fixpoint over all valuations at once: the parameters are state
+    /// variables no transition writes and the initial set holds one state
+    /// per valuation, so `f`'s satisfaction set restricted to the initial
+    /// states, read on the parameters, is the answer.
+    ///
+    /// Where some valuations commit a model error, those are found by one
+    /// forward search that stops at faults, and the fixpoint is computed
+    /// from the other valuations' initial states.
+    fn synthesize_formula(&mut self, text: &str, f: &Formula) -> Result<Synthesis, CheckError> {
+        let mut work = Work::new(&self.options);
+        self.raise_caps(f);
+        self.ensure_reach(&mut work)?;
+        let faults = self
+            .model
+            .as_ref()
+            .and_then(|m| m.reach.as_ref())
+            .is_some_and(|r| r.fault.is_some());
+        let (holding, faulty) = if faults {
+            let faulty = self.faulting_valuations(&mut work)?;
+            let clean: Vec<Valuation> = self
+                .net
+                .valuations()
+                .into_iter()
+                .filter(|v| faulty.binary_search(v).is_err())
+                .collect();
+            let (sat, ..) = self.check_from(f, &mut work, &clean, false)?;
+            (self.initially_in(&sat)?, faulty)
+        } else {
+            let (sat, _, _) = self.run_check(f, &mut work, false)?;
+            (self.initially_in(&sat)?, Vec::new())
+        };
+        let stats = self.finish_stats(&work);
+        let total = self.net.valuation_count();
+        Ok(Synthesis::new(
+            text,
+            self.net.parameters(),
+            holding,
+            faulty,
+            total,
+            stats,
+        ))
+    }
+
+    fn check_valuation_formula(
+        &mut self,
+        text: &str,
+        f: &Formula,
+        v: &Valuation,
+    ) -> Result<Verdict, CheckError> {
+        valuation_of(self.net, v)?;
+        let mut work = Work::new(&self.options);
+        let (_, holds, reachable_states, trace) =
+            self.check_from(f, &mut work, std::slice::from_ref(v), true)?;
+        let stats = self.finish_stats(&work);
+        Ok(Verdict::new(
+            self.net,
+            text,
+            holds,
+            reachable_states,
+            trace,
+            stats,
+        ))
+    }
 }
 
 impl SymbolicChecker<'_> {
+    /// `f` checked from the initial states of `valuations` alone: their
+    /// reachable set, the satisfaction set within it, whether every one of
+    /// them satisfies `f`, the number of their reachable states, and a
+    /// trace (if `want_trace`) from one where `f` fails (or any, if it
+    /// holds). The cached reachable set is not used, so a model error
+    /// reachable only from other valuations does not matter.
+    fn check_from(
+        &mut self,
+        f: &Formula,
+        work: &mut Work,
+        valuations: &[Valuation],
+        want_trace: bool,
+    ) -> Result<(StateSet, bool, BigUint, Option<Evidence>), CheckError> {
+        self.raise_caps(f);
+        self.ensure_model(work)?;
+        let (net, caps) = (self.net, self.caps.clone());
+        let (time_div, how) = (self.options.time_divergence, self.symbolic.pre_image);
+        let strategy = self.symbolic.reachability;
+        let model = self
+            .model
+            .as_ref()
+            .ok_or_else(|| CheckError::Internal("no model after encoding".into()))?;
+        let (m, enc) = (&model.enc.manager, &model.enc);
+        let result = (|| -> Result<_, Fail> {
+            let sem = Semantics::new(net);
+            let mut init = m.ff();
+            for v in valuations {
+                init = m.or(&init, &enc.state_bdd(&sem.initial_at(v))?)?;
+            }
+            let init = StateSet::from_bdd(init);
+            let reach = reachability(
+                net,
+                &caps,
+                enc,
+                &model.rel,
+                init.clone(),
+                work,
+                time_div,
+                how,
+                strategy,
+            )?;
+            if let Some(fault) = reach.fault {
+                return Err(Fail::Check(CheckError::Fault(fault)));
+            }
+            let count = m.sat_count(reach.all.bdd(), &enc.current)?;
+            let mut space = Space {
+                m,
+                rel: &model.rel,
+                reach: &reach.all,
+                dead: &reach.dead,
+                fair: reach.fair.as_ref(),
+                how,
+                work,
+            };
+            let ev = Evaluator { net, enc };
+            let mut memo = HashMap::new();
+            let sat = sat(&mut space, &ev, &mut memo, f)?;
+            let holds = init.is_subset(m, &sat)?;
+            let trace = if want_trace {
+                let initial = if holds { init } else { init.minus(m, &sat)? };
+                let mut ex = Extractor {
+                    net,
+                    caps: &caps,
+                    enc,
+                    space: &mut space,
+                    initial,
+                };
+                ex.trace_for(f, holds, &ev, &mut memo)?
+            } else {
+                None
+            };
+            Ok((sat, holds, count, trace))
+        })();
+        result.map_err(|e| work_error(m, e))
+    }
+
+    /// The valuations from whose initial state a model error is reachable
+    /// (sorted): one forward search over all valuations that does not expand
+    /// the states where a transition faults.
+    fn faulting_valuations(&mut self, work: &mut Work) -> Result<Vec<Valuation>, CheckError> {
+        let model = self
+            .model
+            .as_ref()
+            .ok_or_else(|| CheckError::Internal("no model".into()))?;
+        let (m, enc, rel) = (&model.enc.manager, &model.enc, &model.rel);
+        let result = (|| -> Result<_, Fail> {
+            let fault = StateSet::from_bdd(rel.fault.clone());
+            let mut all = StateSet::from_bdd(rel.initial.clone());
+            let mut frontier = all.clone();
+            let mut bad = StateSet::from_bdd(m.ff());
+            let mut k = 0usize;
+            while !frontier.is_empty() {
+                k += 1;
+                work.step(m, || format!("fault search layer {k}"))?;
+                bad = bad.union(m, &frontier.intersect(m, &fault)?)?;
+                let expand = frontier.minus(m, &fault)?;
+                let new = rel.post_of(m, &rel.partitions, &expand)?.minus(m, &all)?;
+                all = all.union(m, &new)?;
+                frontier = new;
+            }
+            // Parameters never change: a bad state's parameters are its
+            // valuation's.
+            let mut out = Vec::new();
+            for v in self.net.valuations() {
+                let mut at = bad.bdd().clone();
+                for (p, &x) in self.net.parameters().iter().zip(&v.0) {
+                    let eq = enc.slot_eq(enc.layout.var_slot[p.var.index()], x, false)?;
+                    at = m.and(&at, &eq)?;
+                }
+                if !at.is_false() {
+                    out.push(v);
+                }
+            }
+            Ok(out)
+        })();
+        result.map_err(|e| work_error(m, e))
+    }
+
+    /// The valuations whose initial state lies in `sat`.
+    fn initially_in(&self, sat: &StateSet) -> Result<Vec<Valuation>, CheckError> {
+        let model = self
+            .model
+            .as_ref()
+            .ok_or_else(|| CheckError::Internal("no model".into()))?;
+        let (m, sem) = (&model.enc.manager, Semantics::new(self.net));
+        let bdd = |e: crate::bdd::BddError| CheckError::Internal(e.to_string());
+        let inside = m.and(&model.rel.initial, sat.bdd()).map_err(bdd)?;
+        let mut out = Vec::new();
+        for v in self.net.valuations() {
+            let init = model.enc.state_bdd(&sem.initial_at(&v)).map_err(bdd)?;
+            if !m.and(&init, &inside).map_err(bdd)?.is_false() {
+                out.push(v);
+            }
+        }
+        Ok(out)
+    }
+
     fn reachable_count(&self) -> Result<BigUint, CheckError> {
         let model = self
             .model
