@@ -111,10 +111,13 @@ struct Model {
 struct Reach {
     all: StateSet,
     /// The breadth-first layers: `layers[k]` holds the states first reached
-    /// after `k` transitions.
+    /// after `k` transitions; empty when chaining computed the set.
     layers: Vec<StateSet>,
     dead: StateSet,
     fair: Option<StateSet>,
+    /// `post_i(all)` for each partition `i`, for the pre-images
+    /// ([`Relation::pre_within`]); empty when a fault was found.
+    ranges: Vec<StateSet>,
     /// The fault closest to the initial state, if one is reachable.
     fault: Option<Box<FaultReport>>,
 }
@@ -291,13 +294,14 @@ impl<'n> SymbolicChecker<'n> {
         }
     }
 
-    /// Satisfaction set of `f` and whether it holds initially, with a trace.
+    /// Whether `f` holds initially with a trace (`want_trace`), or else its
+    /// satisfaction set and whether it holds initially.
     fn run_check(
         &mut self,
         f: &Formula,
         work: &mut Work,
         want_trace: bool,
-    ) -> Result<(StateSet, bool, Option<Evidence>), CheckError> {
+    ) -> Result<(Option<StateSet>, bool, Option<Evidence>), CheckError> {
         self.raise_caps(f);
         self.ensure_reach(work)?;
         let net = self.net;
@@ -319,6 +323,8 @@ impl<'n> SymbolicChecker<'n> {
             reach: &reach.all,
             dead: &reach.dead,
             fair: reach.fair.as_ref(),
+            layers: &reach.layers,
+            ranges: &reach.ranges,
             how,
             work,
         };
@@ -327,9 +333,15 @@ impl<'n> SymbolicChecker<'n> {
             enc: &model.enc,
         };
         let result = (|| -> Result<_, Fail> {
-            let sat = sat(&mut space, &ev, &mut model.memo, f)?;
             let init = StateSet::from_bdd(model.rel.initial.clone());
-            let holds = init.is_subset(m, &sat)?;
+            let (sat, holds) = if want_trace {
+                let holds = holds_initially(&mut space, &ev, &mut model.memo, f, &init)?;
+                (None, holds)
+            } else {
+                let sat = sat(&mut space, &ev, &mut model.memo, f)?;
+                let holds = init.is_subset(m, &sat)?;
+                (Some(sat), holds)
+            };
             let trace = if want_trace {
                 let mut ex = Extractor {
                     net,
@@ -402,6 +414,7 @@ fn reachability(
         let r = chained(enc, rel, work)?;
         if r.intersect(m, &fault)?.is_empty() {
             all = r;
+            layers.clear();
             done = true;
         }
     }
@@ -419,6 +432,7 @@ fn reachability(
                     layers,
                     dead: StateSet::from_bdd(m.ff()),
                     fair: None,
+                    ranges: Vec::new(),
                     fault: Some(Box::new(report)),
                 });
             }
@@ -437,11 +451,13 @@ fn reachability(
         enabled = m.or(&enabled, &p.enabled)?;
     }
     let dead = all.minus(m, &StateSet::from_bdd(enabled))?;
+    let ranges = rel.ranges(m, &all)?;
     let mut reach = Reach {
         all,
         layers,
         dead,
         fair: None,
+        ranges,
         fault: None,
     };
     if time_divergence {
@@ -451,6 +467,8 @@ fn reachability(
             reach: &reach.all,
             dead: &reach.dead,
             fair: None,
+            layers: &[],
+            ranges: &reach.ranges,
             how,
             work,
         };
@@ -581,6 +599,46 @@ fn sat(
     Ok(s)
 }
 
+/// Whether the initial state satisfies `f`. At the top of the formula,
+/// `E<> φ`, `A[] φ` and `φ --> ψ` are answered from the reachable set
+/// instead of by a backward fixpoint: every state of `Reach` is reachable
+/// from the initial state, so `init ∈ EF φ` iff `φ ∩ Fair ≠ ∅`, and
+/// `init ∈ AG φ` iff `¬φ ∩ Fair = ∅`. On a long run (the line tracer's 948
+/// states are 948 layers) the fixpoint would take one iteration per layer.
+fn holds_initially(
+    space: &mut Space<'_>,
+    ev: &Evaluator<'_>,
+    memo: &mut HashMap<Formula, StateSet>,
+    f: &Formula,
+    init: &StateSet,
+) -> Result<bool, Fail> {
+    let m = space.m;
+    match f {
+        Formula::Ef(p) => {
+            let sp = sat(space, ev, memo, p)?;
+            Ok(!space.fair_part(&sp)?.is_empty())
+        }
+        Formula::Ag(p) => {
+            let sp = sat(space, ev, memo, p)?;
+            let bad = space.not(&sp)?;
+            Ok(space.fair_part(&bad)?.is_empty())
+        }
+        // `φ --> ψ = AG (¬φ ∪ AF ψ)`: no reachable fair state in `φ ∖ AF ψ`.
+        Formula::LeadsTo(p, q) => {
+            let sp = sat(space, ev, memo, p)?;
+            let afq = sat(space, ev, memo, &Formula::Af(q.clone()))?;
+            let bad = sp.minus(m, &afq)?;
+            Ok(space.fair_part(&bad)?.is_empty())
+        }
+        Formula::And(a, b) => Ok(holds_initially(space, ev, memo, a, init)?
+            && holds_initially(space, ev, memo, b, init)?),
+        _ => {
+            let s = sat(space, ev, memo, f)?;
+            Ok(init.is_subset(m, &s)?)
+        }
+    }
+}
+
 /// Evaluates `f` with the memo of `model` (helper for trace extraction).
 pub(crate) fn sat_of(
     space: &mut Space<'_>,
@@ -614,6 +672,7 @@ impl Checker for SymbolicChecker<'_> {
     fn count_satisfying(&mut self, f: &Formula) -> Result<BigUint, CheckError> {
         let mut work = Work::new(&self.options);
         let (s, _, _) = self.run_check(f, &mut work, false)?;
+        let s = s.ok_or_else(|| CheckError::Internal("no satisfaction set".into()))?;
         let model = self
             .model
             .as_ref()
@@ -657,7 +716,8 @@ impl SymbolicChecker<'_> {
     }
 
     /// The number of breadth-first layers of the reachable set (its
-    /// diameter from the initial state, plus one).
+    /// diameter from the initial state, plus one); 0 when it was computed
+    /// by chaining.
     pub fn reachability_layers(&mut self) -> Result<usize, CheckError> {
         let mut work = Work::new(&self.options);
         self.ensure_reach(&mut work)?;

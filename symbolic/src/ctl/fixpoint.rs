@@ -148,6 +148,12 @@ pub(crate) struct Space<'a> {
     pub dead: &'a StateSet,
     /// `Fair`, when time divergence is on.
     pub fair: Option<&'a StateSet>,
+    /// The breadth-first layers of `Reach` from the initial state, or
+    /// empty where they are not known (chained reachability).
+    pub layers: &'a [StateSet],
+    /// `post_i(Reach)` for each partition `i` (see
+    /// [`Relation::pre_within`]), or empty where not computed.
+    pub ranges: &'a [StateSet],
     pub how: PreImage,
     pub work: &'a mut Work,
 }
@@ -161,18 +167,32 @@ impl Space<'_> {
     /// `pre'(S) = Reach ∩ (pre(S) ∪ (Dead ∩ S))`: the states with a
     /// successor in `S`, the time-lock self-loops included.
     pub fn pre(&mut self, s: &StateSet) -> Result<StateSet, Fail> {
-        let p = self.rel.pre_of(self.m, &self.rel.partitions, s, self.how)?;
+        let p = self
+            .rel
+            .pre_within(self.m, s, self.ranges, self.reach, self.how)?;
         let stutter = self.dead.intersect(self.m, s)?;
-        Ok(p.union(self.m, &stutter)?.intersect(self.m, self.reach)?)
+        Ok(p.union(self.m, &stutter)?)
     }
 
     /// `pre_tick(S) = Reach ∩ { s | s →tick t ∈ S }`.
     pub fn pre_tick(&mut self, s: &StateSet) -> Result<StateSet, Fail> {
-        let p = self.rel.tick().pre(self.m, s, self.how)?;
+        // As in `Relation::pre_within`: only states in the tick's range
+        // have a predecessor in `Reach` through it.
+        let to = match self.ranges.last() {
+            Some(range) if self.ranges.len() == self.rel.partitions.len() => {
+                s.intersect(self.m, range)?
+            }
+            _ => s.clone(),
+        };
+        if to.is_empty() {
+            return Ok(to);
+        }
+        let p = self.rel.tick().pre(self.m, &to, self.how)?;
         Ok(p.intersect(self.m, self.reach)?)
     }
 
-    fn fair_part(&self, s: &StateSet) -> Result<StateSet, Fail> {
+    /// `S ∩ Fair` (`S` without time divergence).
+    pub fn fair_part(&self, s: &StateSet) -> Result<StateSet, Fail> {
         Ok(match self.fair {
             Some(f) => s.intersect(self.m, f)?,
             None => s.clone(),

@@ -42,6 +42,10 @@ impl Partition {
 
 impl Relation {
     /// `post(S)` through every partition in `parts`, united.
+    ///
+    /// A partition not enabled anywhere in `S` is skipped: on a small `S`
+    /// (one state of a long run) most are, and the test `S ∧ en` is far
+    /// cheaper than the image with its renaming.
     pub fn post_of<'a>(
         &self,
         m: &Manager,
@@ -50,10 +54,52 @@ impl Relation {
     ) -> Result<StateSet, BddError> {
         let mut acc = m.ff();
         for p in parts {
-            let img = p.post(m, s)?;
+            let from = StateSet(m.and(&s.0, &p.enabled)?);
+            if from.is_empty() {
+                continue;
+            }
+            let img = p.post(m, &from)?;
             acc = m.or(&acc, &img.0)?;
         }
         Ok(StateSet(acc))
+    }
+
+    /// `pre(S) ∩ U` through every partition, given `ranges[i] ⊇ post_i(U)`
+    /// for each partition `i` (see [`Relation::ranges`]): a state of `U`
+    /// can only move into `S ∩ ranges[i]` through partition `i`, so
+    /// `pre_i(S) ∩ U = pre_i(S ∩ ranges[i]) ∩ U`, and the partitions whose
+    /// range misses `S` are skipped.
+    pub fn pre_within(
+        &self,
+        m: &Manager,
+        s: &StateSet,
+        ranges: &[StateSet],
+        universe: &StateSet,
+        how: PreImage,
+    ) -> Result<StateSet, BddError> {
+        if ranges.len() != self.partitions.len() {
+            let p = self.pre_of(m, &self.partitions, s, how)?;
+            return p.intersect(m, universe);
+        }
+        let mut acc = m.ff();
+        for (p, range) in self.partitions.iter().zip(ranges) {
+            let to = s.intersect(m, range)?;
+            if to.is_empty() {
+                continue;
+            }
+            let img = p.pre(m, &to, how)?;
+            acc = m.or(&acc, &img.0)?;
+        }
+        StateSet(acc).intersect(m, universe)
+    }
+
+    /// `post_i(U)` for each partition `i`: the ranges [`Relation::pre_within`]
+    /// takes.
+    pub fn ranges(&self, m: &Manager, universe: &StateSet) -> Result<Vec<StateSet>, BddError> {
+        self.partitions
+            .iter()
+            .map(|p| self.post_of(m, [p], universe))
+            .collect()
     }
 
     /// `pre(S)` through every partition in `parts`, united.

@@ -42,12 +42,64 @@ fn pick(net: &Network, enc: &Encoding, set: &StateSet) -> Result<State, Fail> {
 
 /// `{ s | ∃ t ∈ S. s → t }` over all partitions (no time-lock loops).
 fn pre_all(enc: &Encoding, rel: &Relation, s: &StateSet) -> Result<StateSet, Fail> {
+    // The relational product: for the single states of a trace it is a
+    // cofactor of each relation, where substitution would compose the
+    // update functions.
     Ok(rel.pre_of(
         &enc.manager,
         &rel.partitions,
         s,
-        crate::relation::PreImage::Substitution,
+        crate::relation::PreImage::Relational,
     )?)
+}
+
+/// Up to this many candidate predecessors are tried one by one on the
+/// explicit semantics instead of taking a symbolic pre-image.
+const EXPLICIT_CANDIDATES: usize = 16;
+
+/// The predecessors of `next` in `cands`: `pre({next}) ∩ cands`.
+///
+/// When `cands` is small (one state per breadth-first layer on a long
+/// deterministic run), its states' successors are computed on the explicit
+/// semantics; this gives the same set as the symbolic pre-image, so the
+/// state picked from it is the same too.
+fn predecessors_in(
+    net: &Network,
+    caps: &[i64],
+    enc: &Encoding,
+    rel: &Relation,
+    cands: &StateSet,
+    next: &State,
+) -> Result<StateSet, Fail> {
+    let m = &enc.manager;
+    let mut few = Vec::new();
+    let mut rest = cands.clone();
+    while few.len() <= EXPLICIT_CANDIDATES && !rest.is_empty() {
+        let s = pick(net, enc, &rest)?;
+        let single = StateSet::from_bdd(enc.state_bdd(&s)?);
+        rest = rest.minus(m, &single)?;
+        few.push((s, single));
+    }
+    if rest.is_empty() {
+        let sem = Semantics::with_caps(net, caps);
+        let mut found = StateSet::from_bdd(m.ff());
+        let mut explicit = true;
+        for (s, single) in &few {
+            match sem.successors(s) {
+                Ok(succ) => {
+                    if succ.iter().any(|(_, t)| t == next) {
+                        found = found.union(m, single)?;
+                    }
+                }
+                Err(_) => explicit = false,
+            }
+        }
+        if explicit {
+            return Ok(found);
+        }
+    }
+    let single = StateSet::from_bdd(enc.state_bdd(next)?);
+    Ok(pre_all(enc, rel, &single)?.intersect(m, cands)?)
 }
 
 /// A shortest run from the initial state to a state of `bad`, a subset of
@@ -60,12 +112,10 @@ pub(crate) fn backtrack(
     layers: &[StateSet],
     bad: &StateSet,
 ) -> Result<Trace, Fail> {
-    let m = &enc.manager;
     let mut states = vec![pick(net, enc, bad)?];
     for layer in layers.iter().rev().skip(1) {
         let Some(next) = states.last() else { break };
-        let single = StateSet::from_bdd(enc.state_bdd(next)?);
-        let pre = pre_all(enc, rel, &single)?.intersect(m, layer)?;
+        let pre = predecessors_in(net, caps, enc, rel, layer, next)?;
         states.push(pick(net, enc, &pre)?);
     }
     states.reverse();
@@ -188,7 +238,22 @@ impl Extractor<'_, '_> {
         let m = self.space.m;
         let rel = self.space.rel;
         let start = StateSet::from_bdd(self.enc.state_bdd(from)?);
-        let mut layers = vec![start.clone()];
+        // From the initial state through all of `Reach`, the search would
+        // find reachability's own layers again: take them, up to the first
+        // one that meets `to`.
+        let reused = self.space.layers.first() == Some(&start) && through == self.space.reach;
+        let mut layers = Vec::new();
+        if reused {
+            for layer in self.space.layers {
+                let hit = !layer.intersect(m, to)?.is_empty();
+                layers.push(layer.clone());
+                if hit {
+                    break;
+                }
+            }
+        } else {
+            layers.push(start.clone());
+        }
         let mut seen = start;
         loop {
             let Some(last) = layers.last() else {
@@ -199,14 +264,16 @@ impl Extractor<'_, '_> {
                 let mut states = vec![pick(self.net, self.enc, &hit)?];
                 for layer in layers.iter().rev().skip(1) {
                     let Some(next) = states.last() else { break };
-                    let single = StateSet::from_bdd(self.enc.state_bdd(next)?);
-                    let pre = pre_all(self.enc, rel, &single)?
-                        .intersect(m, layer)?
-                        .intersect(m, through)?;
+                    let cands = layer.intersect(m, through)?;
+                    let pre = predecessors_in(self.net, self.caps, self.enc, rel, &cands, next)?;
                     states.push(pick(self.net, self.enc, &pre)?);
                 }
                 states.reverse();
                 return Ok(Some(states));
+            }
+            if reused {
+                // Every layer was tried.
+                return Ok(None);
             }
             let expand = last.intersect(m, through)?;
             let k = layers.len();
@@ -353,10 +420,10 @@ impl Extractor<'_, '_> {
                 let Some(next) = next else { return Ok(None) };
                 (kind, vec![init.clone(), next], None)
             }
-            (Formula::Eg(p), true) | (Formula::Af(p), false) => {
-                let sp = sat(p, self.space)?;
-                let phi = if holds { sp } else { self.space.not(&sp)? };
-                let z = self.space.eg(&phi)?;
+            (Formula::Eg(_), true) | (Formula::Af(_), false) => {
+                // `EG φ` is `f`'s own set, `EG ¬φ` the complement of `AF φ`.
+                let sf = sat(f, self.space)?;
+                let z = if holds { sf } else { self.space.not(&sf)? };
                 let kind = if holds {
                     TraceKind::Witness
                 } else {
@@ -384,9 +451,9 @@ impl Extractor<'_, '_> {
             }
             (Formula::LeadsTo(p, q), false) => {
                 let sp = sat(p, self.space)?;
-                let sq = sat(q, self.space)?;
-                let nq = self.space.not(&sq)?;
-                let z = self.space.eg(&nq)?;
+                // `EG ¬q`, the complement of `AF q`.
+                let afq = sat(&Formula::Af(q.clone()), self.space)?;
+                let z = self.space.not(&afq)?;
                 let bad = sp.intersect(m, &z)?;
                 let Some(prefix) = self.shortest(&init, &reach, &bad)? else {
                     return Ok(None);
