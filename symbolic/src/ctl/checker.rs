@@ -12,6 +12,7 @@ use crate::relation::{build_relation, PreImage, Relation, StateSet};
 use crate::semantics::{Semantics, StepError};
 use crate::trace::extract::Extractor;
 use num_bigint::BigUint;
+use std::cell::OnceCell;
 use std::collections::HashMap;
 
 /// Options of the symbolic engine only; none of them changes a verdict or a
@@ -116,8 +117,8 @@ struct Reach {
     dead: StateSet,
     fair: Option<StateSet>,
     /// `post_i(all)` for each partition `i`, for the pre-images
-    /// ([`Relation::pre_within`]); empty when a fault was found.
-    ranges: Vec<StateSet>,
+    /// ([`Relation::pre_within`]), computed on first use.
+    ranges: OnceCell<Vec<StateSet>>,
     /// The fault closest to the initial state, if one is reachable.
     fault: Option<Box<FaultReport>>,
 }
@@ -432,7 +433,7 @@ fn reachability(
                     layers,
                     dead: StateSet::from_bdd(m.ff()),
                     fair: None,
-                    ranges: Vec::new(),
+                    ranges: OnceCell::new(),
                     fault: Some(Box::new(report)),
                 });
             }
@@ -451,13 +452,12 @@ fn reachability(
         enabled = m.or(&enabled, &p.enabled)?;
     }
     let dead = all.minus(m, &StateSet::from_bdd(enabled))?;
-    let ranges = rel.ranges(m, &all)?;
     let mut reach = Reach {
         all,
         layers,
         dead,
         fair: None,
-        ranges,
+        ranges: OnceCell::new(),
         fault: None,
     };
     if time_divergence {

@@ -21,6 +21,7 @@ use crate::bdd::{BddError, Manager};
 use crate::check::{CheckError, Limit, Options};
 use crate::encode::EncodeError;
 use crate::relation::{PreImage, Relation, StateSet};
+use std::cell::OnceCell;
 use std::sync::atomic::Ordering;
 use std::time::Instant;
 
@@ -152,24 +153,35 @@ pub(crate) struct Space<'a> {
     /// empty where they are not known (chained reachability).
     pub layers: &'a [StateSet],
     /// `post_i(Reach)` for each partition `i` (see
-    /// [`Relation::pre_within`]), or empty where not computed.
-    pub ranges: &'a [StateSet],
+    /// [`Relation::pre_within`]), computed on the first pre-image.
+    pub ranges: &'a OnceCell<Vec<StateSet>>,
     pub how: PreImage,
     pub work: &'a mut Work,
 }
 
-impl Space<'_> {
+impl<'a> Space<'a> {
     /// `¬S = Reach ∖ S`.
     pub fn not(&self, s: &StateSet) -> Result<StateSet, Fail> {
         Ok(self.reach.minus(self.m, s)?)
     }
 
+    /// The partitions' ranges in `Reach`, computed once.
+    fn ranges(&self) -> Result<&'a [StateSet], Fail> {
+        if self.ranges.get().is_none() {
+            let r = self.rel.ranges(self.m, self.reach)?;
+            // Unset before, so this sets it.
+            let _ = self.ranges.set(r);
+        }
+        Ok(self.ranges.get().map_or(&[], Vec::as_slice))
+    }
+
     /// `pre'(S) = Reach ∩ (pre(S) ∪ (Dead ∩ S))`: the states with a
     /// successor in `S`, the time-lock self-loops included.
     pub fn pre(&mut self, s: &StateSet) -> Result<StateSet, Fail> {
+        let ranges = self.ranges()?;
         let p = self
             .rel
-            .pre_within(self.m, s, self.ranges, self.reach, self.how)?;
+            .pre_within(self.m, s, ranges, self.reach, self.how)?;
         let stutter = self.dead.intersect(self.m, s)?;
         Ok(p.union(self.m, &stutter)?)
     }
@@ -178,8 +190,9 @@ impl Space<'_> {
     pub fn pre_tick(&mut self, s: &StateSet) -> Result<StateSet, Fail> {
         // As in `Relation::pre_within`: only states in the tick's range
         // have a predecessor in `Reach` through it.
-        let to = match self.ranges.last() {
-            Some(range) if self.ranges.len() == self.rel.partitions.len() => {
+        let ranges = self.ranges()?;
+        let to = match ranges.last() {
+            Some(range) if ranges.len() == self.rel.partitions.len() => {
                 s.intersect(self.m, range)?
             }
             _ => s.clone(),
@@ -258,20 +271,36 @@ impl Space<'_> {
         self.eg_greatest_fixpoint(phi)
     }
 
-    /// `νZ. φ ∩ pre'(Z)`, without fairness.
+    /// `νZ. φ ∩ pre'(Z)`, without fairness, computed incrementally: after
+    /// the first iteration `Z₁ = φ ∩ pre'(φ)`, only the predecessors of the
+    /// states just removed (`R = Z_k ∖ Z_{k+1}`) can lose their last
+    /// successor in `Z`, so only they are tested, and only against the
+    /// part of `Z` they can reach in one step:
+    /// `Z_{k+2} = Z_{k+1} ∖ (C ∖ pre(Z_{k+1} ∩ post(C)))` with
+    /// `C = Z_{k+1} ∩ pre(R) ∖ Dead` (a time-lock in `Z` loops on itself
+    /// and stays). On a long run each iteration removes a few states, and
+    /// every set stays small instead of taking the pre-image of all of `Z`.
     pub fn eg_greatest_fixpoint(&mut self, phi: &StateSet) -> Result<StateSet, Fail> {
-        let mut z = phi.clone();
-        let mut k = 0usize;
-        loop {
+        let m = self.m;
+        self.work.step(m, || "E[] iteration 1".to_string())?;
+        let p = self.pre(phi)?;
+        let mut z = phi.intersect(m, &p)?;
+        let mut removed = phi.minus(m, &z)?;
+        let mut k = 1usize;
+        while !removed.is_empty() {
             k += 1;
-            self.work.step(self.m, || format!("E[] iteration {k}"))?;
-            let p = self.pre(&z)?;
-            let next = phi.intersect(self.m, &p)?;
-            if next == z {
-                return Ok(z);
+            self.work.step(m, || format!("E[] iteration {k}"))?;
+            let cands = self.pre(&removed)?.intersect(m, &z)?.minus(m, self.dead)?;
+            if cands.is_empty() {
+                break;
             }
-            z = next;
+            let succ = self.rel.post_of(m, &self.rel.partitions, &cands)?;
+            let reach_z = succ.intersect(m, &z)?;
+            let kept = self.pre(&reach_z)?.intersect(m, &cands)?;
+            removed = cands.minus(m, &kept)?;
+            z = z.minus(m, &removed)?;
         }
+        Ok(z)
     }
 
     /// `νZ. E[φ U (φ ∩ pre_tick(Z))]`: the states with a path that stays in
