@@ -561,3 +561,14 @@ fn random_networks_round_trip() {
         "only {exported} of 250 random networks could be exported"
     );
 }
+
+#[test]
+fn comments_in_labels_are_blanks() {
+    let xml = plain(
+        "int n; // n's value\n/* it's */",
+        "",
+        "<label kind=\"guard\">n &lt; 3 // isn't x' == 0</label>",
+    );
+    let m = uppaal::import(&xml).unwrap();
+    assert_eq!(answers(&m.network, &["E<> P.B"]).1, [true]);
+}

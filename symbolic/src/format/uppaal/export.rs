@@ -359,8 +359,9 @@ impl Names {
                 namer.taken = global.taken.clone();
             }
         }
-        for p in net.processes() {
-            let mut loc = Namer::default();
+        for (i, p) in net.processes().iter().enumerate() {
+            // Locations share the template's scope with its declarations.
+            let mut loc = names.local_namers[i].clone();
             names
                 .locations
                 .push(p.locations.iter().map(|l| loc.name(&l.name)).collect());

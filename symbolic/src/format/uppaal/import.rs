@@ -475,7 +475,8 @@ impl<'d, 'i> Importer<'d, 'i> {
     }
 
     fn precheck(&self, label: Label<'_>, t: &Text) -> Result<()> {
-        if let Some(i) = t.text.find('\'') {
+        let code = without_comments(&t.text);
+        if let Some(i) = code.find('\'') {
             return Err(label.unsupported(
                 t.at + i,
                 "stopwatches and clock rates (`x'`)",
@@ -483,8 +484,8 @@ impl<'d, 'i> Importer<'d, 'i> {
             ));
         }
         for (word, construct, why) in UNSUPPORTED_WORDS {
-            if let Some(i) = find_word(&t.text, word) {
-                if t.text[i + word.len()..].trim_start().starts_with('(') {
+            if let Some(i) = find_word(&code, word) {
+                if code[i + word.len()..].trim_start().starts_with('(') {
                     return Err(label.unsupported(t.at + i, construct, why));
                 }
             }
@@ -1789,4 +1790,34 @@ fn entity_len(name: &str) -> usize {
         Some(c) => char::from_u32(c).map_or(1, char::len_utf8),
         None => 1,
     }
+}
+
+/// `text` with the characters of its comments replaced by blanks, so that
+/// offsets stay the same.
+fn without_comments(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    while !rest.is_empty() {
+        let (skip, end) = if rest.starts_with("//") {
+            (true, rest.find('\n').unwrap_or(rest.len()))
+        } else if rest.starts_with("/*") {
+            (true, rest.find("*/").map_or(rest.len(), |i| i + 2))
+        } else {
+            (false, rest.chars().next().map_or(1, char::len_utf8))
+        };
+        let (head, tail) = rest.split_at(end);
+        if skip {
+            // One blank per byte, newlines kept: offsets and lines stay.
+            for c in head.chars() {
+                match c {
+                    '\n' => out.push('\n'),
+                    c => out.extend(std::iter::repeat_n(' ', c.len_utf8())),
+                }
+            }
+        } else {
+            out.push_str(head);
+        }
+        rest = tail;
+    }
+    out
 }

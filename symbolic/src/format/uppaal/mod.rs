@@ -1,5 +1,6 @@
-//! UPPAAL's XML model files: [`import`] reads one into a [`Model`], [`export`]
-//! writes any [`Network`] as one.
+//! UPPAAL's XML model files: [`import`] reads one into a
+//! [`Model`](crate::format::Model), [`export`] writes any
+//! [`Network`](crate::model::Network) as one.
 //!
 //! See `docs/uppaal.md` for what is read, how names and ranges map and what
 //! is rejected. In short: a file is read into builder calls, so an imported
@@ -40,6 +41,3 @@ mod import;
 
 pub use export::export;
 pub use import::import;
-
-#[allow(unused_imports)]
-use crate::{format::Model, model::Network};
