@@ -572,3 +572,65 @@ fn comments_in_labels_are_blanks() {
     let m = uppaal::import(&xml).unwrap();
     assert_eq!(answers(&m.network, &["E<> P.B"]).1, [true]);
 }
+
+#[test]
+fn deep_nesting_is_an_error_not_a_crash() {
+    let deep = format!("void f() {}{}", "{".repeat(100_000), "}".repeat(100_000));
+    assert!(matches!(
+        import_error(&plain(&deep, "", "")),
+        ImportError::Syntax { .. }
+    ));
+    let deep = format!(
+        "<label kind=\"guard\">{}1{}</label>",
+        "(".repeat(100_000),
+        ")".repeat(100_000)
+    );
+    assert!(matches!(
+        import_error(&plain("", "", &deep)),
+        ImportError::Syntax { .. }
+    ));
+}
+
+#[test]
+fn exported_files_have_uppaal_structure() {
+    let xml = uppaal::export(&common::fischer(2, 2, false), &["E<> P(1).cs"]).unwrap();
+    let doc = roxmltree::Document::parse_with_options(
+        &xml,
+        roxmltree::ParsingOptions {
+            allow_dtd: true,
+            ..Default::default()
+        },
+    )
+    .expect("well formed");
+    let nta = doc.root_element();
+    assert_eq!(nta.tag_name().name(), "nta");
+    let top: Vec<&str> = nta
+        .children()
+        .filter(|n| n.is_element())
+        .map(|n| n.tag_name().name())
+        .collect();
+    assert_eq!(
+        top,
+        ["declaration", "template", "template", "system", "queries"]
+    );
+    for t in nta.children().filter(|n| n.has_tag_name("template")) {
+        let order: Vec<&str> = t
+            .children()
+            .filter(|n| n.is_element())
+            .map(|n| n.tag_name().name())
+            .collect();
+        // UPPAAL's DTD: name, parameter?, declaration?, location*, init, transition*.
+        let mut expected = vec!["name", "declaration"];
+        expected.extend(["location"; 4]);
+        expected.push("init");
+        expected.extend(["transition"; 5]);
+        assert_eq!(order, expected);
+        for l in t.children().filter(|n| n.has_tag_name("location")) {
+            assert!(l.attribute("id").is_some());
+        }
+    }
+    assert!(
+        xml.contains("<label kind=\"guard\">x &gt; 2 &amp;&amp; id == 1</label>"),
+        "{xml}"
+    );
+}

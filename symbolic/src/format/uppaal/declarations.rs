@@ -168,7 +168,27 @@ pub(super) struct ParseError {
 
 type P<'i> = Pair<'i, Rule>;
 
+/// The deepest bracket nesting a label may have; deeper text is an error,
+/// never a stack overflow in the recursive grammar.
+const MAX_NESTING: usize = crate::syntax::MAX_NESTING;
+
 fn run(rule: Rule, text: &str) -> Result<P<'_>, ParseError> {
+    let mut depth = 0usize;
+    for (i, c) in text.char_indices() {
+        match c {
+            '(' | '[' | '{' => {
+                depth += 1;
+                if depth > MAX_NESTING {
+                    return Err(ParseError {
+                        at: i,
+                        message: format!("brackets nested deeper than {MAX_NESTING}"),
+                    });
+                }
+            }
+            ')' | ']' | '}' => depth = depth.saturating_sub(1),
+            _ => {}
+        }
+    }
     match Grammar::parse(rule, text) {
         Ok(mut pairs) => Ok(pairs.next().expect("the entry rule matched")),
         Err(e) => {

@@ -404,53 +404,82 @@ impl Writer<'_> {
         }
     }
 
-    /// `e` in UPPAAL's syntax, fully parenthesised; `boolean` when a boolean
-    /// is expected (so that constants print as `true`/`false`).
+    /// `e` in UPPAAL's syntax; `boolean` when a boolean is expected (so that
+    /// constants print as `true`/`false`).
     fn expr(&self, e: &Expr, frame: &Frame, boolean: bool) -> Result<String> {
-        let sub = |x: &Expr, b: bool| self.expr(x, frame, b);
+        Ok(self.leveled(e, frame, boolean)?.0)
+    }
+
+    /// `e` as text and the binding level of its outermost operator (see
+    /// [`level`]), so that callers add only the parentheses C needs.
+    fn leveled(&self, e: &Expr, frame: &Frame, boolean: bool) -> Result<(String, u8)> {
+        // `e` as an operand that must bind at least as tightly as `min`.
+        let sub = |x: &Expr, b: bool, min: u8| -> Result<String> {
+            let (text, l) = self.leveled(x, frame, b)?;
+            Ok(if l < min { format!("({text})") } else { text })
+        };
         Ok(match e {
-            Expr::Const(0) if boolean => "false".into(),
-            Expr::Const(1) if boolean => "true".into(),
-            Expr::Const(v) if *v < 0 => format!("({v})"),
-            Expr::Const(v) => v.to_string(),
-            Expr::Var(v) => self.var_name(*v),
-            Expr::Elem { array, index } => {
+            Expr::Const(0) if boolean => ("false".into(), level::ATOM),
+            Expr::Const(1) if boolean => ("true".into(), level::ATOM),
+            Expr::Const(v) if *v < 0 => (v.to_string(), level::UNARY),
+            Expr::Const(v) => (v.to_string(), level::ATOM),
+            Expr::Var(v) => (self.var_name(*v), level::ATOM),
+            Expr::Elem { array, index } => (
                 format!(
                     "{}[{}]",
                     self.names.arrays[array.index()],
-                    sub(index, false)?
-                )
-            }
-            Expr::Table { table, index } => {
+                    self.expr(index, frame, false)?
+                ),
+                level::ATOM,
+            ),
+            Expr::Table { table, index } => (
                 format!(
                     "{}[{}]",
                     self.names.tables[table.index()],
-                    sub(index, false)?
-                )
-            }
-            Expr::Local(l) => frame
-                .names
-                .get(l.index())
-                .cloned()
-                .ok_or_else(|| unsupported(format!("frame slot {l} without a name")))?,
-            Expr::ClockCmp { clock, op, bound } => {
+                    self.expr(index, frame, false)?
+                ),
+                level::ATOM,
+            ),
+            Expr::Local(l) => (
+                frame
+                    .names
+                    .get(l.index())
+                    .cloned()
+                    .ok_or_else(|| unsupported(format!("frame slot {l} without a name")))?,
+                level::ATOM,
+            ),
+            Expr::ClockCmp { clock, op, bound } => (
                 format!(
                     "{} {} {}",
                     self.names.clocks[clock.index()],
                     op.symbol(),
-                    sub(bound, false)?
-                )
-            }
-            Expr::At { process, location } => format!(
-                "{}.{}",
-                self.names.processes[process.index()],
-                self.names.locations[process.index()][location.index()]
+                    sub(bound, false, level::ADD)?
+                ),
+                level::CMP,
             ),
-            Expr::Unary(UnOp::Neg, a) => format!("-({})", sub(a, false)?),
-            Expr::Unary(UnOp::Not, a) => format!("!({})", sub(a, true)?),
-            Expr::Binary(BinOp::Imply, a, b) => {
-                format!("(!({}) || {})", sub(a, true)?, sub(b, true)?)
+            Expr::At { process, location } => (
+                format!(
+                    "{}.{}",
+                    self.names.processes[process.index()],
+                    self.names.locations[process.index()][location.index()]
+                ),
+                level::ATOM,
+            ),
+            // Always parenthesised: `--3` would be a decrement.
+            Expr::Unary(UnOp::Neg, a) => {
+                (format!("-({})", self.expr(a, frame, false)?), level::UNARY)
             }
+            Expr::Unary(UnOp::Not, a) => {
+                (format!("!{}", sub(a, true, level::UNARY)?), level::UNARY)
+            }
+            Expr::Binary(BinOp::Imply, a, b) => (
+                format!(
+                    "!{} || {}",
+                    sub(a, true, level::UNARY)?,
+                    sub(b, true, level::AND)?
+                ),
+                level::OR,
+            ),
             Expr::Binary(op, a, b) => {
                 let (ba, bb) = if op.is_logical() {
                     (true, true)
@@ -460,36 +489,57 @@ impl Writer<'_> {
                 } else {
                     (false, false)
                 };
-                format!("({} {} {})", sub(a, ba)?, op.symbol(), sub(b, bb)?)
+                let l = level::of(*op);
+                // Left-associative, except comparisons, which do not chain.
+                let left = if op.is_comparison() { l + 1 } else { l };
+                (
+                    format!(
+                        "{} {} {}",
+                        sub(a, ba, left)?,
+                        op.symbol(),
+                        sub(b, bb, l + 1)?
+                    ),
+                    l,
+                )
             }
             Expr::Cond(c, a, b) => {
                 let branch = boolean || self.is_bool(a, frame) || self.is_bool(b, frame);
-                format!(
-                    "({} ? {} : {})",
-                    sub(c, true)?,
-                    sub(a, branch)?,
-                    sub(b, branch)?
+                (
+                    format!(
+                        "{} ? {} : {}",
+                        sub(c, true, level::OR)?,
+                        sub(a, branch, level::OR)?,
+                        sub(b, branch, level::COND)?
+                    ),
+                    level::COND,
                 )
             }
             Expr::Builtin(f, args) => {
-                let a: Vec<String> = args.iter().map(|x| sub(x, false)).collect::<Result<_>>()?;
-                match (f, a.as_slice()) {
-                    (Builtin::Min, [x, y]) => format!("({x} < {y} ? {x} : {y})"),
-                    (Builtin::Max, [x, y]) => format!("({x} > {y} ? {x} : {y})"),
-                    (Builtin::Abs, [x]) => format!("({x} < 0 ? -({x}) : {x})"),
+                let a: Vec<String> = args
+                    .iter()
+                    .map(|x| sub(x, false, level::ADD))
+                    .collect::<Result<_>>()?;
+                let text = match (f, a.as_slice()) {
+                    (Builtin::Min, [x, y]) => format!("{x} < {y} ? {x} : {y}"),
+                    (Builtin::Max, [x, y]) => format!("{x} > {y} ? {x} : {y}"),
+                    (Builtin::Abs, [x]) => format!("{x} < 0 ? -({x}) : {x}"),
                     _ => return Err(unsupported(format!("`{f:?}` with {} arguments", a.len()))),
-                }
+                };
+                (text, level::COND)
             }
             Expr::Call { function, args } => {
                 let f = self.net.function(*function);
                 let mut a = Vec::new();
                 for (x, (_, ty)) in args.iter().zip(&f.params) {
-                    a.push(sub(x, *ty == Type::Bool)?);
+                    a.push(self.expr(x, frame, *ty == Type::Bool)?);
                 }
-                format!(
-                    "{}({})",
-                    self.names.functions[function.index()],
-                    a.join(", ")
+                (
+                    format!(
+                        "{}({})",
+                        self.names.functions[function.index()],
+                        a.join(", ")
+                    ),
+                    level::ATOM,
                 )
             }
         })
@@ -544,7 +594,12 @@ impl Writer<'_> {
                     c.display(self.net)
                 )));
             }
-            parts.push(self.expr(c, frame, true)?);
+            let (text, l) = self.leveled(c, frame, true)?;
+            parts.push(if l <= level::OR {
+                format!("({text})")
+            } else {
+                text
+            });
         }
         Ok(parts.join(" && "))
     }
@@ -1173,5 +1228,28 @@ fn flatten_and<'e>(e: &'e Expr, out: &mut Vec<&'e Expr>) {
             flatten_and(b, out);
         }
         _ => out.push(e),
+    }
+}
+
+/// Binding levels of C's operators as the exporter uses them, loosest first.
+mod level {
+    use crate::model::BinOp;
+    pub const COND: u8 = 1;
+    pub const OR: u8 = 3;
+    pub const AND: u8 = 4;
+    pub const CMP: u8 = 5;
+    pub const ADD: u8 = 6;
+    pub const MUL: u8 = 7;
+    pub const UNARY: u8 = 8;
+    pub const ATOM: u8 = 9;
+
+    pub fn of(op: BinOp) -> u8 {
+        match op {
+            BinOp::Or | BinOp::Imply => OR,
+            BinOp::And => AND,
+            BinOp::Add | BinOp::Sub => ADD,
+            BinOp::Mul | BinOp::Div | BinOp::Rem => MUL,
+            _ => CMP,
+        }
     }
 }
