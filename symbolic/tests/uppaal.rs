@@ -273,6 +273,14 @@ fn unsupported_constructs_are_named_with_their_lines() {
             "branchpoint",
             "probabilistic",
         ),
+        (
+            plain("", "", "").replace(
+                "<name>P</name>",
+                "<name>P</name>\n<parameter>const int pid</parameter>",
+            ),
+            "system P;",
+            "unbounded",
+        ),
     ];
     for (xml, needle, construct) in &cases {
         match import_error(xml) {

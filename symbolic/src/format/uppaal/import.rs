@@ -19,6 +19,9 @@ pub(super) const INT_MIN: i64 = -32768;
 /// See [`INT_MIN`].
 pub(super) const INT_MAX: i64 = 32767;
 
+/// The most processes one template of the system line may make.
+const MAX_VALUATIONS: i64 = 4096;
+
 type Result<T, E = ImportError> = std::result::Result<T, E>;
 
 /// A label's text (entities decoded) and where it stands in the file.
@@ -1527,6 +1530,7 @@ impl<'d, 'i> Importer<'d, 'i> {
                 if def.params.is_empty() {
                     b.instance(name, Vec::<i64>::new());
                 } else {
+                    self.check_valuations(label, *at, def)?;
                     b.instances(name);
                 }
             } else {
@@ -1539,6 +1543,28 @@ impl<'d, 'i> Importer<'d, 'i> {
                     },
                 ));
             }
+        }
+        Ok(())
+    }
+
+    /// A template listed in `system` with free parameters gets one process
+    /// per valuation; UPPAAL wants bounded parameters there, and so do we.
+    fn check_valuations(&self, label: Label<'_>, at: usize, def: &TemplateDef) -> Result<()> {
+        let mut count: i64 = 1;
+        for (_, lo, hi) in &def.params {
+            if let (Some(lo), Some(hi)) = (self.eval(lo), self.eval(hi)) {
+                count = count.saturating_mul((hi - lo + 1).max(0));
+            }
+        }
+        if count > MAX_VALUATIONS {
+            return Err(label.unsupported(
+                at,
+                "listing a template whose parameters are unbounded in `system`",
+                &format!(
+                    "it would make {count} processes; give the parameters a small range \
+                     (`const int[1,N] pid` or a typedef) or instantiate them by name"
+                ),
+            ));
         }
         Ok(())
     }
