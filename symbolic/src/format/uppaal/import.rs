@@ -19,6 +19,9 @@ pub(super) const INT_MIN: i64 = -32768;
 /// See [`INT_MIN`].
 pub(super) const INT_MAX: i64 = 32767;
 
+/// The most processes one template of the system line may make.
+const MAX_VALUATIONS: i64 = 4096;
+
 type Result<T, E = ImportError> = std::result::Result<T, E>;
 
 /// A label's text (entities decoded) and where it stands in the file.
@@ -475,7 +478,8 @@ impl<'d, 'i> Importer<'d, 'i> {
     }
 
     fn precheck(&self, label: Label<'_>, t: &Text) -> Result<()> {
-        if let Some(i) = t.text.find('\'') {
+        let code = without_comments(&t.text);
+        if let Some(i) = code.find('\'') {
             return Err(label.unsupported(
                 t.at + i,
                 "stopwatches and clock rates (`x'`)",
@@ -483,8 +487,8 @@ impl<'d, 'i> Importer<'d, 'i> {
             ));
         }
         for (word, construct, why) in UNSUPPORTED_WORDS {
-            if let Some(i) = find_word(&t.text, word) {
-                if t.text[i + word.len()..].trim_start().starts_with('(') {
+            if let Some(i) = find_word(&code, word) {
+                if code[i + word.len()..].trim_start().starts_with('(') {
                     return Err(label.unsupported(t.at + i, construct, why));
                 }
             }
@@ -1526,6 +1530,7 @@ impl<'d, 'i> Importer<'d, 'i> {
                 if def.params.is_empty() {
                     b.instance(name, Vec::<i64>::new());
                 } else {
+                    self.check_valuations(label, *at, def)?;
                     b.instances(name);
                 }
             } else {
@@ -1538,6 +1543,28 @@ impl<'d, 'i> Importer<'d, 'i> {
                     },
                 ));
             }
+        }
+        Ok(())
+    }
+
+    /// A template listed in `system` with free parameters gets one process
+    /// per valuation; UPPAAL wants bounded parameters there, and so do we.
+    fn check_valuations(&self, label: Label<'_>, at: usize, def: &TemplateDef) -> Result<()> {
+        let mut count: i64 = 1;
+        for (_, lo, hi) in &def.params {
+            if let (Some(lo), Some(hi)) = (self.eval(lo), self.eval(hi)) {
+                count = count.saturating_mul((hi - lo + 1).max(0));
+            }
+        }
+        if count > MAX_VALUATIONS {
+            return Err(label.unsupported(
+                at,
+                "listing a template whose parameters are unbounded in `system`",
+                &format!(
+                    "it would make {count} processes; give the parameters a small range \
+                     (`const int[1,N] pid` or a typedef) or instantiate them by name"
+                ),
+            ));
         }
         Ok(())
     }
@@ -1789,4 +1816,34 @@ fn entity_len(name: &str) -> usize {
         Some(c) => char::from_u32(c).map_or(1, char::len_utf8),
         None => 1,
     }
+}
+
+/// `text` with the characters of its comments replaced by blanks, so that
+/// offsets stay the same.
+fn without_comments(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    while !rest.is_empty() {
+        let (skip, end) = if rest.starts_with("//") {
+            (true, rest.find('\n').unwrap_or(rest.len()))
+        } else if rest.starts_with("/*") {
+            (true, rest.find("*/").map_or(rest.len(), |i| i + 2))
+        } else {
+            (false, rest.chars().next().map_or(1, char::len_utf8))
+        };
+        let (head, tail) = rest.split_at(end);
+        if skip {
+            // One blank per byte, newlines kept: offsets and lines stay.
+            for c in head.chars() {
+                match c {
+                    '\n' => out.push('\n'),
+                    c => out.extend(std::iter::repeat_n(' ', c.len_utf8())),
+                }
+            }
+        } else {
+            out.push_str(head);
+        }
+        rest = tail;
+    }
+    out
 }
