@@ -169,6 +169,10 @@ fn channels_net() -> Network {
         .select("i", 0, 1)
         .guard("a[i] < 3")
         .update("a[i] = a[i] + 1");
+    // An update testing a clock: one TChecker edge per branch.
+    s.edge("I", "I")
+        .guard("n < 4")
+        .update("if (x >= 2) { n = n + 1; } else { x = 0; }");
     let r = b.automaton("R");
     r.location("A").initial();
     r.location("B");
@@ -184,7 +188,17 @@ fn channels_net() -> Network {
 
 #[test]
 fn channels_round_trip() {
-    assert_eq!(round_trip(&channels_net()), Ok(true));
+    let net = channels_net();
+    assert_eq!(round_trip(&net), Ok(true));
+    let text = export(&net, &[]).expect("exports");
+    assert!(
+        text.contains("edge:S:I:I:tau{provided:n<4 && S.x>=2 : do:n=(n+1)}"),
+        "{text}"
+    );
+    assert!(
+        text.contains("edge:S:I:I:tau{provided:n<4 && S.x<2 : do:S.x=0}"),
+        "{text}"
+    );
 }
 
 #[test]

@@ -257,27 +257,34 @@ impl Writer<'_> {
                         Some((c, s.direction))
                     }
                 };
-                let guard_error = |m| unsupported(format!("{}: guard: {m}", at()));
-                let guard = r.dnf(&e.guard, true).map_err(guard_error)?;
-                let negated = r.dnf(&e.guard, false).map_err(guard_error)?;
-                let update = r
-                    .stmts(&e.update)
-                    .map_err(|m| unsupported(format!("{}: update: {m}", at())))?;
-                let mut reads = BTreeSet::new();
-                let mut writes = BTreeSet::new();
-                effects(self.net, &e.update, &mut reads, &mut writes);
-                self.edges.push(TckEdge {
-                    process: p,
-                    source: e.source,
-                    target: e.target,
-                    guard,
-                    negated,
-                    sync,
-                    update,
-                    locals,
-                    reads,
-                    writes,
-                });
+                let mut written = Vec::new();
+                for (conds, stmts) in split_clock_ifs(self.net, &e.update, e.selects.len()) {
+                    let guard = conds.into_iter().fold(e.guard.clone(), |g, c| {
+                        Expr::Binary(BinOp::And, Box::new(g), Box::new(c))
+                    });
+                    let guard_error = |m| unsupported(format!("{}: guard: {m}", at()));
+                    let negated = r.dnf(&guard, false).map_err(guard_error)?;
+                    let guard = r.dnf(&guard, true).map_err(guard_error)?;
+                    let update = r
+                        .stmts(&stmts)
+                        .map_err(|m| unsupported(format!("{}: update: {m}", at())))?;
+                    let mut reads = BTreeSet::new();
+                    let mut writes = BTreeSet::new();
+                    effects(self.net, &stmts, &mut reads, &mut writes);
+                    written.push(TckEdge {
+                        process: p,
+                        source: e.source,
+                        target: e.target,
+                        guard,
+                        negated,
+                        sync,
+                        update,
+                        locals: locals.clone(),
+                        reads,
+                        writes,
+                    });
+                }
+                self.edges.extend(written);
                 if !next_values(&mut values, &e.selects) {
                     break;
                 }
@@ -574,6 +581,60 @@ impl Writer<'_> {
         }
         Ok(())
     }
+}
+
+/// TChecker's statements cannot test clocks, so an update whose top-level
+/// `if` tests a clock becomes one variant per branch, the condition moving
+/// into the guard — exact when nothing before the `if` writes what the
+/// condition reads (it then has its value in the source state). Other
+/// updates are one variant, left for the renderer to accept or reject.
+fn split_clock_ifs(net: &Network, stmts: &[Stmt], selects: usize) -> Vec<(Vec<Expr>, Vec<Stmt>)> {
+    let Some(k) = stmts
+        .iter()
+        .position(|s| matches!(s, Stmt::If { cond, .. } if has_clock(cond)))
+    else {
+        return vec![(Vec::new(), stmts.to_vec())];
+    };
+    let Stmt::If {
+        cond,
+        then,
+        otherwise,
+    } = &stmts[k]
+    else {
+        unreachable!("position found an `if`")
+    };
+    let mut reads = BTreeSet::new();
+    let mut writes = BTreeSet::new();
+    effects(net, &stmts[..k], &mut BTreeSet::new(), &mut writes);
+    effects(
+        net,
+        &[Stmt::If {
+            cond: cond.clone(),
+            then: Vec::new(),
+            otherwise: Vec::new(),
+        }],
+        &mut reads,
+        &mut BTreeSet::new(),
+    );
+    let mut reads_let = false;
+    cond.visit(&mut |e| reads_let |= matches!(e, Expr::Local(l) if l.index() >= selects));
+    if reads_let || reads.iter().any(|i| writes.contains(i)) {
+        return vec![(Vec::new(), stmts.to_vec())];
+    }
+    let mut out = Vec::new();
+    for (c, branch) in [
+        (cond.clone(), then),
+        (Expr::Unary(UnOp::Not, Box::new(cond.clone())), otherwise),
+    ] {
+        let mut rest = stmts[..k].to_vec();
+        rest.extend(branch.iter().cloned());
+        rest.extend(stmts[k + 1..].iter().cloned());
+        for (mut conds, s) in split_clock_ifs(net, &rest, selects) {
+            conds.insert(0, c.clone());
+            out.push((conds, s));
+        }
+    }
+    out
 }
 
 /// The negation of one written atom (a clock-free TChecker expression).
