@@ -4,10 +4,10 @@
 //! verdict, and the final `SPEC AG !err` must fail exactly when clocksmith
 //! reports a model error.
 //!
-//! NuSMV is found through `CLOCKSMITH_NUSMV` or at `target/nusmv/bin/NuSMV`
-//! (where `scripts/install-nusmv` builds it; `.ci/run` calls that script
-//! before the tests). Without it the test fails, saying how to install it:
-//! nothing is skipped silently.
+//! NuSMV is found through `CLOCKSMITH_NUSMV` or at `target/nusmv/bin/NuSMV`,
+//! where the test builds it with `scripts/install-nusmv` when it is missing
+//! (`.ci/run` calls the script before the tests). If it cannot be built the
+//! test fails, saying why: nothing is skipped silently.
 
 mod common;
 
@@ -20,18 +20,36 @@ use clocksmith_symbolic::testing::{gen_case, query_text, GenConfig};
 use clocksmith_symbolic::SymbolicChecker;
 use std::path::PathBuf;
 use std::process::Command;
+use std::sync::OnceLock;
 
+/// The NuSMV binary: `CLOCKSMITH_NUSMV`, else `target/nusmv/bin/NuSMV`, built
+/// there by `scripts/install-nusmv` on first use (once per test run; a few
+/// minutes), so that the README's test command needs nothing installed first.
 fn nusmv() -> PathBuf {
-    if let Ok(p) = std::env::var("CLOCKSMITH_NUSMV") {
-        return PathBuf::from(p);
-    }
-    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/nusmv/bin/NuSMV");
-    assert!(
-        p.exists(),
-        "NuSMV not found: run `scripts/install-nusmv` (builds it into target/nusmv/) or set \
-         CLOCKSMITH_NUSMV to a NuSMV 2.5 binary"
-    );
-    p
+    static NUSMV: OnceLock<PathBuf> = OnceLock::new();
+    NUSMV
+        .get_or_init(|| {
+            if let Ok(p) = std::env::var("CLOCKSMITH_NUSMV") {
+                return PathBuf::from(p);
+            }
+            let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
+            let p = root.join("target/nusmv/bin/NuSMV");
+            if p.exists() {
+                return p;
+            }
+            eprintln!("NuSMV not found: building it with scripts/install-nusmv (once)");
+            let out = Command::new(root.join("scripts/install-nusmv"))
+                .output()
+                .expect("runs scripts/install-nusmv");
+            assert!(
+                out.status.success() && p.exists(),
+                "scripts/install-nusmv could not build NuSMV (or set CLOCKSMITH_NUSMV to a \
+                 NuSMV 2.5 binary):\n{}",
+                String::from_utf8_lossy(&out.stderr)
+            );
+            p
+        })
+        .clone()
 }
 
 /// NuSMV's verdicts for the `SPEC`s of `smv`, in order.
