@@ -216,3 +216,45 @@ fn the_robot_settles_and_stops_turning() {
         }
     }
 }
+
+/// Query 8 over the sensor delay by synthesis, at the paper's other values
+/// (da = 1, both sensors at 180): it holds exactly for ds ≤ 2 (MODEL.md
+/// §5, K10), on both engines (the symbolic one in one run over ds ∈ 1..=4,
+/// the explicit one a sweep; ds up to 6 takes the symbolic checker too long
+/// for CI, the example's `--synthesize` covers it).
+#[test]
+fn synthesis_finds_the_ds_threshold_of_query_8() {
+    use clocksmith::model::Valuation;
+    use clocksmith::models::line_tracer::{line_tracer_space, Space};
+    let space = Space {
+        ds: (1, 4),
+        da: (1, 1),
+        k: (18, 18),
+        step: 10,
+    };
+    let net = line_tracer_space(&Params::default(), &space).unwrap();
+    assert_eq!(net.parameters().len(), 1);
+    let q8 = queries().into_iter().find(|q| q.id == "8").unwrap().text;
+    let mut results = Vec::new();
+    for (engine, mut checker) in engines(&net) {
+        let s = checker.synthesize(&q8).unwrap();
+        assert_eq!(
+            s.valuations(),
+            &[Valuation(vec![1]), Valuation(vec![2])],
+            "{engine}: {s}"
+        );
+        results.push((s.valuations().to_vec(), s.faulty().to_vec()));
+    }
+    assert_eq!(results[0], results[1]);
+    assert!(results[0].1.is_empty(), "no model error for ds <= 4");
+    // Each valuation is the fixed model of that ds.
+    for ds in 1..=4 {
+        let fixed = line_tracer(&Params {
+            ds,
+            ..Params::default()
+        })
+        .unwrap();
+        let v = ExplicitChecker::new(&fixed).unwrap().check(&q8).unwrap();
+        assert_eq!(v.holds, ds <= 2, "ds = {ds}");
+    }
+}

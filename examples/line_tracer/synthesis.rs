@@ -52,8 +52,16 @@ fn value(s: &Synthesis, v: &Valuation, name: &str) -> i64 {
     v.0[i]
 }
 
-/// Whether the query holds at (ds, da, k).
-fn holds(s: &Synthesis, ds: i64, da: i64, k: i64) -> bool {
+/// What the query does at (ds, da, k).
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Cell {
+    Holds,
+    Fails,
+    /// The model commits an error (the robot leaves the modelled area).
+    Fault,
+}
+
+fn cell(s: &Synthesis, ds: i64, da: i64, k: i64) -> Cell {
     let v = Valuation(
         s.parameters()
             .iter()
@@ -64,11 +72,18 @@ fn holds(s: &Synthesis, ds: i64, da: i64, k: i64) -> bool {
             })
             .collect(),
     );
-    s.contains(&v)
+    if s.contains(&v) {
+        Cell::Holds
+    } else if s.faulty().binary_search(&v).is_ok() {
+        Cell::Fault
+    } else {
+        Cell::Fails
+    }
 }
 
 /// One grid per `da`, side by side: a row per distance (largest first), a
-/// column per `ds`; `#` where the query holds, `.` where it fails.
+/// column per `ds`; `#` where the query holds, `.` where it fails, `x`
+/// where the model commits an error.
 fn grids(s: &Synthesis) -> String {
     let sp = Space::PAPER;
     let mut out = String::new();
@@ -80,7 +95,11 @@ fn grids(s: &Synthesis) -> String {
         for da in sp.da.0..=sp.da.1 {
             out.push_str(&format!("  {:>3} |", sp.distance(k)));
             for ds in sp.ds.0..=sp.ds.1 {
-                out.push_str(if holds(s, ds, da, k) { " #" } else { " ." });
+                out.push_str(match cell(s, ds, da, k) {
+                    Cell::Holds => " #",
+                    Cell::Fails => " .",
+                    Cell::Fault => " x",
+                });
             }
             out.push_str("   ");
         }
@@ -93,7 +112,9 @@ fn grids(s: &Synthesis) -> String {
         }
         out.push_str("   ");
     }
-    out.push_str("\n        ds →  (rows: sensor distance = 10·K; # holds, . fails)\n");
+    out.push_str(
+        "\n        ds →  (rows: sensor distance = 10·K; # holds, . fails, x model error)\n",
+    );
     out
 }
 
@@ -180,6 +201,7 @@ fn draw(path: &Path, results: &[(&str, Synthesis)]) -> Result<(), Box<dyn std::e
     let (body, legend) = rest.split_vertically(280 * rows as u32);
     let safe = RGBColor(102, 187, 106);
     let unsafe_ = RGBColor(229, 115, 115);
+    let fault = RGBColor(158, 158, 158);
     let panels = body.split_evenly((rows, cols));
     for (r, (id, s)) in results.iter().enumerate() {
         for (c, da) in (sp.da.0..=sp.da.1).enumerate() {
@@ -206,7 +228,11 @@ fn draw(path: &Path, results: &[(&str, Synthesis)]) -> Result<(), Box<dyn std::e
             for ds in sp.ds.0..=sp.ds.1 {
                 for k in sp.k.0..=sp.k.1 {
                     let (x, y) = (ds as f64, sp.distance(k) as f64);
-                    let colour = if holds(s, ds, da, k) { safe } else { unsafe_ };
+                    let colour = match cell(s, ds, da, k) {
+                        Cell::Holds => safe,
+                        Cell::Fails => unsafe_,
+                        Cell::Fault => fault,
+                    };
                     cells.push(Rectangle::new(
                         [(x - 0.45, y - 4.5), (x + 0.45, y + 4.5)],
                         colour.filled(),
@@ -216,9 +242,13 @@ fn draw(path: &Path, results: &[(&str, Synthesis)]) -> Result<(), Box<dyn std::e
             chart.draw_series(cells)?;
         }
     }
-    let items = [(safe, "holds (safe)"), (unsafe_, "fails (unsafe)")];
+    let items = [
+        (safe, "holds (safe)"),
+        (unsafe_, "fails (unsafe)"),
+        (fault, "model error (y leaves its range)"),
+    ];
     for (i, (colour, label)) in items.iter().enumerate() {
-        let x = 40 + 200 * i as i32;
+        let x = 40 + 220 * i as i32;
         legend.draw(&Rectangle::new([(x, 20), (x + 24, 40)], colour.filled()))?;
         legend.draw(&Text::new(*label, (x + 32, 24), ("sans-serif", 16)))?;
     }
