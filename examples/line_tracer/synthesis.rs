@@ -26,12 +26,15 @@ pub fn network(p: &Params) -> Result<Network, String> {
     line_tracer_space(p, &Space::PAPER).map_err(|e| format!("the parameters make no model: {e}"))
 }
 
+/// Each target's id and synthesis.
+type Results = Vec<(&'static str, Synthesis)>;
+
 /// Synthesizes every target on one checker of `engine`; with the seconds
 /// it took in all (the checker's construction included).
 pub fn synthesize_all(
     engine: Engine,
     net: &Network,
-) -> Result<(Vec<(&'static str, Synthesis)>, f64), String> {
+) -> Result<(Results, f64), String> {
     let start = Instant::now();
     let mut c = checker(engine, net).map_err(|e| explain(net, e))?;
     let mut out = Vec::new();
