@@ -64,6 +64,7 @@
 //! - [`syntax`]: the text syntax of expressions, statements and queries.
 //! - [`ctl`]: formulas, and the symbolic checker's fixpoints.
 //! - [`explicit`], [`trace`], [`check`]: the oracle, traces, what checkers share.
+//! - [`synthesis`]: parameters, and the valuations for which a query holds.
 //! - [`models`]: ready-made networks (Fischer's protocol).
 #![warn(missing_docs)]
 

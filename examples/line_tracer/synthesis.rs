@@ -31,10 +31,7 @@ type Results = Vec<(&'static str, Synthesis)>;
 
 /// Synthesizes every target on one checker of `engine`; with the seconds
 /// it took in all (the checker's construction included).
-pub fn synthesize_all(
-    engine: Engine,
-    net: &Network,
-) -> Result<(Results, f64), String> {
+pub fn synthesize_all(engine: Engine, net: &Network) -> Result<(Results, f64), String> {
     let start = Instant::now();
     let mut c = checker(engine, net).map_err(|e| explain(net, e))?;
     let mut out = Vec::new();

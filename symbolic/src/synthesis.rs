@@ -1,5 +1,5 @@
 //! The answer to a synthesis question: the set of parameter valuations for
-//! which a query holds ([`Checker::synthesize`](crate::check::Checker::synthesize)).
+//! which a query holds ([`Checker::synthesize`](crate::check::Checker::synthesize())).
 //!
 //! # Parameters and what a check means
 //!
@@ -22,6 +22,19 @@
 //!
 //! Clock caps are computed once for the parameters' largest values, so
 //! every instance is checked with the same caps.
+//!
+//! # The two engines
+//!
+//! The symbolic checker computes one fixpoint over all valuations at once
+//! (parameters are state variables no transition writes) and reads the
+//! valuations off its intersection with the initial states; where some
+//! valuations commit a model error, one more forward search finds them and
+//! the fixpoint is computed from the others. The explicit checker sweeps:
+//! one check per valuation on [`Network::with_valuation`](crate::model::Network::with_valuation).
+//! They must agree (the differential test `tests/synthesis.rs`). One run
+//! is not always cheaper than a sweep: where the instances' state spaces
+//! share little structure (the line tracer's diverging trajectories), the
+//! BDDs of the union are far larger than each instance's and the sweep wins.
 
 use crate::check::{CheckError, Checker, Stats, Verdict};
 use crate::model::{Parameter, Valuation};
