@@ -149,7 +149,11 @@ pub fn run(engine: Engine, p: &Params, plot: Option<&Path>) -> Result<(), String
 }
 
 /// `--synthesize-bench N`: both engines over the whole grid, `n` runs each
-/// (alternating), the median of each and their ratio.
+/// (alternating), the median of each and their ratio (wall-clock seconds,
+/// checker construction included; the answers must agree). On this model
+/// the explicit sweep is far faster: each valuation has about a thousand
+/// states on one deterministic trajectory, while the BDDs of 264 diverging
+/// trajectories at once are large.
 pub fn bench(p: &Params, n: usize) -> Result<(), String> {
     let net = network(p)?;
     let n = n.max(1);
@@ -178,7 +182,11 @@ pub fn bench(p: &Params, n: usize) -> Result<(), String> {
     );
     println!("  symbolic, one run over all valuations: {ms:8.3} s");
     println!("  explicit sweep, one check per valuation: {me:8.3} s");
-    println!("  explicit / symbolic: {:.2}", me / ms);
+    println!(
+        "  symbolic / explicit: {:.2} (explicit / symbolic: {:.4})",
+        ms / me,
+        me / ms
+    );
     for (id, s) in answers.iter().flatten() {
         println!("  query {id}: holds for {} of {}", s.count(), s.total());
     }
