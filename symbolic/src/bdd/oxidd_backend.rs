@@ -368,6 +368,26 @@ fn top_level(f: &BCDDFunction) -> LevelNo {
 /// Call `visit` with the variable of every inner node of `f`, once per node;
 /// iterative, so that no diagram is too deep for the caller's stack. Returns
 /// the number of nodes, the terminal included.
+/// Whether `f` has at most `limit` nodes; stops counting past it.
+pub(super) fn at_most_nodes(f: &BCDDFunction, limit: usize) -> bool {
+    f.with_manager_shared(|manager, root| {
+        let mut seen = HashSet::new();
+        let mut stack = vec![root];
+        while let Some(e) = stack.pop() {
+            if !seen.insert(e.node_id()) {
+                continue;
+            }
+            if seen.len() > limit {
+                return false;
+            }
+            if let Node::Inner(node) = manager.get_node(e) {
+                stack.extend(node.children());
+            }
+        }
+        true
+    })
+}
+
 pub(super) fn visit_inner_nodes(f: &BCDDFunction, mut visit: impl FnMut(u32)) -> usize {
     f.with_manager_shared(|manager, root| {
         let mut seen = HashSet::new();

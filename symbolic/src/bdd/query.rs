@@ -116,6 +116,17 @@ impl Bdd {
         }
     }
 
+    /// Whether [`Bdd::node_count`] is at most `limit`; linear in
+    /// `min(limit, size)`.
+    #[must_use]
+    pub fn has_at_most_nodes(&self, limit: usize) -> bool {
+        match &self.0 {
+            BddRepr::Oxidd(f) => super::oxidd_backend::at_most_nodes(f, limit),
+            #[cfg(feature = "biodivine")]
+            BddRepr::Biodivine(f) => f.size() <= limit,
+        }
+    }
+
     /// The number of nodes of this diagram, terminals included. Linear in
     /// its size; the figure is backend-specific (OxiDD shares one terminal
     /// and complemented edges, biodivine stores both terminals), so compare

@@ -12,7 +12,6 @@ use crate::relation::{build_relation, PreImage, Relation, StateSet};
 use crate::semantics::{Semantics, StepError};
 use crate::trace::extract::Extractor;
 use num_bigint::BigUint;
-use std::cell::OnceCell;
 use std::collections::HashMap;
 
 /// Options of the symbolic engine only; none of them changes a verdict or a
@@ -116,9 +115,6 @@ struct Reach {
     layers: Vec<StateSet>,
     dead: StateSet,
     fair: Option<StateSet>,
-    /// `post_i(all)` for each partition `i`, for the pre-images
-    /// ([`Relation::pre_within`]), computed on first use.
-    ranges: OnceCell<Vec<StateSet>>,
     /// The fault closest to the initial state, if one is reachable.
     fault: Option<Box<FaultReport>>,
 }
@@ -325,7 +321,6 @@ impl<'n> SymbolicChecker<'n> {
             dead: &reach.dead,
             fair: reach.fair.as_ref(),
             layers: &reach.layers,
-            ranges: &reach.ranges,
             how,
             work,
         };
@@ -433,7 +428,6 @@ fn reachability(
                     layers,
                     dead: StateSet::from_bdd(m.ff()),
                     fair: None,
-                    ranges: OnceCell::new(),
                     fault: Some(Box::new(report)),
                 });
             }
@@ -457,7 +451,6 @@ fn reachability(
         layers,
         dead,
         fair: None,
-        ranges: OnceCell::new(),
         fault: None,
     };
     if time_divergence {
@@ -468,7 +461,6 @@ fn reachability(
             dead: &reach.dead,
             fair: None,
             layers: &[],
-            ranges: &reach.ranges,
             how,
             work,
         };

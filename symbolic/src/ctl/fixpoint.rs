@@ -20,8 +20,7 @@
 use crate::bdd::{BddError, Manager};
 use crate::check::{CheckError, Limit, Options};
 use crate::encode::EncodeError;
-use crate::relation::{PreImage, Relation, StateSet};
-use std::cell::OnceCell;
+use crate::relation::{PreImage, Relation, StateSet, SMALL_SET_NODES};
 use std::sync::atomic::Ordering;
 use std::time::Instant;
 
@@ -152,9 +151,6 @@ pub(crate) struct Space<'a> {
     /// The breadth-first layers of `Reach` from the initial state, or
     /// empty where they are not known (chained reachability).
     pub layers: &'a [StateSet],
-    /// `post_i(Reach)` for each partition `i` (see
-    /// [`Relation::pre_within`]), computed on the first pre-image.
-    pub ranges: &'a OnceCell<Vec<StateSet>>,
     pub how: PreImage,
     pub work: &'a mut Work,
 }
@@ -165,42 +161,17 @@ impl<'a> Space<'a> {
         Ok(self.reach.minus(self.m, s)?)
     }
 
-    /// The partitions' ranges in `Reach`, computed once.
-    fn ranges(&self) -> Result<&'a [StateSet], Fail> {
-        if self.ranges.get().is_none() {
-            let r = self.rel.ranges(self.m, self.reach)?;
-            // Unset before, so this sets it.
-            let _ = self.ranges.set(r);
-        }
-        Ok(self.ranges.get().map_or(&[], Vec::as_slice))
-    }
-
     /// `pre'(S) = Reach ∩ (pre(S) ∪ (Dead ∩ S))`: the states with a
     /// successor in `S`, the time-lock self-loops included.
     pub fn pre(&mut self, s: &StateSet) -> Result<StateSet, Fail> {
-        let ranges = self.ranges()?;
-        let p = self
-            .rel
-            .pre_within(self.m, s, ranges, self.reach, self.how)?;
+        let p = self.rel.pre_of(self.m, &self.rel.partitions, s, self.how)?;
         let stutter = self.dead.intersect(self.m, s)?;
-        Ok(p.union(self.m, &stutter)?)
+        Ok(p.union(self.m, &stutter)?.intersect(self.m, self.reach)?)
     }
 
     /// `pre_tick(S) = Reach ∩ { s | s →tick t ∈ S }`.
     pub fn pre_tick(&mut self, s: &StateSet) -> Result<StateSet, Fail> {
-        // As in `Relation::pre_within`: only states in the tick's range
-        // have a predecessor in `Reach` through it.
-        let ranges = self.ranges()?;
-        let to = match ranges.last() {
-            Some(range) if ranges.len() == self.rel.partitions.len() => {
-                s.intersect(self.m, range)?
-            }
-            _ => s.clone(),
-        };
-        if to.is_empty() {
-            return Ok(to);
-        }
-        let p = self.rel.tick().pre(self.m, &to, self.how)?;
+        let p = self.rel.tick().pre(self.m, s, self.how)?;
         Ok(p.intersect(self.m, self.reach)?)
     }
 
@@ -280,6 +251,7 @@ impl<'a> Space<'a> {
     /// `C = Z_{k+1} ∩ pre(R) ∖ Dead` (a time-lock in `Z` loops on itself
     /// and stays). On a long run each iteration removes a few states, and
     /// every set stays small instead of taking the pre-image of all of `Z`.
+    /// When `R` is large ([`SMALL_SET_NODES`]) the plain step is taken.
     pub fn eg_greatest_fixpoint(&mut self, phi: &StateSet) -> Result<StateSet, Fail> {
         let m = self.m;
         self.work.step(m, || "E[] iteration 1".to_string())?;
@@ -290,6 +262,15 @@ impl<'a> Space<'a> {
         while !removed.is_empty() {
             k += 1;
             self.work.step(m, || format!("E[] iteration {k}"))?;
+            if !removed.bdd().has_at_most_nodes(SMALL_SET_NODES) {
+                // Many states went: the plain step `Z ∩ pre'(Z)` is cheaper
+                // than three images of large sets.
+                let p = self.pre(&z)?;
+                let next = z.intersect(m, &p)?;
+                removed = z.minus(m, &next)?;
+                z = next;
+                continue;
+            }
             let cands = self.pre(&removed)?.intersect(m, &z)?.minus(m, self.dead)?;
             if cands.is_empty() {
                 break;

@@ -439,7 +439,9 @@ impl PartitionBuilder<'_> {
         let m = &self.enc.manager;
         let layout = &self.enc.layout;
         let mut updates: Vec<(SlotId, Vec<Bdd>)> = Vec::new();
+        let mut target = m.tt();
         for (slot, l) in locations {
+            target = m.and(&target, &self.enc.slot_eq(*slot, l.0 as i64, false)?)?;
             let s = layout.slot(*slot);
             let v = SymInt::constant(m, l.0 as i64);
             updates.push((*slot, v.slot_bits(m, s.lo, s.width)?));
@@ -486,6 +488,7 @@ impl PartitionBuilder<'_> {
             written,
             relation,
             urgent,
+            target,
             cur_w: m.var_set(&cv)?,
             next_w: m.var_set(&nv)?,
             to_cur,

@@ -44,7 +44,7 @@ mod build;
 mod image;
 
 pub use build::build_relation;
-pub use image::PreImage;
+pub use image::{PreImage, SMALL_SET_NODES};
 
 use crate::bdd::{Bdd, BddError, Manager, Substitution, VarSet};
 use crate::encode::SlotId;
@@ -101,6 +101,9 @@ pub struct Partition {
     pub relation: Bdd,
     /// Whether it synchronises on an urgent channel.
     pub urgent: bool,
+    /// The participants' target locations (⊤ for the tick): every state
+    /// the partition leads to satisfies it.
+    pub(crate) target: Bdd,
     /// The current copies of `W`.
     pub(crate) cur_w: VarSet,
     /// The next copies of `W`.
