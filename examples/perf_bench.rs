@@ -94,8 +94,8 @@ fn main() {
     println!();
     println!("line tracer, full table (symbolic, relational pre-images)");
     println!(
-        "{:>12}  {:>10}  {:>8}  {:>6}",
-        "parameters", "states", "seconds", "runs"
+        "{:>12}  {:>10}  {:>8}  {:>6}  {:>5}  {:>7}",
+        "parameters", "states", "seconds", "runs", "hold", "vacuous"
     );
     let mut configs = vec![
         ("base", Params::default()),

@@ -251,7 +251,8 @@ impl<'a> Space<'a> {
     /// `C = Z_{k+1} ∩ pre(R) ∖ Dead` (a time-lock in `Z` loops on itself
     /// and stays). On a long run each iteration removes a few states, and
     /// every set stays small instead of taking the pre-image of all of `Z`.
-    /// When `R` is large ([`SMALL_SET_NODES`]) the plain step is taken.
+    /// When `R` has more than a quarter of `Z`'s nodes (and more than
+    /// [`SMALL_SET_NODES`]) the plain step is taken.
     pub fn eg_greatest_fixpoint(&mut self, phi: &StateSet) -> Result<StateSet, Fail> {
         let m = self.m;
         self.work.step(m, || "E[] iteration 1".to_string())?;
@@ -262,9 +263,10 @@ impl<'a> Space<'a> {
         while !removed.is_empty() {
             k += 1;
             self.work.step(m, || format!("E[] iteration {k}"))?;
-            if !removed.bdd().has_at_most_nodes(SMALL_SET_NODES) {
-                // Many states went: the plain step `Z ∩ pre'(Z)` is cheaper
-                // than three images of large sets.
+            let limit = (z.bdd().node_count() / 4).max(SMALL_SET_NODES);
+            if !removed.bdd().has_at_most_nodes(limit) {
+                // `R` is large next to `Z`: the plain step `Z ∩ pre'(Z)` is
+                // cheaper than three images of large sets.
                 let p = self.pre(&z)?;
                 let next = z.intersect(m, &p)?;
                 removed = z.minus(m, &next)?;
