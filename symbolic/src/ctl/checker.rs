@@ -12,6 +12,7 @@ use crate::relation::{build_relation, PreImage, Relation, StateSet};
 use crate::semantics::{Semantics, StepError};
 use crate::trace::extract::Extractor;
 use num_bigint::BigUint;
+use std::cell::OnceCell;
 use std::collections::HashMap;
 
 /// Options of the symbolic engine only; none of them changes a verdict or a
@@ -115,6 +116,9 @@ struct Reach {
     layers: Vec<StateSet>,
     dead: StateSet,
     fair: Option<StateSet>,
+    /// The partitions' ranges in `all`, computed on first use (see
+    /// `Space::ranges`).
+    ranges: OnceCell<Vec<StateSet>>,
     /// The fault closest to the initial state, if one is reachable.
     fault: Option<Box<FaultReport>>,
 }
@@ -321,6 +325,7 @@ impl<'n> SymbolicChecker<'n> {
             dead: &reach.dead,
             fair: reach.fair.as_ref(),
             layers: &reach.layers,
+            ranges: &reach.ranges,
             how,
             work,
         };
@@ -428,6 +433,7 @@ fn reachability(
                     layers,
                     dead: StateSet::from_bdd(m.ff()),
                     fair: None,
+                    ranges: OnceCell::new(),
                     fault: Some(Box::new(report)),
                 });
             }
@@ -451,6 +457,7 @@ fn reachability(
         layers,
         dead,
         fair: None,
+        ranges: OnceCell::new(),
         fault: None,
     };
     if time_divergence {
@@ -461,6 +468,7 @@ fn reachability(
             dead: &reach.dead,
             fair: None,
             layers: &[],
+            ranges: &reach.ranges,
             how,
             work,
         };

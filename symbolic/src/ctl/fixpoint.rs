@@ -20,7 +20,8 @@
 use crate::bdd::{BddError, Manager};
 use crate::check::{CheckError, Limit, Options};
 use crate::encode::EncodeError;
-use crate::relation::{PreImage, Relation, StateSet, SMALL_SET_NODES};
+use crate::relation::{PreImage, Relation, StateSet, RANGE_REACH_NODES, SMALL_SET_NODES};
+use std::cell::OnceCell;
 use std::sync::atomic::Ordering;
 use std::time::Instant;
 
@@ -151,6 +152,11 @@ pub(crate) struct Space<'a> {
     /// The breadth-first layers of `Reach` from the initial state, or
     /// empty where they are not known (chained reachability).
     pub layers: &'a [StateSet],
+    /// `post_i(Reach)` for each partition `i` (see
+    /// [`Relation::pre_within`]), computed on the first backward image of a
+    /// small set when `Reach` is small ([`RANGE_REACH_NODES`]), else left
+    /// empty.
+    pub ranges: &'a OnceCell<Vec<StateSet>>,
     pub how: PreImage,
     pub work: &'a mut Work,
 }
@@ -161,12 +167,34 @@ impl<'a> Space<'a> {
         Ok(self.reach.minus(self.m, s)?)
     }
 
+    /// The partitions' ranges in `Reach`, computed once (empty for a large
+    /// `Reach`).
+    fn ranges(&self) -> Result<&'a [StateSet], BddError> {
+        if self.ranges.get().is_none() {
+            let r = if self.reach.bdd().has_at_most_nodes(RANGE_REACH_NODES) {
+                self.rel.ranges(self.m, self.reach)?
+            } else {
+                Vec::new()
+            };
+            // Unset before, so this sets it.
+            let _ = self.ranges.set(r);
+        }
+        Ok(self.ranges.get().map_or(&[], Vec::as_slice))
+    }
+
     /// `pre'(S) = Reach ∩ (pre(S) ∪ (Dead ∩ S))`: the states with a
     /// successor in `S`, the time-lock self-loops included.
     pub fn pre(&mut self, s: &StateSet) -> Result<StateSet, Fail> {
-        let p = self.rel.pre_of(self.m, &self.rel.partitions, s, self.how)?;
+        let ranges = if s.bdd().has_at_most_nodes(SMALL_SET_NODES) {
+            self.ranges()?
+        } else {
+            &[]
+        };
+        let p = self
+            .rel
+            .pre_within(self.m, s, ranges, self.reach, self.how)?;
         let stutter = self.dead.intersect(self.m, s)?;
-        Ok(p.union(self.m, &stutter)?.intersect(self.m, self.reach)?)
+        Ok(p.union(self.m, &stutter)?)
     }
 
     /// `pre_tick(S) = Reach ∩ { s | s →tick t ∈ S }`.

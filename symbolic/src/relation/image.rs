@@ -9,6 +9,13 @@ use crate::bdd::{BddError, Manager};
 /// nodes; Fischer's frontiers are tens of thousands from N = 5 on.
 pub const SMALL_SET_NODES: usize = 1024;
 
+/// Reachable sets up to this many BDD nodes get exact partition ranges
+/// ([`Relation::ranges`]) for the backward images of small sets: on the
+/// line tracer (948 states) they skip more partitions than the target
+/// locations do; on large sets their one image per partition of all of
+/// `Reach` costs more than they save (Fischer's `-->`).
+pub const RANGE_REACH_NODES: usize = 50_000;
+
 /// How pre-images are computed; both give the same sets.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum PreImage {
@@ -75,6 +82,45 @@ impl Relation {
             acc = m.or(&acc, &img.0)?;
         }
         Ok(StateSet(acc))
+    }
+
+    /// `pre(S) ∩ U` through every partition, given `ranges[i] ⊇ post_i(U)`
+    /// for each partition `i` (see [`Relation::ranges`]): a state of `U`
+    /// can only move into `S ∩ ranges[i]` through partition `i`, so
+    /// `pre_i(S) ∩ U = pre_i(S ∩ ranges[i]) ∩ U`, and the partitions whose
+    /// range misses `S` are skipped. Without ranges (`ranges` empty) it is
+    /// [`Relation::pre_of`] cut to `U`.
+    pub fn pre_within(
+        &self,
+        m: &Manager,
+        s: &StateSet,
+        ranges: &[StateSet],
+        universe: &StateSet,
+        how: PreImage,
+    ) -> Result<StateSet, BddError> {
+        if ranges.len() != self.partitions.len() {
+            let p = self.pre_of(m, &self.partitions, s, how)?;
+            return p.intersect(m, universe);
+        }
+        let mut acc = m.ff();
+        for (p, range) in self.partitions.iter().zip(ranges) {
+            let to = s.intersect(m, range)?;
+            if to.is_empty() {
+                continue;
+            }
+            let img = p.pre(m, &to, how)?;
+            acc = m.or(&acc, &img.0)?;
+        }
+        StateSet(acc).intersect(m, universe)
+    }
+
+    /// `post_i(U)` for each partition `i`: the ranges [`Relation::pre_within`]
+    /// takes.
+    pub fn ranges(&self, m: &Manager, universe: &StateSet) -> Result<Vec<StateSet>, BddError> {
+        self.partitions
+            .iter()
+            .map(|p| self.post_of(m, [p], universe))
+            .collect()
     }
 
     /// `pre(S)` through every partition in `parts`, united.

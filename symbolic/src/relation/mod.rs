@@ -44,7 +44,7 @@ mod build;
 mod image;
 
 pub use build::build_relation;
-pub use image::{PreImage, SMALL_SET_NODES};
+pub use image::{PreImage, RANGE_REACH_NODES, SMALL_SET_NODES};
 
 use crate::bdd::{Bdd, BddError, Manager, Substitution, VarSet};
 use crate::encode::SlotId;
