@@ -118,8 +118,8 @@ struct Reach {
     layers: Vec<StateSet>,
     dead: StateSet,
     fair: Option<StateSet>,
-    /// `post_i(all)` for each partition `i`, for the pre-images
-    /// ([`Relation::pre_within`]), computed on first use.
+    /// The partitions' ranges in `all`, computed on first use (see
+    /// `Space::ranges`).
     ranges: OnceCell<Vec<StateSet>>,
     /// The fault closest to the initial state, if one is reachable.
     fault: Option<Box<FaultReport>>,

@@ -20,7 +20,7 @@
 use crate::bdd::{BddError, Manager};
 use crate::check::{CheckError, Limit, Options};
 use crate::encode::EncodeError;
-use crate::relation::{PreImage, Relation, StateSet};
+use crate::relation::{PreImage, Relation, StateSet, RANGE_REACH_NODES, SMALL_SET_NODES};
 use std::cell::OnceCell;
 use std::sync::atomic::Ordering;
 use std::time::Instant;
@@ -153,7 +153,9 @@ pub(crate) struct Space<'a> {
     /// empty where they are not known (chained reachability).
     pub layers: &'a [StateSet],
     /// `post_i(Reach)` for each partition `i` (see
-    /// [`Relation::pre_within`]), computed on the first pre-image.
+    /// [`Relation::pre_within`]), computed on the first backward image of a
+    /// small set when `Reach` is small ([`RANGE_REACH_NODES`]), else left
+    /// empty.
     pub ranges: &'a OnceCell<Vec<StateSet>>,
     pub how: PreImage,
     pub work: &'a mut Work,
@@ -165,10 +167,15 @@ impl<'a> Space<'a> {
         Ok(self.reach.minus(self.m, s)?)
     }
 
-    /// The partitions' ranges in `Reach`, computed once.
-    fn ranges(&self) -> Result<&'a [StateSet], Fail> {
+    /// The partitions' ranges in `Reach`, computed once (empty for a large
+    /// `Reach`).
+    fn ranges(&self) -> Result<&'a [StateSet], BddError> {
         if self.ranges.get().is_none() {
-            let r = self.rel.ranges(self.m, self.reach)?;
+            let r = if self.reach.bdd().has_at_most_nodes(RANGE_REACH_NODES) {
+                self.rel.ranges(self.m, self.reach)?
+            } else {
+                Vec::new()
+            };
             // Unset before, so this sets it.
             let _ = self.ranges.set(r);
         }
@@ -178,7 +185,11 @@ impl<'a> Space<'a> {
     /// `pre'(S) = Reach ∩ (pre(S) ∪ (Dead ∩ S))`: the states with a
     /// successor in `S`, the time-lock self-loops included.
     pub fn pre(&mut self, s: &StateSet) -> Result<StateSet, Fail> {
-        let ranges = self.ranges()?;
+        let ranges = if s.bdd().has_at_most_nodes(SMALL_SET_NODES) {
+            self.ranges()?
+        } else {
+            &[]
+        };
         let p = self
             .rel
             .pre_within(self.m, s, ranges, self.reach, self.how)?;
@@ -188,19 +199,7 @@ impl<'a> Space<'a> {
 
     /// `pre_tick(S) = Reach ∩ { s | s →tick t ∈ S }`.
     pub fn pre_tick(&mut self, s: &StateSet) -> Result<StateSet, Fail> {
-        // As in `Relation::pre_within`: only states in the tick's range
-        // have a predecessor in `Reach` through it.
-        let ranges = self.ranges()?;
-        let to = match ranges.last() {
-            Some(range) if ranges.len() == self.rel.partitions.len() => {
-                s.intersect(self.m, range)?
-            }
-            _ => s.clone(),
-        };
-        if to.is_empty() {
-            return Ok(to);
-        }
-        let p = self.rel.tick().pre(self.m, &to, self.how)?;
+        let p = self.rel.tick().pre(self.m, s, self.how)?;
         Ok(p.intersect(self.m, self.reach)?)
     }
 
@@ -280,6 +279,8 @@ impl<'a> Space<'a> {
     /// `C = Z_{k+1} ∩ pre(R) ∖ Dead` (a time-lock in `Z` loops on itself
     /// and stays). On a long run each iteration removes a few states, and
     /// every set stays small instead of taking the pre-image of all of `Z`.
+    /// When `R` has more than a quarter of `Z`'s nodes (and more than
+    /// [`SMALL_SET_NODES`]) the plain step is taken.
     pub fn eg_greatest_fixpoint(&mut self, phi: &StateSet) -> Result<StateSet, Fail> {
         let m = self.m;
         self.work.step(m, || "E[] iteration 1".to_string())?;
@@ -290,6 +291,16 @@ impl<'a> Space<'a> {
         while !removed.is_empty() {
             k += 1;
             self.work.step(m, || format!("E[] iteration {k}"))?;
+            let limit = (z.bdd().node_count() / 4).max(SMALL_SET_NODES);
+            if !removed.bdd().has_at_most_nodes(limit) {
+                // `R` is large next to `Z`: the plain step `Z ∩ pre'(Z)` is
+                // cheaper than three images of large sets.
+                let p = self.pre(&z)?;
+                let next = z.intersect(m, &p)?;
+                removed = z.minus(m, &next)?;
+                z = next;
+                continue;
+            }
             let cands = self.pre(&removed)?.intersect(m, &z)?.minus(m, self.dead)?;
             if cands.is_empty() {
                 break;

@@ -3,6 +3,19 @@
 use super::{Partition, Relation, StateSet};
 use crate::bdd::{BddError, Manager};
 
+/// Sets up to this many BDD nodes count as small: for them the images
+/// first test which partitions can apply (see [`Relation::post_of`] and
+/// [`Relation::pre_of`]). One state of the line tracer is about 60
+/// nodes; Fischer's frontiers are tens of thousands from N = 5 on.
+pub const SMALL_SET_NODES: usize = 1024;
+
+/// Reachable sets up to this many BDD nodes get exact partition ranges
+/// ([`Relation::ranges`]) for the backward images of small sets: on the
+/// line tracer (948 states) they skip more partitions than the target
+/// locations do; on large sets their one image per partition of all of
+/// `Reach` costs more than they save (Fischer's `-->`).
+pub const RANGE_REACH_NODES: usize = 50_000;
+
 /// How pre-images are computed; both give the same sets.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum PreImage {
@@ -43,21 +56,28 @@ impl Partition {
 impl Relation {
     /// `post(S)` through every partition in `parts`, united.
     ///
-    /// A partition not enabled anywhere in `S` is skipped: on a small `S`
-    /// (one state of a long run) most are, and the test `S ∧ en` is far
-    /// cheaper than the image with its renaming.
+    /// When `S` is small ([`SMALL_SET_NODES`]), a partition not enabled
+    /// anywhere in `S` is skipped: on one state of a long run most are, and
+    /// the test `S ∧ en` is far cheaper than the image with its renaming.
+    /// On large sets the test costs more than it saves (Fischer).
     pub fn post_of<'a>(
         &self,
         m: &Manager,
         parts: impl IntoIterator<Item = &'a Partition>,
         s: &StateSet,
     ) -> Result<StateSet, BddError> {
+        let small = s.0.has_at_most_nodes(SMALL_SET_NODES);
         let mut acc = m.ff();
         for p in parts {
-            let from = StateSet(m.and(&s.0, &p.enabled)?);
-            if from.is_empty() {
-                continue;
-            }
+            let from = if small {
+                let from = StateSet(m.and(&s.0, &p.enabled)?);
+                if from.is_empty() {
+                    continue;
+                }
+                from
+            } else {
+                s.clone()
+            };
             let img = p.post(m, &from)?;
             acc = m.or(&acc, &img.0)?;
         }
@@ -68,7 +88,8 @@ impl Relation {
     /// for each partition `i` (see [`Relation::ranges`]): a state of `U`
     /// can only move into `S ∩ ranges[i]` through partition `i`, so
     /// `pre_i(S) ∩ U = pre_i(S ∩ ranges[i]) ∩ U`, and the partitions whose
-    /// range misses `S` are skipped.
+    /// range misses `S` are skipped. Without ranges (`ranges` empty) it is
+    /// [`Relation::pre_of`] cut to `U`.
     pub fn pre_within(
         &self,
         m: &Manager,
@@ -103,6 +124,11 @@ impl Relation {
     }
 
     /// `pre(S)` through every partition in `parts`, united.
+    ///
+    /// When `S` is small ([`SMALL_SET_NODES`]), it is first cut to each
+    /// partition's target locations (every state a partition leads to is
+    /// at them, so `pre_p(S) = pre_p(S ∩ target_p)`), and a partition
+    /// whose targets miss `S` is skipped.
     pub fn pre_of<'a>(
         &self,
         m: &Manager,
@@ -110,9 +136,19 @@ impl Relation {
         s: &StateSet,
         how: PreImage,
     ) -> Result<StateSet, BddError> {
+        let small = s.0.has_at_most_nodes(SMALL_SET_NODES);
         let mut acc = m.ff();
         for p in parts {
-            let img = p.pre(m, s, how)?;
+            let to = if small {
+                let to = StateSet(m.and(&s.0, &p.target)?);
+                if to.is_empty() {
+                    continue;
+                }
+                to
+            } else {
+                s.clone()
+            };
+            let img = p.pre(m, &to, how)?;
             acc = m.or(&acc, &img.0)?;
         }
         Ok(StateSet(acc))
