@@ -9,7 +9,9 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 fn model(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/cli").join(name)
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/cli")
+        .join(name)
 }
 
 fn clocksmith(args: &[&str]) -> Output {
@@ -21,11 +23,15 @@ fn clocksmith(args: &[&str]) -> Output {
 
 fn json(out: &Output) -> Value {
     let text = String::from_utf8_lossy(&out.stdout);
-    serde_json::from_str(text.trim()).unwrap_or_else(|e| panic!("not one JSON object ({e}): {text}"))
+    serde_json::from_str(text.trim())
+        .unwrap_or_else(|e| panic!("not one JSON object ({e}): {text}"))
 }
 
 fn explicit_count(net: &clocksmith::model::Network) -> u64 {
-    let n = ExplicitChecker::new(net).unwrap().reachable_states().unwrap();
+    let n = ExplicitChecker::new(net)
+        .unwrap()
+        .reachable_states()
+        .unwrap();
     u64::try_from(&n).unwrap()
 }
 
@@ -33,7 +39,12 @@ fn explicit_count(net: &clocksmith::model::Network) -> u64 {
 fn the_files_queries_hold_exit_0_and_the_count_is_the_builders() {
     let path = model("fischer.xml");
     let out = clocksmith(&["check", path.to_str().unwrap(), "--json"]);
-    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let report = json(&out);
     assert_eq!(report["engine"], "symbolic");
     assert_eq!(report["model"], path.to_str().unwrap());
@@ -76,7 +87,10 @@ fn a_failing_query_exits_1_with_a_counterexample_on_both_engines() {
             .iter()
             .filter(|p| last["state"][**p] == "cs")
             .count();
-        assert_eq!(in_cs, 2, "the counterexample ends with two processes in cs: {last}");
+        assert_eq!(
+            in_cs, 2,
+            "the counterexample ends with two processes in cs: {last}"
+        );
         assert!(states[1]["transition"].is_string());
     }
 }
@@ -95,8 +109,14 @@ fn queries_from_the_command_line_replace_the_files() {
     let text = String::from_utf8_lossy(&out.stdout);
     // x is unbounded outside req: A[] x <= 3 fails.
     assert_eq!(out.status.code(), Some(1), "{text}");
-    assert!(text.contains("holds") && text.contains("E<> P(2).cs"), "{text}");
-    assert!(text.contains("FAILS") && text.contains("A[] P(1).x <= 3"), "{text}");
+    assert!(
+        text.contains("holds") && text.contains("E<> P(2).cs"),
+        "{text}"
+    );
+    assert!(
+        text.contains("FAILS") && text.contains("A[] P(1).x <= 3"),
+        "{text}"
+    );
 }
 
 #[test]
@@ -111,7 +131,12 @@ fn tchecker_files_keep_their_process_names() {
         "E<> P2.cs",
         "--json",
     ]);
-    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let report = json(&out);
     // idle/idle, cs/idle, idle/cs: the lock is determined by the locations.
     assert_eq!(report["reachable_states"], 3);
@@ -123,18 +148,30 @@ fn errors_in_the_input_exit_2_and_name_the_line() {
     let out = clocksmith(&["check", broken.to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains("broken.xml") && err.contains("line 11"), "{err}");
+    assert!(
+        err.contains("broken.xml") && err.contains("line 11"),
+        "{err}"
+    );
 
     let missing = model("no_such_file.xml");
     let out = clocksmith(&["check", missing.to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(2));
 
     let path = model("fischer.xml");
-    let out = clocksmith(&["check", path.to_str().unwrap(), "-q", "E<> P(1).nowhere", "--json"]);
+    let out = clocksmith(&[
+        "check",
+        path.to_str().unwrap(),
+        "-q",
+        "E<> P(1).nowhere",
+        "--json",
+    ]);
     assert_eq!(out.status.code(), Some(2));
     let report = json(&out);
     assert!(report["queries"][0]["holds"].is_null());
-    assert!(report["queries"][0]["error"].as_str().unwrap().contains("nowhere"));
+    assert!(report["queries"][0]["error"]
+        .as_str()
+        .unwrap()
+        .contains("nowhere"));
 }
 
 #[test]
@@ -154,7 +191,12 @@ fn exports_read_back_with_the_same_verdicts() {
             "-q",
             "E<> P(1).cs",
         ]);
-        assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+        assert_eq!(
+            out.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
         let out = clocksmith(&["check", exported.to_str().unwrap(), "--json"]);
         let report = json(&out);
         assert_eq!(

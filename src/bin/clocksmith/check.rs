@@ -69,9 +69,7 @@ pub fn run(args: &CheckArgs) -> Result<ExitCode, String> {
 
     let mut checker = make_checker(args, net).map_err(|e| explain(net, &e))?;
     progress.say("reachable states");
-    let reachable = checker
-        .reachable_states()
-        .map_err(|e| explain(net, &e))?;
+    let reachable = checker.reachable_states().map_err(|e| explain(net, &e))?;
 
     let mut results = Vec::new();
     for (i, text) in queries.iter().enumerate() {
@@ -99,7 +97,9 @@ pub fn run(args: &CheckArgs) -> Result<ExitCode, String> {
     let failed = results
         .iter()
         .any(|(_, o, _)| matches!(o, Outcome::Verdict { holds: false, .. }));
-    let erred = results.iter().any(|(_, o, _)| matches!(o, Outcome::Error(_)));
+    let erred = results
+        .iter()
+        .any(|(_, o, _)| matches!(o, Outcome::Error(_)));
     Ok(if erred {
         ExitCode::from(2)
     } else if failed {
@@ -150,7 +150,10 @@ fn print_table(
     reachable: &num_bigint::BigUint,
     results: &[(String, Outcome, f64)],
 ) {
-    println!("{}: {reachable} reachable states", args.input.model.display());
+    println!(
+        "{}: {reachable} reachable states",
+        args.input.model.display()
+    );
     if results.is_empty() {
         println!("no queries: the file has none and none were given with -q");
     }

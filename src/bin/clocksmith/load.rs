@@ -42,8 +42,9 @@ pub fn export(args: &ExportArgs) -> Result<ExitCode, String> {
         .map_err(|e| format!("{}: {e}", args.input.model.display()))?;
     match &args.output {
         None => print!("{text}"),
-        Some(out) => std::fs::write(out, text)
-            .map_err(|e| format!("cannot write {}: {e}", out.display()))?,
+        Some(out) => {
+            std::fs::write(out, text).map_err(|e| format!("cannot write {}: {e}", out.display()))?
+        }
     }
     Ok(ExitCode::SUCCESS)
 }

@@ -87,7 +87,6 @@ pub enum ExportError {
     },
 }
 
-
 /// A model-file format clocksmith reads or writes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Format {
