@@ -231,6 +231,8 @@ fn draw(path: &Path, results: &[(&str, Synthesis)]) -> Result<(), Box<dyn std::e
                 .y_desc("sensor distance")
                 .x_labels(6)
                 .y_labels(6)
+                .x_label_formatter(&|v| format!("{v:.0}"))
+                .y_label_formatter(&|v| format!("{v:.0}"))
                 .draw()?;
             let mut cells = Vec::new();
             for ds in sp.ds.0..=sp.ds.1 {
