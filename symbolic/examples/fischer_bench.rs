@@ -8,10 +8,14 @@
 //! ```text
 //! cargo run -p clocksmith-symbolic --release --example fischer_bench [budget] [max_n] [substitution|relational] [bfs|chaining]
 //! ```
+//!
+//! Environment: `FISCHER_ORDER` passes an order hint (see [`order_hint`]),
+//! `FISCHER_REACH_ONLY` skips `-->` and the explicit checker.
 
 use clocksmith_symbolic::check::{Checker, Options};
 use clocksmith_symbolic::ctl::Formula;
 use clocksmith_symbolic::ctl::Reachability;
+use clocksmith_symbolic::encode::OrderHint;
 use clocksmith_symbolic::explicit::ExplicitChecker;
 use clocksmith_symbolic::model::{Expr, LocationId, Network, NetworkBuilder, ProcessId};
 use clocksmith_symbolic::relation::PreImage;
@@ -76,6 +80,29 @@ fn leads_to() -> Formula {
     Formula::LeadsTo(Box::new(at(1)), Box::new(at(2)))
 }
 
+/// An order hint from `FISCHER_ORDER`: comma-separated slot names, where
+/// `L*` stands for every location, `X*` for every clock, `LX*` / `XL*` for
+/// each process's location and clock side by side, `LX<` / `LX>` for the
+/// first / second half of those pairs.
+fn order_hint(n: i64) -> OrderHint {
+    let spec = std::env::var("FISCHER_ORDER").unwrap_or_default();
+    let loc = |i: i64| format!("P({i})");
+    let clk = |i: i64| format!("P({i}).x");
+    let mut first = Vec::new();
+    for tok in spec.split(',').filter(|t| !t.is_empty()) {
+        match tok {
+            "L*" => first.extend((1..=n).map(loc)),
+            "X*" => first.extend((1..=n).map(clk)),
+            "LX*" => first.extend((1..=n).flat_map(|i| [loc(i), clk(i)])),
+            "XL*" => first.extend((1..=n).flat_map(|i| [clk(i), loc(i)])),
+            "LX<" => first.extend((1..=n / 2).flat_map(|i| [loc(i), clk(i)])),
+            "LX>" => first.extend((n / 2 + 1..=n).flat_map(|i| [loc(i), clk(i)])),
+            other => first.push(other.to_string()),
+        }
+    }
+    OrderHint { first }
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let budget: f64 = args.get(1).and_then(|a| a.parse().ok()).unwrap_or(60.0);
@@ -95,14 +122,17 @@ fn main() {
         "{:>3} {:>14} {:>10} {:>7} {:>11} {:>8} {:>6} {:>8} {:>12}",
         "N", "states", "reach s", "layers", "peak nodes", "A[] s", "mutex", "-->  s", "explicit s"
     );
-    let mut explicit_on = true;
+    // `FISCHER_REACH_ONLY` skips `-->` and the explicit checker.
+    let reach_only = std::env::var_os("FISCHER_REACH_ONLY").is_some();
+    let mut explicit_on = !reach_only;
     for n in 2..=max_n {
         let net = fischer(n, 10);
         let t = Instant::now();
         let so = SymbolicOptions::new()
             .pre_image(how)
             .reachability(strategy)
-            .cache_capacity(1 << 22);
+            .cache_capacity(1 << 22)
+            .order(order_hint(n));
         let mut c = SymbolicChecker::with_options(&net, Options::new(), so).expect("encodes");
         let states = c.reachable_states().expect("reachable set");
         let reach_s = t.elapsed().as_secs_f64();
@@ -113,9 +143,14 @@ fn main() {
             .expect("check");
         let ctl_s = t2.elapsed().as_secs_f64();
         let t3 = Instant::now();
-        let lt = c
-            .check_formula("P(1).req --> P(1).wait", &leads_to())
-            .expect("check");
+        let lt_peak = if reach_only {
+            0
+        } else {
+            c.check_formula("P(1).req --> P(1).wait", &leads_to())
+                .expect("check")
+                .stats
+                .peak_nodes
+        };
         let lt_s = t3.elapsed().as_secs_f64();
         let explicit = if explicit_on {
             let e = explicit_run(&net, budget);
@@ -131,7 +166,7 @@ fn main() {
         };
         println!(
             "{n:>3} {states:>14} {reach_s:>10.2} {layers:>7} {:>11} {ctl_s:>8.2} {:>6} {lt_s:>8.2} {explicit:>12}",
-            v.stats.peak_nodes.max(lt.stats.peak_nodes),
+            v.stats.peak_nodes.max(lt_peak),
             if v.holds() { "holds" } else { "FAILS" },
         );
         if reach_s + ctl_s + lt_s > budget {
