@@ -10,7 +10,8 @@
 //! ```
 //!
 //! Environment: `FISCHER_ORDER` passes an order hint (see [`order_hint`]),
-//! `FISCHER_REACH_ONLY` skips `-->` and the explicit checker.
+//! `FISCHER_REACH_ONLY` skips `-->` and the explicit checker,
+//! `FISCHER_CACHE_LOG2=n` sets the apply cache to 2^n entries (default 22).
 
 use clocksmith_symbolic::check::{Checker, Options};
 use clocksmith_symbolic::ctl::Formula;
@@ -125,13 +126,20 @@ fn main() {
     // `FISCHER_REACH_ONLY` skips `-->` and the explicit checker.
     let reach_only = std::env::var_os("FISCHER_REACH_ONLY").is_some();
     let mut explicit_on = !reach_only;
+    // `FISCHER_CACHE_LOG2` sets the apply cache to 2^n entries (default 22).
+    let cache_entries = 1usize
+        << std::env::var("FISCHER_CACHE_LOG2")
+            .ok()
+            .and_then(|v| v.parse::<u32>().ok())
+            .unwrap_or(22)
+            .min(30);
     for n in 2..=max_n {
         let net = fischer(n, 10);
         let t = Instant::now();
         let so = SymbolicOptions::new()
             .pre_image(how)
             .reachability(strategy)
-            .cache_capacity(1 << 22)
+            .cache_capacity(cache_entries)
             .order(order_hint(n));
         let mut c = SymbolicChecker::with_options(&net, Options::new(), so).expect("encodes");
         let states = c.reachable_states().expect("reachable set");
