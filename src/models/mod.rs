@@ -24,27 +24,7 @@ pub mod line_tracer;
 pub fn fischer(n: i64, k: i64, weak: bool) -> Result<Network, ModelError> {
     let mut b = NetworkBuilder::new();
     b.constant("N", n).constant("K", k);
-    b.int("id", 0, "N", 0);
-    let p = b.template("P");
-    p.param("pid", 1, "N");
-    p.clock("x");
-    p.location("A").initial();
-    p.location("req").invariant("x <= K");
-    p.location("wait");
-    p.location("cs");
-    p.edge("A", "req").guard("id == 0").update("x = 0");
-    p.edge("req", "wait")
-        .guard("x <= K")
-        .update("x = 0; id = pid");
-    p.edge("wait", "req").guard("id == 0").update("x = 0");
-    p.edge("wait", "cs").guard(if weak {
-        "x >= K && id == pid"
-    } else {
-        "x > K && id == pid"
-    });
-    p.edge("cs", "A").update("id = 0");
-    b.instances("P");
-    b.build()
+    fischer_processes(b, "K", "K", weak)
 }
 
 /// Fischer's protocol with its two delays as network parameters: `REQ` in
@@ -71,24 +51,34 @@ pub fn fischer_parametric(
     b.constant("N", n);
     b.parameter("REQ", lo_req, hi_req)
         .parameter("WAIT", lo_wait, hi_wait);
+    fischer_processes(b, "REQ", "WAIT", weak)
+}
+
+/// The shared `id` and the processes `P(1..=N)` of [`fischer`], with `req`
+/// bounded by `req` and `wait -> cs` guarded by `x > wait` (`x >= wait`
+/// with `weak`); `b` already declares `N` and the two bounds.
+fn fischer_processes(
+    mut b: NetworkBuilder,
+    req: &str,
+    wait: &str,
+    weak: bool,
+) -> Result<Network, ModelError> {
     b.int("id", 0, "N", 0);
     let p = b.template("P");
     p.param("pid", 1, "N");
     p.clock("x");
     p.location("A").initial();
-    p.location("req").invariant("x <= REQ");
+    p.location("req").invariant(format!("x <= {req}"));
     p.location("wait");
     p.location("cs");
     p.edge("A", "req").guard("id == 0").update("x = 0");
     p.edge("req", "wait")
-        .guard("x <= REQ")
+        .guard(format!("x <= {req}"))
         .update("x = 0; id = pid");
     p.edge("wait", "req").guard("id == 0").update("x = 0");
-    p.edge("wait", "cs").guard(if weak {
-        "x >= WAIT && id == pid"
-    } else {
-        "x > WAIT && id == pid"
-    });
+    let cmp = if weak { ">=" } else { ">" };
+    p.edge("wait", "cs")
+        .guard(format!("x {cmp} {wait} && id == pid"));
     p.edge("cs", "A").update("id = 0");
     b.instances("P");
     b.build()
