@@ -134,7 +134,10 @@ fn main() {
             .unwrap_or(22)
             .min(30);
     for n in 2..=max_n {
-        let net = fischer(n, 10);
+        let mut net = fischer(n, 10);
+        if std::env::var_os("FISCHER_ACTIVE").is_some() {
+            net = net.reduce_clocks(&Default::default());
+        }
         let t = Instant::now();
         let so = SymbolicOptions::new()
             .pre_image(how)

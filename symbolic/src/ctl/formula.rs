@@ -118,6 +118,20 @@ impl Formula {
         out
     }
 
+    /// The clocks this formula reads (the active-clock reduction keeps them).
+    /// (through the functions it calls, too).
+    pub fn clocks(&self, net: &Network) -> std::collections::BTreeSet<crate::model::ClockId> {
+        let mut out = std::collections::BTreeSet::new();
+        let mut stack = vec![self];
+        while let Some(f) = stack.pop() {
+            if let Formula::Atom(e) = f {
+                out.extend(crate::model::ActiveClocks::mentioned(net, e));
+            }
+            stack.extend(f.children());
+        }
+        out
+    }
+
     fn collect_clock_constants(&self, net: &Network, out: &mut [i64]) {
         if let Formula::Atom(e) = self {
             e.visit(&mut |sub| {

@@ -566,6 +566,7 @@ impl NetworkBuilder {
             functions: Vec::new(),
             processes: Vec::new(),
             parameters: Vec::new(),
+            reduction: None,
             scopes: Vec::new(),
             global_scope: Scope::default(),
         };

@@ -4,6 +4,7 @@
 //! Every id is relative to one network (and [`LocationId`] and [`EdgeId`] to one
 //! process of it); ids of different networks must not be mixed.
 
+mod active_clocks;
 mod build;
 mod display;
 mod error;
@@ -12,6 +13,7 @@ mod ops;
 pub(crate) mod resolve;
 
 pub use crate::syntax::ast::{BinOp, UnOp};
+pub use active_clocks::ActiveClocks;
 pub use build::{
     EdgeSpec, FunctionSpec, IntoExpr, IntoStmts, LocationSpec, NetworkBuilder, TemplateBuilder,
 };
@@ -550,6 +552,8 @@ pub struct Network {
     pub(crate) functions: Vec<Function>,
     pub(crate) processes: Vec<Process>,
     pub(crate) parameters: Vec<Parameter>,
+    /// The active-clock reduction, when on (see [`Network::reduce_clocks`]).
+    pub(crate) reduction: Option<ActiveClocks>,
     /// Per process: names visible in its scope, used to resolve query names.
     pub(crate) scopes: Vec<resolve::Scope>,
     pub(crate) global_scope: resolve::Scope,
@@ -631,6 +635,27 @@ impl Network {
         }
         net.parameters.clear();
         Ok(net)
+    }
+    /// This network with the active-clock reduction (see [`ActiveClocks`]):
+    /// every clock that is dead where its process is is held at 0. The
+    /// clocks in `keep` — those a query reads — are never held. Queries
+    /// must not read other clocks; [`crate::check::Options::active_clocks`]
+    /// makes a checker do this per query.
+    pub fn reduce_clocks(&self, keep: &std::collections::BTreeSet<ClockId>) -> Network {
+        let mut net = self.clone();
+        net.reduction = None;
+        let a = ActiveClocks::analyse(&net, keep);
+        net.reduction = (!a.is_empty()).then_some(a);
+        net
+    }
+    /// The active-clock reduction in force, if any.
+    pub fn reduction(&self) -> Option<&ActiveClocks> {
+        self.reduction.as_ref()
+    }
+    /// The clocks held at 0 while process `p` is at location `l` (none
+    /// without the reduction).
+    pub fn held_clocks(&self, p: ProcessId, l: LocationId) -> &[ClockId] {
+        self.reduction.as_ref().map_or(&[], |a| a.dead_at(p, l))
     }
     /// Lookup tables.
     pub fn tables(&self) -> &[Table] {

@@ -280,11 +280,15 @@ pub fn build_relation(net: &Network, enc: &Encoding) -> Result<Relation, EncodeE
         }
     }
     let mut ex = Exec::new(m);
+    let held = held_where(net, enc)?;
     for (ci, _) in net.clocks().iter().enumerate() {
         let slot = enc.layout.clock_slot[ci];
         let x = ev.slot_value(&ex.env, slot)?;
         let x1 = bits::add(m, &x, &SymInt::constant(m, 1))?;
-        let capped = bits::min(m, &x1, &SymInt::constant(m, enc.layout.caps[ci]))?;
+        let mut capped = bits::min(m, &x1, &SymInt::constant(m, enc.layout.caps[ci]))?;
+        if !held[ci].is_false() {
+            capped = bits::ite(m, &held[ci], &SymInt::constant(m, 0), &capped)?;
+        }
         ex.env.written.insert(slot, capped);
     }
     let locs: Vec<Option<LocationId>> = vec![None; net.processes().len()];
@@ -299,7 +303,24 @@ pub fn build_relation(net: &Network, enc: &Encoding) -> Result<Relation, EncodeE
         fault: builder.fault,
         initial,
         action_enabled,
+        clusters: Vec::new(),
     })
+}
+
+/// For each clock, where the active-clock reduction holds it at 0: its
+/// process is at a location where it is dead (`false` without the reduction).
+fn held_where(net: &Network, enc: &Encoding) -> Result<Vec<Bdd>, EncodeError> {
+    let m = &enc.manager;
+    let mut held = vec![m.ff(); net.clocks().len()];
+    for p in net.process_ids() {
+        for l in 0..net.process(p).locations.len() {
+            let l = LocationId(l as u32);
+            for c in net.held_clocks(p, l) {
+                held[c.index()] = m.or(&held[c.index()], &enc.at(p, l)?)?;
+            }
+        }
+    }
+    Ok(held)
 }
 
 struct PartitionBuilder<'a> {
@@ -403,6 +424,15 @@ impl PartitionBuilder<'_> {
             ex.run(self.ev, &edge.update, &m.tt(), &mut frame)?;
             locs[p.index()] = Some(edge.target);
             loc_slots.push((self.enc.layout.location_slot[p.index()], edge.target));
+        }
+        // The active-clock reduction: clocks held at the targets become 0.
+        for i in parts {
+            let p = i.participant.process;
+            let target = self.net.process(p).edges[i.participant.edge.index()].target;
+            for c in self.net.held_clocks(p, target) {
+                let slot = self.enc.layout.clock_slot[c.index()];
+                ex.env.written.insert(slot, SymInt::constant(m, 0));
+            }
         }
         let (inv, finv) = self.invariants(&ex.env, &locs)?;
         let f = m.or(&ex.fault, &finv)?;

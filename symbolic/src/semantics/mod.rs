@@ -34,6 +34,11 @@
 //! defined above, invariants included). The tick advances every clock by 1,
 //! capped at its cap; it exists only if every invariant holds afterwards.
 //!
+//! **Active-clock reduction** (only on a network made by
+//! [`crate::model::Network::reduce_clocks`]): after an action transition,
+//! the clocks dead at the participants' new locations are set to 0; after a
+//! tick, the clocks dead at every process's location. Nothing else changes.
+//!
 //! **Faults.** Evaluating a guard or channel index of an edge leaving a
 //! current location (for every select valuation), running the updates or
 //! evaluating the invariants of a kept transition, or evaluating the

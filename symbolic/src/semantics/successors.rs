@@ -466,7 +466,9 @@ impl<'n> Semantics<'n> {
     }
 
     /// Runs an action transition on `s`: updates in participant order, then
-    /// the moves; `None` if an invariant fails afterwards.
+    /// the moves (and, under the active-clock reduction, the clocks held at
+    /// the participants' targets set to 0); `None` if an invariant fails
+    /// afterwards.
     fn fire(&self, s: &State, t: &Transition) -> Result<Option<State>, Fault> {
         let Transition::Action { participants, .. } = t else {
             return Ok(None);
@@ -490,6 +492,13 @@ impl<'n> Semantics<'n> {
         }
         for part in participants {
             next.locations[part.process.index()] = self.edge(part.process, part.edge).target;
+        }
+        if let Some(a) = self.net.reduction() {
+            a.normalise(
+                &next.locations,
+                &mut next.clocks,
+                participants.iter().map(|p| p.process),
+            );
         }
         Ok(self.invariants_hold(&next).map_err(fault)?.then_some(next))
     }
@@ -524,11 +533,16 @@ impl<'n> Semantics<'n> {
     }
 
     /// The tick from `s` (assuming time may pass): every clock advances by
-    /// one, capped at its cap; `None` if an invariant fails afterwards.
+    /// one, capped at its cap (a clock held at its process's location, see
+    /// [`Network::reduce_clocks`], stays at 0); `None` if an invariant fails
+    /// afterwards.
     fn tick(&self, s: &State) -> Result<Option<State>, Fault> {
         let mut next = s.clone();
         for (c, cap) in next.clocks.iter_mut().zip(&self.caps) {
             *c = c.saturating_add(1).min(*cap);
+        }
+        if let Some(a) = self.net.reduction() {
+            a.normalise(&next.locations, &mut next.clocks, self.net.process_ids());
         }
         let hold = self.invariants_hold(&next).map_err(|kind| Fault {
             kind,

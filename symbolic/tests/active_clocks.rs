@@ -1,0 +1,179 @@
+//! The active-clock reduction ([`Network::reduce_clocks`]): where it holds
+//! clocks, and that it changes no verdict — random networks and queries are
+//! checked on the full and the reduced space by the explicit checker, and
+//! on the reduced space by the symbolic one, which must count the same
+//! reduced states as the explicit one.
+
+mod common;
+
+use clocksmith_symbolic::check::{CheckError, Checker, Options};
+use clocksmith_symbolic::ctl::Formula;
+use clocksmith_symbolic::explicit::ExplicitChecker;
+use clocksmith_symbolic::model::{ClockId, LocationId, Network, NetworkBuilder, ProcessId};
+use clocksmith_symbolic::semantics::Semantics;
+use clocksmith_symbolic::testing::{cases_from_env, first_seed_from_env, gen_case, GenConfig};
+use clocksmith_symbolic::{SymbolicChecker, SymbolicOptions};
+use std::collections::BTreeSet;
+
+fn loc(net: &Network, p: u32, name: &str) -> LocationId {
+    net.process(ProcessId(p))
+        .location_named(name)
+        .expect("location exists")
+}
+
+#[test]
+fn fischer_clock_is_dead_at_a_and_cs_only() {
+    let net = common::fischer(3, 2, false).reduce_clocks(&BTreeSet::new());
+    for p in 0..3 {
+        let x = net.clock_named(&format!("P({}).x", p + 1)).unwrap();
+        let held = |l: &str| net.held_clocks(ProcessId(p), loc(&net, p, l)).to_vec();
+        assert_eq!(held("A"), vec![x]);
+        assert_eq!(held("cs"), vec![x]);
+        assert!(held("req").is_empty());
+        assert!(held("wait").is_empty());
+    }
+}
+
+#[test]
+fn clocks_read_by_the_query_or_by_two_processes_are_never_held() {
+    let net = common::fischer(2, 2, false);
+    let x1 = net.clock_named("P(1).x").unwrap();
+    let kept = net.reduce_clocks(&BTreeSet::from([x1]));
+    for l in ["A", "req", "wait", "cs"] {
+        assert!(kept.held_clocks(ProcessId(0), loc(&kept, 0, l)).is_empty());
+    }
+    assert!(!kept
+        .held_clocks(ProcessId(1), loc(&kept, 1, "A"))
+        .is_empty());
+
+    // A global clock read by one process and reset by another.
+    let mut b = NetworkBuilder::new();
+    b.clock("g");
+    let p = b.automaton("P");
+    p.location("A").initial();
+    p.location("B");
+    p.edge("A", "B").guard("g >= 2");
+    let q = b.automaton("Q");
+    q.location("C").initial();
+    q.edge("C", "C").update("g = 0");
+    let net = b.build().unwrap().reduce_clocks(&BTreeSet::new());
+    assert!(net.reduction().is_none());
+}
+
+#[test]
+fn a_reset_inside_a_conditional_does_not_kill_the_clock() {
+    let mut b = NetworkBuilder::new();
+    b.int("v", 0, 1, 0);
+    let p = b.automaton("P");
+    p.clock("x");
+    p.location("A").initial();
+    p.location("B");
+    p.edge("A", "B").update("if (v == 0) { x = 0; }");
+    p.edge("B", "A").guard("x >= 3");
+    let net = b.build().unwrap().reduce_clocks(&BTreeSet::new());
+    let x: ClockId = net.clock_named("P.x").unwrap();
+    assert!(net.held_clocks(ProcessId(0), loc(&net, 0, "A")).is_empty());
+    assert!(net.held_clocks(ProcessId(0), loc(&net, 0, "B")).is_empty());
+    let _ = x;
+}
+
+#[test]
+fn the_reduced_fischer_has_fewer_states_and_the_same_verdicts() {
+    let net = common::fischer(3, 2, false);
+    let reduced = net.reduce_clocks(&BTreeSet::new());
+    let mutex = "A[] not (P(1).cs and P(2).cs)";
+    let live = "P(1).req --> P(1).cs";
+    for q in [mutex, live] {
+        let full = ExplicitChecker::new(&net).unwrap().check(q).unwrap();
+        let red = ExplicitChecker::new(&reduced).unwrap().check(q).unwrap();
+        let sym = SymbolicChecker::new(&reduced).unwrap().check(q).unwrap();
+        assert_eq!(full.holds, red.holds, "{q}");
+        assert_eq!(sym.holds, red.holds, "{q}");
+        assert_eq!(sym.reachable_states, red.reachable_states, "{q}");
+        assert!(red.reachable_states < full.reachable_states, "{q}");
+    }
+    // The tick keeps held clocks at 0 on the semantics itself.
+    let sem = Semantics::new(&reduced);
+    let s0 = sem.initial();
+    let ticked = sem.successors(&s0).unwrap();
+    let tick = ticked
+        .iter()
+        .find(|(t, _)| *t == clocksmith_symbolic::semantics::Transition::Tick)
+        .expect("time may pass initially");
+    assert!(tick.1.clocks.iter().all(|&c| c == 0));
+}
+
+/// What a checker says about one query, in a form two spaces share.
+#[derive(Debug, PartialEq, Eq)]
+enum Answer {
+    Holds(bool),
+    /// A model error: its kind and the length of the run to it.
+    Fault(String, usize),
+    Other(String),
+}
+
+fn answer(r: Result<clocksmith_symbolic::check::Verdict, CheckError>) -> Answer {
+    match r {
+        Ok(v) => Answer::Holds(v.holds),
+        Err(CheckError::Fault(f)) => Answer::Fault(f.fault.kind.to_string(), f.trace.steps.len()),
+        Err(e) => Answer::Other(e.to_string()),
+    }
+}
+
+#[test]
+fn random_networks_keep_their_verdicts_under_the_reduction() {
+    let cases = cases_from_env(300);
+    let first = first_seed_from_env() + 500_000;
+    let config = GenConfig::default();
+    let (mut reduced_cases, mut compared) = (0, 0);
+    for seed in first..first + cases {
+        let case = gen_case(seed, &config);
+        let Ok(net) = case.net.build() else { continue };
+        for q in &case.queries {
+            let Ok(f) = Formula::resolve(&net, q) else {
+                continue;
+            };
+            let reduced = net.reduce_clocks(&f.clocks(&net));
+            if reduced.reduction().is_none() {
+                continue;
+            }
+            reduced_cases += 1;
+            let text = f.display(&net).to_string();
+            let opts = Options::new().max_states(200_000);
+            let full = answer(
+                ExplicitChecker::with_options(&net, opts.clone())
+                    .and_then(|mut c| c.check_formula(&text, &f)),
+            );
+            let mut ex = ExplicitChecker::with_options(&reduced, opts).unwrap();
+            let red = answer(ex.check_formula(&text, &f));
+            if matches!(full, Answer::Other(_)) || matches!(red, Answer::Other(_)) {
+                continue;
+            }
+            compared += 1;
+            assert_eq!(
+                full, red,
+                "seed {seed}: `{text}` full vs reduced (explicit)"
+            );
+            let so = SymbolicOptions::new().cache_capacity(1 << 10);
+            let mut sym = SymbolicChecker::with_options(&reduced, Options::new(), so).unwrap();
+            let s = sym.check_formula(&text, &f);
+            if let (Ok(sv), Ok(ev)) = (&s, &ex.check_formula(&text, &f)) {
+                assert_eq!(
+                    sv.reachable_states, ev.reachable_states,
+                    "seed {seed}: `{text}` reduced counts"
+                );
+            }
+            assert_eq!(
+                answer(s),
+                red,
+                "seed {seed}: `{text}` symbolic vs explicit (reduced)"
+            );
+        }
+    }
+    eprintln!("{compared} comparisons, {reduced_cases} reduced queries, {cases} cases");
+    // The generator must actually exercise the reduction.
+    assert!(
+        compared * 5 >= cases as usize,
+        "only {compared} comparisons ({reduced_cases} reduced queries) in {cases} cases"
+    );
+}
