@@ -12,6 +12,7 @@ use clocksmith_symbolic::explicit::ExplicitChecker;
 use clocksmith_symbolic::model::{ClockId, LocationId, Network, NetworkBuilder, ProcessId};
 use clocksmith_symbolic::semantics::Semantics;
 use clocksmith_symbolic::testing::{cases_from_env, first_seed_from_env, gen_case, GenConfig};
+use clocksmith_symbolic::trace::{lift, replay};
 use clocksmith_symbolic::{SymbolicChecker, SymbolicOptions};
 use std::collections::BTreeSet;
 
@@ -125,7 +126,7 @@ fn random_networks_keep_their_verdicts_under_the_reduction() {
     let cases = cases_from_env(300);
     let first = first_seed_from_env() + 500_000;
     let config = GenConfig::default();
-    let (mut reduced_cases, mut compared) = (0, 0);
+    let (mut reduced_cases, mut compared, mut lifted_traces) = (0, 0, 0);
     for seed in first..first + cases {
         let case = gen_case(seed, &config);
         let Ok(net) = case.net.build() else { continue };
@@ -145,7 +146,20 @@ fn random_networks_keep_their_verdicts_under_the_reduction() {
                     .and_then(|mut c| c.check_formula(&text, &f)),
             );
             let mut ex = ExplicitChecker::with_options(&reduced, opts).unwrap();
-            let red = answer(ex.check_formula(&text, &f));
+            let red_result = ex.check_formula(&text, &f);
+            if let Err(CheckError::Fault(report)) = &red_result {
+                // The run to a model error lifts to one that faults too.
+                let caps = ex.caps().to_vec();
+                let lifted = lift(&net, &caps, &report.trace)
+                    .unwrap_or_else(|e| panic!("seed {seed}: fault trace: {e}"));
+                let last = Semantics::with_caps(&net, &caps).successors(lifted.last());
+                assert!(
+                    last.is_err(),
+                    "seed {seed}: lifted fault trace does not fault"
+                );
+                lifted_traces += 1;
+            }
+            let red = answer(red_result);
             if matches!(full, Answer::Other(_)) || matches!(red, Answer::Other(_)) {
                 continue;
             }
@@ -157,6 +171,24 @@ fn random_networks_keep_their_verdicts_under_the_reduction() {
             let so = SymbolicOptions::new().cache_capacity(1 << 10);
             let mut sym = SymbolicChecker::with_options(&reduced, Options::new(), so).unwrap();
             let s = sym.check_formula(&text, &f);
+            // Traces of the reduced space lift to runs of the full one.
+            let caps = ex.caps().to_vec();
+            for (trace, who) in [
+                (s.as_ref().ok().and_then(|v| v.trace.clone()), "symbolic"),
+                (
+                    ex.check_formula(&text, &f).ok().and_then(|v| v.trace),
+                    "explicit",
+                ),
+            ] {
+                if let Some((_, t)) = trace {
+                    let lifted = lift(&net, &caps, &t)
+                        .unwrap_or_else(|e| panic!("seed {seed}: `{text}` {who}: {e}"));
+                    assert!(lifted.steps.len() >= t.steps.len());
+                    replay(&net, &caps, &lifted)
+                        .unwrap_or_else(|e| panic!("seed {seed}: `{text}` {who} lifted: {e}"));
+                    lifted_traces += 1;
+                }
+            }
             if let (Ok(sv), Ok(ev)) = (&s, &ex.check_formula(&text, &f)) {
                 assert_eq!(
                     sv.reachable_states, ev.reachable_states,
@@ -170,7 +202,9 @@ fn random_networks_keep_their_verdicts_under_the_reduction() {
             );
         }
     }
-    eprintln!("{compared} comparisons, {reduced_cases} reduced queries, {cases} cases");
+    eprintln!(
+        "{compared} comparisons, {reduced_cases} reduced queries, {lifted_traces} traces lifted, {cases} cases"
+    );
     // The generator must actually exercise the reduction.
     assert!(
         compared * 5 >= cases as usize,

@@ -4,7 +4,9 @@
 
 mod display;
 pub(crate) mod extract;
+mod lift;
 mod replay;
 
 pub use display::{StateDisplay, TraceDisplay, TransitionDisplay};
+pub use lift::lift;
 pub use replay::{replay, ReplayError};
