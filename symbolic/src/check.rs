@@ -28,6 +28,13 @@ pub struct Options {
     pub timeout: Option<Duration>,
     /// Give up when this becomes true (checked between fixpoint iterations).
     pub cancel: Option<Arc<AtomicBool>>,
+    /// Active-clock reduction (UPPAAL's): a clock that, from its process's
+    /// location, is reset before it is next read on every path is held at 0
+    /// (see [`crate::model::ActiveClocks`]; the clocks a query reads are
+    /// kept). Verdicts are the same; the reachable-state counts are of the
+    /// reduced space, which can be far smaller; traces are shown in the full
+    /// space. Off by default.
+    pub active_clocks: bool,
 }
 
 impl Options {
@@ -38,6 +45,11 @@ impl Options {
     /// Sets [`Options::time_divergence`].
     pub fn time_divergence(mut self, on: bool) -> Self {
         self.time_divergence = on;
+        self
+    }
+    /// Sets [`Options::active_clocks`].
+    pub fn active_clocks(mut self, on: bool) -> Self {
+        self.active_clocks = on;
         self
     }
     /// Sets [`Options::max_states`].
@@ -87,6 +99,17 @@ pub struct Stats {
     pub peak_nodes: u64,
 }
 
+/// The state space a checker counts.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Space {
+    /// Every state of the discrete-time semantics.
+    #[default]
+    Full,
+    /// The space of the active-clock reduction ([`Options::active_clocks`]):
+    /// clocks held at 0 where they are dead.
+    ActiveClocks,
+}
+
 /// The answer to a query, about the initial state.
 #[derive(Clone, Debug)]
 #[must_use]
@@ -97,6 +120,8 @@ pub struct Verdict {
     pub holds: bool,
     /// The number of reachable states of the model checked.
     pub reachable_states: BigUint,
+    /// Which state space `reachable_states` counts.
+    pub space: Space,
     /// A witness or counterexample, where the query kind has one.
     pub trace: Option<(TraceKind, Trace)>,
     /// Figures.
@@ -120,6 +145,7 @@ impl Verdict {
             query: query.to_string(),
             holds,
             reachable_states,
+            space: Space::Full,
             trace,
             stats,
             trace_table,
@@ -144,8 +170,14 @@ impl std::fmt::Display for Verdict {
         writeln!(f, "`{}` {word}", self.query)?;
         write!(
             f,
-            "  {} reachable states, {:.3} s, {} iterations",
-            self.reachable_states, self.stats.seconds, self.stats.iterations
+            "  {} reachable states{}, {:.3} s, {} iterations",
+            self.reachable_states,
+            match self.space {
+                Space::Full => "",
+                Space::ActiveClocks => " (active-clock reduced space)",
+            },
+            self.stats.seconds,
+            self.stats.iterations
         )?;
         if self.stats.peak_nodes > 0 {
             write!(f, ", peak {} BDD nodes", self.stats.peak_nodes)?;

@@ -54,6 +54,10 @@ pub struct CheckArgs {
     /// Quantify over time-divergent runs only (infinitely many ticks).
     #[arg(long)]
     pub time_divergence: bool,
+    /// Hold each clock at 0 where it is reset before it is next read
+    /// (same verdicts; the state counts are of the reduced space).
+    #[arg(long)]
+    pub active_clocks: bool,
     /// Give up on a query after this many seconds.
     #[arg(long, value_name = "SECONDS")]
     pub timeout: Option<f64>,

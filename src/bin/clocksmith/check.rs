@@ -20,6 +20,9 @@ struct Report {
     engine: Engine,
     /// A number, or a decimal string when it does not fit in 64 bits.
     reachable_states: Value,
+    /// Which space `reachable_states` counts: `full`, or `active-clocks`
+    /// with the reduction on.
+    space: &'static str,
     queries: Vec<QueryReport>,
 }
 
@@ -113,7 +116,9 @@ fn make_checker<'n>(
     args: &CheckArgs,
     net: &'n Network,
 ) -> Result<Box<dyn Checker + 'n>, CheckError> {
-    let mut options = Options::new().time_divergence(args.time_divergence);
+    let mut options = Options::new()
+        .time_divergence(args.time_divergence)
+        .active_clocks(args.active_clocks);
     if let Some(s) = args.timeout {
         options = options.timeout(Duration::from_secs_f64(s.max(0.0)));
     }
@@ -150,8 +155,13 @@ fn print_table(
     reachable: &num_bigint::BigUint,
     results: &[(String, Outcome, f64)],
 ) {
+    let of = if args.active_clocks {
+        " (active-clock reduced space)"
+    } else {
+        ""
+    };
     println!(
-        "{}: {reachable} reachable states",
+        "{}: {reachable} reachable states{of}",
         args.input.model.display()
     );
     if results.is_empty() {
@@ -211,11 +221,21 @@ fn print_json(
         model: args.input.model.display().to_string(),
         engine: args.engine,
         reachable_states,
+        space: space_name(args),
         queries,
     };
     let text = serde_json::to_string(&report).map_err(|e| e.to_string())?;
     println!("{text}");
     Ok(())
+}
+
+/// The state space the counts are of.
+fn space_name(args: &CheckArgs) -> &'static str {
+    if args.active_clocks {
+        "active-clocks"
+    } else {
+        "full"
+    }
 }
 
 fn trace_report(net: &Network, kind: TraceKind, trace: &Trace) -> TraceReport {

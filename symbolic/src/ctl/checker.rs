@@ -454,7 +454,7 @@ fn reachability(
                     fault: Some(Box::new(report)),
                 });
             }
-            let img = rel.post_all(m, &frontier)?;
+            let img = rel.post_of(m, &rel.partitions, &frontier)?;
             let new = img.minus(m, &all)?;
             if new.is_empty() {
                 break;

@@ -303,7 +303,6 @@ pub fn build_relation(net: &Network, enc: &Encoding) -> Result<Relation, EncodeE
         fault: builder.fault,
         initial,
         action_enabled,
-        clusters: Vec::new(),
     })
 }
 

@@ -54,20 +54,6 @@ impl Partition {
 }
 
 impl Relation {
-    /// `post(S)` through every partition. A large `S` goes through the
-    /// clusters and the tick when the relation is clustered (the same set,
-    /// fewer traversals of `S`); otherwise it is [`Relation::post_of`].
-    pub fn post_all(&self, m: &Manager, s: &StateSet) -> Result<StateSet, BddError> {
-        if self.clusters.is_empty() || s.0.has_at_most_nodes(SMALL_SET_NODES) {
-            return self.post_of(m, &self.partitions, s);
-        }
-        let mut acc = self.tick().post(m, s)?.0;
-        for c in &self.clusters {
-            acc = m.or(&acc, &c.post(m, s)?.0)?;
-        }
-        Ok(StateSet(acc))
-    }
-
     /// `post(S)` through every partition in `parts`, united.
     ///
     /// When `S` is small ([`SMALL_SET_NODES`]), a partition not enabled

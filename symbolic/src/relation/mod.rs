@@ -41,15 +41,13 @@
 //!   one is used is [`PreImage`].
 
 mod build;
-mod cluster;
 mod image;
 
 pub use build::build_relation;
-pub use cluster::Cluster;
 pub use image::{PreImage, RANGE_REACH_NODES, SMALL_SET_NODES};
 
 use crate::bdd::{Bdd, BddError, Manager, Substitution, VarSet};
-use crate::encode::{Encoding, SlotId};
+use crate::encode::SlotId;
 use crate::semantics::Transition;
 
 /// A set of states, over the current copies of an encoding's variables.
@@ -131,9 +129,6 @@ pub struct Relation {
     pub initial: Bdd,
     /// States where some action transition exists: `⋁ en` over the action partitions.
     pub action_enabled: Bdd,
-    /// The action partitions united into clusters (see [`Relation::cluster`]);
-    /// empty when not clustered.
-    pub clusters: Vec<Cluster>,
 }
 
 impl Relation {
@@ -145,17 +140,5 @@ impl Relation {
     /// The action partitions (every partition but the tick).
     pub fn actions(&self) -> &[Partition] {
         &self.partitions[..self.partitions.len() - 1]
-    }
-
-    /// Unites the action partitions into clusters of at most `max_nodes`
-    /// BDD nodes each (see [`cluster`](Cluster)), which
-    /// [`Relation::post_all`] then uses for large sets; 0 removes them.
-    pub fn cluster(&mut self, enc: &Encoding, max_nodes: usize) -> Result<(), BddError> {
-        self.clusters = if max_nodes == 0 {
-            Vec::new()
-        } else {
-            cluster::clusters(enc, self.actions(), 0, max_nodes)?
-        };
-        Ok(())
     }
 }
