@@ -219,6 +219,13 @@ pub trait Checker {
     /// Checks a resolved formula; `text` is how the verdict names it.
     fn check_formula(&mut self, text: &str, f: &Formula) -> Result<Verdict, CheckError>;
 
+    /// Whether a resolved formula holds: [`Checker::check_formula`]'s
+    /// `holds` without its trace (the vacuity checks ask one per atom). An
+    /// engine may skip building the trace; the default does not.
+    fn holds_formula(&mut self, text: &str, f: &Formula) -> Result<bool, CheckError> {
+        Ok(self.check_formula(text, f)?.holds)
+    }
+
     /// The number of reachable states satisfying `f` (a stronger answer than
     /// the verdict, used to compare engines).
     fn count_satisfying(&mut self, f: &Formula) -> Result<BigUint, CheckError>;

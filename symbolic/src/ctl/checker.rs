@@ -100,6 +100,17 @@ impl SymbolicOptions {
 /// A trace attached to a verdict.
 type Evidence = (TraceKind, crate::semantics::Trace);
 
+/// What a check must produce besides whether the formula holds initially.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Want {
+    /// The satisfaction set (for counting).
+    Set,
+    /// Nothing more.
+    Holds,
+    /// The trace of the verdict.
+    Trace,
+}
+
 /// One encoding of the network with its reachable set.
 struct Model {
     enc: Encoding,
@@ -123,6 +134,9 @@ struct Reach {
     ranges: OnceCell<Vec<StateSet>>,
     /// The fault closest to the initial state, if one is reachable.
     fault: Option<Box<FaultReport>>,
+    /// The number of states of `all`, counted on first use (every verdict
+    /// reports it).
+    count: OnceCell<BigUint>,
 }
 
 /// The symbolic (BDD) model checker; see the crate docs and [`crate::encode`],
@@ -298,14 +312,15 @@ impl<'n> SymbolicChecker<'n> {
         }
     }
 
-    /// Whether `f` holds initially with a trace (`want_trace`), or else its
-    /// satisfaction set and whether it holds initially.
+    /// Whether `f` holds initially, with a trace (`Want::Trace`) or with
+    /// its satisfaction set (`Want::Set`).
     fn run_check(
         &mut self,
         f: &Formula,
         work: &mut Work,
-        want_trace: bool,
+        want: Want,
     ) -> Result<(Option<StateSet>, bool, Option<Evidence>), CheckError> {
+        let want_trace = want == Want::Trace;
         self.raise_caps(f);
         self.ensure_reach(work)?;
         let net = self.net;
@@ -341,7 +356,7 @@ impl<'n> SymbolicChecker<'n> {
             // The shortcuts of `holds_initially` assume one initial state;
             // a parametric network has one per valuation.
             let one_start = net.valuation_count() == 1;
-            let (sat, holds) = if want_trace && one_start {
+            let (sat, holds) = if want != Want::Set && one_start {
                 let holds = holds_initially(&mut space, &ev, &mut model.memo, f, &init)?;
                 (None, holds)
             } else {
@@ -452,6 +467,7 @@ fn reachability(
                     fair: None,
                     ranges: OnceCell::new(),
                     fault: Some(Box::new(report)),
+                    count: OnceCell::new(),
                 });
             }
             let img = rel.post_of(m, &rel.partitions, &frontier)?;
@@ -476,6 +492,7 @@ fn reachability(
         fair: None,
         ranges: OnceCell::new(),
         fault: None,
+        count: OnceCell::new(),
     };
     if time_divergence {
         let mut space = Space {
@@ -675,7 +692,7 @@ impl Checker for SymbolicChecker<'_> {
 
     fn check_formula(&mut self, text: &str, f: &Formula) -> Result<Verdict, CheckError> {
         let mut work = Work::new(&self.options);
-        let (_, holds, trace) = self.run_check(f, &mut work, true)?;
+        let (_, holds, trace) = self.run_check(f, &mut work, Want::Trace)?;
         let reachable_states = self.reachable_count()?;
         let stats = self.finish_stats(&work);
         Ok(Verdict::new(
@@ -688,9 +705,17 @@ impl Checker for SymbolicChecker<'_> {
         ))
     }
 
+    fn holds_formula(&mut self, _text: &str, f: &Formula) -> Result<bool, CheckError> {
+        let mut work = Work::new(&self.options);
+        let (_, holds, _) = self.run_check(f, &mut work, Want::Holds)?;
+        // As a verdict would, it takes the figures of the work before it.
+        let _ = self.finish_stats(&work);
+        Ok(holds)
+    }
+
     fn count_satisfying(&mut self, f: &Formula) -> Result<BigUint, CheckError> {
         let mut work = Work::new(&self.options);
-        let (s, _, _) = self.run_check(f, &mut work, false)?;
+        let (s, _, _) = self.run_check(f, &mut work, Want::Set)?;
         let s = s.ok_or_else(|| CheckError::Internal("no satisfaction set".into()))?;
         let model = self
             .model
@@ -741,7 +766,7 @@ impl Checker for SymbolicChecker<'_> {
             let (sat, ..) = self.check_from(f, &mut work, &clean, false)?;
             (self.initially_in(&sat)?, faulty)
         } else {
-            let (sat, _, _) = self.run_check(f, &mut work, false)?;
+            let (sat, _, _) = self.run_check(f, &mut work, Want::Set)?;
             let sat = sat.ok_or_else(|| {
                 CheckError::Internal("a check without a trace gave no satisfaction set".into())
             })?;
@@ -933,11 +958,15 @@ impl SymbolicChecker<'_> {
         if let Some(f) = &reach.fault {
             return Err(CheckError::Fault(f.clone()));
         }
-        model
+        if let Some(n) = reach.count.get() {
+            return Ok(n.clone());
+        }
+        let n = model
             .enc
             .manager
             .sat_count(reach.all.bdd(), &model.enc.current)
-            .map_err(|e| CheckError::Internal(e.to_string()))
+            .map_err(|e| CheckError::Internal(e.to_string()))?;
+        Ok(reach.count.get_or_init(|| n).clone())
     }
 
     /// The number of breadth-first layers of the reachable set (its

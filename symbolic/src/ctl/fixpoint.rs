@@ -183,8 +183,14 @@ impl<'a> Space<'a> {
     }
 
     /// `pre'(S) = Reach ∩ (pre(S) ∪ (Dead ∩ S))`: the states with a
-    /// successor in `S`, the time-lock self-loops included.
+    /// successor in `S`, the time-lock self-loops included. A set of a few
+    /// states is taken state by state ([`Relation::pre_few_within`]);
+    /// other small sets are cut to the partitions' ranges.
     pub fn pre(&mut self, s: &StateSet) -> Result<StateSet, Fail> {
+        let stutter = self.dead.intersect(self.m, s)?;
+        if let Some(p) = self.rel.pre_few_within(self.m, s, self.reach)? {
+            return Ok(p.union(self.m, &stutter)?);
+        }
         let ranges = if s.bdd().has_at_most_nodes(SMALL_SET_NODES) {
             self.ranges()?
         } else {
@@ -193,7 +199,6 @@ impl<'a> Space<'a> {
         let p = self
             .rel
             .pre_within(self.m, s, ranges, self.reach, self.how)?;
-        let stutter = self.dead.intersect(self.m, s)?;
         Ok(p.union(self.m, &stutter)?)
     }
 
@@ -236,13 +241,17 @@ impl<'a> Space<'a> {
     pub fn eu_least_fixpoint(&mut self, phi: &StateSet, psi: &StateSet) -> Result<StateSet, Fail> {
         let mut z = psi.clone();
         let mut frontier = psi.clone();
+        // The states a step may still add: once none is left (`E<> true`,
+        // or `φ ⊆ ψ`), the last pre-image is not taken.
+        let mut open = phi.minus(self.m, &z)?;
         let mut k = 0usize;
-        while !frontier.is_empty() {
+        while !frontier.is_empty() && !open.is_empty() {
             k += 1;
             self.work.step(self.m, || format!("E[ U ] iteration {k}"))?;
             let p = self.pre(&frontier)?;
-            let new = p.intersect(self.m, phi)?.minus(self.m, &z)?;
+            let new = p.intersect(self.m, &open)?;
             z = z.union(self.m, &new)?;
+            open = open.minus(self.m, &new)?;
             frontier = new;
         }
         Ok(z)
@@ -291,8 +300,12 @@ impl<'a> Space<'a> {
         while !removed.is_empty() {
             k += 1;
             self.work.step(m, || format!("E[] iteration {k}"))?;
-            let limit = (z.bdd().node_count() / 4).max(SMALL_SET_NODES);
-            if !removed.bdd().has_at_most_nodes(limit) {
+            // `Z` is counted only when `R` is not small anyway: counting
+            // costs a walk of all of `Z`, at every one of the many steps
+            // of a long run.
+            let small = removed.bdd().has_at_most_nodes(SMALL_SET_NODES)
+                || removed.bdd().has_at_most_nodes(z.bdd().node_count() / 4);
+            if !small {
                 // `R` is large next to `Z`: the plain step `Z ∩ pre'(Z)` is
                 // cheaper than three images of large sets.
                 let p = self.pre(&z)?;

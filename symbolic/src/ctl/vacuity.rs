@@ -188,7 +188,7 @@ pub fn check_vacuity_given<C: Checker + ?Sized>(
                 let value = (p == Polarity::Positive) != holds;
                 let replaced = replace(f, k, value);
                 let text = replaced.display(checker.network()).to_string();
-                if checker.check_formula(&text, &replaced)?.holds == holds {
+                if checker.holds_formula(&text, &replaced)? == holds {
                     Relevance::DoesNotMatter { replaced_by: value }
                 } else {
                     Relevance::Matters

@@ -1,5 +1,6 @@
 //! Building the partitions of a network (see [the module docs](super)).
 
+use super::image::{schedule_clusters, CLUSTER_NODES};
 use super::{Partition, Relation};
 use crate::bdd::Bdd;
 use crate::encode::bits::{self, SymInt};
@@ -55,6 +56,16 @@ fn valuations(ranges: &[(i64, i64)]) -> Vec<Vec<i64>> {
 
 /// Builds the partitioned relation, the initial state and the fault set.
 pub fn build_relation(net: &Network, enc: &Encoding) -> Result<Relation, EncodeError> {
+    build_clustered(net, enc, CLUSTER_NODES)
+}
+
+/// [`build_relation`] with clusters of at most about `cluster_nodes` nodes
+/// (0: one cluster per written slot).
+pub(super) fn build_clustered(
+    net: &Network,
+    enc: &Encoding,
+    cluster_nodes: usize,
+) -> Result<Relation, EncodeError> {
     let m = &enc.manager;
     let ev = Evaluator { net, enc };
     let env0 = Env::default();
@@ -168,6 +179,7 @@ pub fn build_relation(net: &Network, enc: &Encoding) -> Result<Relation, EncodeE
         fault,
         partitions: Vec::new(),
         invariants_now: Vec::new(),
+        cluster_nodes,
     };
     // Each process's invariant in the current state, kept only when every
     // reachable state satisfies every invariant, that is when the initial
@@ -299,6 +311,7 @@ pub fn build_relation(net: &Network, enc: &Encoding) -> Result<Relation, EncodeE
         fault: builder.fault,
         initial,
         action_enabled,
+        current: enc.current.clone(),
     })
 }
 
@@ -313,6 +326,8 @@ struct PartitionBuilder<'a> {
     /// Each process's invariant over the current state, if every reachable
     /// state satisfies it (empty otherwise).
     invariants_now: Vec<Bdd>,
+    /// See [`CLUSTER_NODES`].
+    cluster_nodes: usize,
 }
 
 impl PartitionBuilder<'_> {
@@ -451,7 +466,10 @@ impl PartitionBuilder<'_> {
             updates.push((slot, v.slot_bits(m, s.lo, s.width)?));
         }
         updates.sort_by_key(|(s, _)| *s);
+        // Clusters of the relation: (conjunct, current copies of its slots).
+        let mut clusters: Vec<(Bdd, Vec<u32>)> = Vec::new();
         let mut relation = enabled.clone();
+        let mut relation_vars = Vec::new();
         let mut subst_pairs = Vec::new();
         let mut to_cur = Vec::new();
         let mut to_next = Vec::new();
@@ -462,30 +480,32 @@ impl PartitionBuilder<'_> {
                 continue;
             }
             written.push(*slot);
+            if !relation_vars.is_empty() && !relation.has_at_most_nodes(self.cluster_nodes) {
+                clusters.push((relation, std::mem::take(&mut relation_vars)));
+                relation = m.tt();
+            }
             for (j, b) in bits.iter().enumerate() {
                 let j = j as u32;
                 let nx = m.var(s.next(j))?;
                 relation = m.and(&relation, &m.iff(&nx, b)?)?;
+                relation_vars.push(s.cur(j));
                 subst_pairs.push((s.cur(j), b.clone()));
                 to_cur.push((s.next(j), s.cur(j)));
                 to_next.push((s.cur(j), s.next(j)));
             }
         }
+        clusters.push((relation, relation_vars));
         let cur_vars: Vec<u32> = to_next.iter().map(|p| p.0).collect();
-        let next_vars: Vec<u32> = to_cur.iter().map(|p| p.0).collect();
         let mut cv = cur_vars.clone();
         cv.sort_unstable();
-        let mut nv = next_vars.clone();
-        nv.sort_unstable();
         Ok(Partition {
             label,
             enabled,
             written,
-            relation,
+            clusters: schedule_clusters(m, clusters)?,
             urgent,
             target,
             cur_w: m.var_set(&cv)?,
-            next_w: m.var_set(&nv)?,
             to_cur,
             to_next,
             subst: m.substitution(&subst_pairs)?,

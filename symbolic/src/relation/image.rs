@@ -1,7 +1,7 @@
 //! Images of sets of states under partitions (definitions in [the module docs](super)).
 
-use super::{Partition, Relation, StateSet};
-use crate::bdd::{BddError, Manager};
+use super::{Cluster, Partition, Relation, StateSet};
+use crate::bdd::{Bdd, BddError, Manager};
 
 /// Sets up to this many BDD nodes count as small: for them the images
 /// first test which partitions can apply (see [`Relation::post_of`] and
@@ -16,6 +16,51 @@ pub const SMALL_SET_NODES: usize = 1024;
 /// `Reach` costs more than they save (Fischer's `-->`).
 pub const RANGE_REACH_NODES: usize = 50_000;
 
+/// A partition's relation gets a new cluster before a written slot when
+/// the current cluster has more nodes than this (see [the module
+/// docs](super)). Fischer's partitions stay one cluster each; the line
+/// tracer's position update becomes three (`en ∧ x`, `y`, the location).
+pub const CLUSTER_NODES: usize = 1000;
+
+/// The clusters of a relation from its conjuncts and the current copies
+/// each writes, with the variables each image quantifies after each one.
+pub(super) fn schedule_clusters(
+    m: &Manager,
+    parts: Vec<(Bdd, Vec<u32>)>,
+) -> Result<Vec<Cluster>, BddError> {
+    let supports: Vec<Vec<u32>> = parts
+        .iter()
+        .map(|(rel, _)| m.support(rel))
+        .collect::<Result<_, _>>()?;
+    let written: Vec<u32> = parts
+        .iter()
+        .flat_map(|(_, vars)| vars.iter().copied())
+        .collect();
+    let mut quantified = vec![false; written.len()];
+    let mut out = Vec::with_capacity(parts.len());
+    for (i, (rel, vars)) in parts.into_iter().enumerate() {
+        let mut post = Vec::new();
+        for (k, &v) in written.iter().enumerate() {
+            let read_later = supports[i + 1..]
+                .iter()
+                .any(|s| s.binary_search(&v).is_ok());
+            if !quantified[k] && !read_later {
+                quantified[k] = true;
+                post.push(v);
+            }
+        }
+        post.sort_unstable();
+        let mut pre: Vec<u32> = vars.iter().map(|v| v + 1).collect();
+        pre.sort_unstable();
+        out.push(Cluster {
+            rel,
+            post_quantify: m.var_set(&post)?,
+            pre_quantify: m.var_set(&pre)?,
+        });
+    }
+    Ok(out)
+}
+
 /// How pre-images are computed; both give the same sets.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum PreImage {
@@ -28,8 +73,14 @@ pub enum PreImage {
 
 impl Partition {
     /// `post(S) = { t | ∃ s ∈ S. s → t }` through this partition.
+    ///
+    /// The clusters are conjoined in order, each written slot's current
+    /// copy quantified after the last cluster that reads it.
     pub fn post(&self, m: &Manager, s: &StateSet) -> Result<StateSet, BddError> {
-        let img = m.and_exists(&s.0, &self.relation, &self.cur_w)?;
+        let mut img = s.0.clone();
+        for c in &self.clusters {
+            img = m.and_exists(&img, &c.rel, &c.post_quantify)?;
+        }
         Ok(StateSet(m.rename(&img, &self.to_cur)?))
     }
 
@@ -42,12 +93,14 @@ impl Partition {
                 Ok(StateSet(m.and(&self.enabled, &sub)?))
             }
             PreImage::Relational => {
-                let shifted = m.rename(&s.0, &self.to_next)?;
-                Ok(StateSet(m.and_exists(
-                    &self.relation,
-                    &shifted,
-                    &self.next_w,
-                )?))
+                // A next copy occurs in its own cluster only: each
+                // cluster's are quantified right after it, last cluster
+                // (without `en`) first.
+                let mut img = m.rename(&s.0, &self.to_next)?;
+                for c in self.clusters.iter().rev() {
+                    img = m.and_exists(&c.rel, &img, &c.pre_quantify)?;
+                }
+                Ok(StateSet(img))
             }
         }
     }
@@ -56,16 +109,21 @@ impl Partition {
 impl Relation {
     /// `post(S)` through every partition in `parts`, united.
     ///
-    /// When `S` is small ([`SMALL_SET_NODES`]), a partition not enabled
-    /// anywhere in `S` is skipped: on one state of a long run most are, and
-    /// the test `S ∧ en` is far cheaper than the image with its renaming.
-    /// On large sets the test costs more than it saves (Fischer).
+    /// A set of at most [`FEW_STATES`](super::FEW_STATES) states is taken state by state (see
+    /// the `few` module). Otherwise, when `S` is small ([`SMALL_SET_NODES`]),
+    /// a partition not enabled anywhere in `S` is skipped: the test `S ∧ en`
+    /// is far cheaper than the image with its renaming. On large sets the
+    /// test costs more than it saves (Fischer).
     pub fn post_of<'a>(
         &self,
         m: &Manager,
         parts: impl IntoIterator<Item = &'a Partition>,
         s: &StateSet,
     ) -> Result<StateSet, BddError> {
+        let parts: Vec<&Partition> = parts.into_iter().collect();
+        if let Some(img) = self.post_few(m, parts.iter().copied(), s)? {
+            return Ok(img);
+        }
         let small = s.0.has_at_most_nodes(SMALL_SET_NODES);
         let mut acc = m.ff();
         for p in parts {

@@ -25,7 +25,17 @@
 //! the current copies and a function `f_w(x)` for each slot `w` it writes.
 //! Its relation is `R(x, x'_W) = en(x) ∧ ⋀_{w ∈ W} x'_w ↔ f_w(x)`, over the
 //! current copies and the next copies *of the written slots only*; every other
-//! slot keeps its value implicitly. `en` includes the guards, the committed
+//! slot keeps its value implicitly.
+//!
+//! `R` is kept as a conjunction of *clusters*: the bit equations are
+//! conjoined slot by slot, and a new cluster is started before a slot when
+//! the current one has grown past [`CLUSTER_NODES`] nodes. Two slots whose
+//! updates read variables placed below both of them (the line tracer's `x`
+//! and `y`, both functions of `θ`) make a conjunction far larger than its
+//! parts (25,000 nodes against 3,300 and 1,700) and costly to build; kept
+//! apart, the images quantify each cluster's variables as soon as no
+//! later cluster reads them (early quantification). Small partitions stay
+//! one cluster, the whole relation. `en` includes the guards, the committed
 //! rule, and the invariants of every process after the update (see
 //! [`crate::semantics`]); for the tick it includes "time may pass" (no
 //! committed or urgent location, no enabled transition on an urgent channel)
@@ -41,10 +51,12 @@
 //!   one is used is [`PreImage`].
 
 mod build;
+mod few;
 mod image;
 
 pub use build::build_relation;
-pub use image::{PreImage, RANGE_REACH_NODES, SMALL_SET_NODES};
+pub use few::FEW_STATES;
+pub use image::{PreImage, CLUSTER_NODES, RANGE_REACH_NODES, SMALL_SET_NODES};
 
 use crate::bdd::{Bdd, BddError, Manager, Substitution, VarSet};
 use crate::encode::SlotId;
@@ -97,8 +109,8 @@ pub struct Partition {
     pub enabled: Bdd,
     /// The written slots `W`.
     pub written: Vec<SlotId>,
-    /// `R(x, x'_W)`.
-    pub relation: Bdd,
+    /// `R(x, x'_W)` as a conjunction of clusters (see the module docs).
+    pub(crate) clusters: Vec<Cluster>,
     /// Whether it synchronises on an urgent channel.
     pub urgent: bool,
     /// The participants' target locations (⊤ for the tick): every state
@@ -106,14 +118,38 @@ pub struct Partition {
     pub(crate) target: Bdd,
     /// The current copies of `W`.
     pub(crate) cur_w: VarSet,
-    /// The next copies of `W`.
-    pub(crate) next_w: VarSet,
     /// `x'_W ↦ x_W`.
     pub(crate) to_cur: Vec<(u32, u32)>,
     /// `x_W ↦ x'_W`.
     pub(crate) to_next: Vec<(u32, u32)>,
     /// `x_w ↦ f_w(x)`, bit by bit.
     pub(crate) subst: Substitution,
+}
+
+/// One conjunct of a partition's relation.
+pub(crate) struct Cluster {
+    /// The conjunct: `en` (in the first cluster only) and the bit equations
+    /// of some of the written slots.
+    pub rel: Bdd,
+    /// The current copies of `W` a forward image quantifies right after
+    /// this cluster: those no later cluster reads.
+    pub post_quantify: VarSet,
+    /// The next copies of this cluster's slots, quantified by a backward
+    /// image right after it (no other cluster holds them).
+    pub pre_quantify: VarSet,
+}
+
+impl Partition {
+    /// `R(x, x'_W)` as one diagram: the conjunction of its clusters. The
+    /// images never build it (see the module docs); it can be far larger
+    /// than the clusters.
+    pub fn relation(&self, m: &Manager) -> Result<Bdd, BddError> {
+        let mut r = m.tt();
+        for c in &self.clusters {
+            r = m.and(&r, &c.rel)?;
+        }
+        Ok(r)
+    }
 }
 
 /// The partitioned transition relation of a network in an encoding.
@@ -129,6 +165,8 @@ pub struct Relation {
     pub initial: Bdd,
     /// States where some action transition exists: `⋁ en` over the action partitions.
     pub action_enabled: Bdd,
+    /// All current copies (the variables a state is an assignment of).
+    pub(crate) current: VarSet,
 }
 
 impl Relation {
