@@ -95,7 +95,10 @@ pub struct Verdict {
     pub query: String,
     /// Whether it holds in the initial state.
     pub holds: bool,
-    /// The number of reachable states of the model checked.
+    /// The number of reachable states of the model checked, with the
+    /// query's clock caps ([`Formula::clock_caps`]): more than
+    /// [`Checker::reachable_states`] when the query compares a clock with a
+    /// larger constant than the model does, and the same on every asking.
     pub reachable_states: BigUint,
     /// A witness or counterexample, where the query kind has one.
     pub trace: Option<(TraceKind, Trace)>,
@@ -223,7 +226,8 @@ pub trait Checker {
     /// the verdict, used to compare engines).
     fn count_satisfying(&mut self, f: &Formula) -> Result<BigUint, CheckError>;
 
-    /// The number of reachable states.
+    /// The number of reachable states, with the model's own clock caps
+    /// ([`Semantics::model_caps`](crate::semantics::Semantics::model_caps)).
     fn reachable_states(&mut self) -> Result<BigUint, CheckError>;
 
     /// The parameter valuations for which `query` holds in the initial

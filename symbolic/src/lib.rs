@@ -5,7 +5,8 @@
 //! The modules are layered, dependencies pointing down: `syntax` (text) →
 //! `model` (the IR) → `semantics` (the meaning, executable) → `trace`
 //! (replay, display) and `ctl::Formula` (resolved queries) → `check` (what
-//! checkers share) → `explicit` (the oracle); and `bdd` (the only module
+//! checkers share) and `space` (what a state space is built for, and the
+//! cache of built ones) → `explicit` (the oracle); and `bdd` (the only module
 //! naming a BDD crate) → `encode` → `relation` → `ctl` (the symbolic checker
 //! and its fixpoints), which replays its traces through `trace`.
 #![warn(missing_docs)]
@@ -19,6 +20,7 @@ pub mod format;
 pub mod model;
 pub mod relation;
 pub mod semantics;
+mod space;
 pub mod syntax;
 pub mod synthesis;
 #[cfg(feature = "testing")]

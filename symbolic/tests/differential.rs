@@ -32,8 +32,8 @@ use clocksmith_symbolic::model::{Network, Valuation};
 use clocksmith_symbolic::relation::PreImage;
 use clocksmith_symbolic::syntax::ast::{BinOp, Expr, Path, ProcRef, Query};
 use clocksmith_symbolic::testing::{
-    cases_from_env, compare_engines, first_seed_from_env, run_campaign, run_case, Case, CaseError,
-    DeclDesc, Engine, GenConfig, InstanceDesc, LocationDesc, NetDesc, Question, TemplateDesc,
+    cases_from_env, compare_engines, first_seed_from_env, run_campaign, run_case, Case, DeclDesc,
+    Engine, GenConfig, InstanceDesc, LocationDesc, NetDesc, TemplateDesc,
 };
 use clocksmith_symbolic::{SymbolicChecker, SymbolicOptions};
 use num_bigint::BigUint;
@@ -42,17 +42,27 @@ use num_bigint::BigUint;
 const CASES: u64 = 500;
 
 /// The engines compared, all built with `options`: the explicit checker
-/// (the oracle) and the symbolic one with `symbolic` — and, when it is
-/// compiled in (`--features biodivine`), the symbolic one on the second BDD
-/// backend too. Another engine is one more line here.
+/// (the oracle), the explicit checker built afresh for every question (so
+/// that no answer may depend on the questions asked before it), and the
+/// symbolic one with `symbolic` — and, when it is compiled in (`--features
+/// biodivine`), the symbolic one on the second BDD backend too. Another
+/// engine is one more line here.
 fn engines(options: &Options, symbolic: &SymbolicOptions) -> Vec<Engine> {
-    let explicit = options.clone();
-    let mut list = vec![Engine::new("explicit", move |net| {
-        Ok(Box::new(ExplicitChecker::with_options(
-            net,
-            explicit.clone(),
-        )?))
-    })];
+    let (explicit, fresh) = (options.clone(), options.clone());
+    let mut list = vec![
+        Engine::new("explicit", move |net| {
+            Ok(Box::new(ExplicitChecker::with_options(
+                net,
+                explicit.clone(),
+            )?))
+        }),
+        Engine::new("explicit, fresh per question", move |net| {
+            Ok(Box::new(FreshPerQuestion {
+                net,
+                options: fresh.clone(),
+            }))
+        }),
+    ];
     let mut configs = vec![("symbolic", symbolic.clone())];
     if Backend::Biodivine.is_compiled_in() {
         configs.push((
@@ -158,22 +168,21 @@ fn engines_agree_relational_chaining_under_time_divergence() {
     campaign(Options::new().time_divergence(true), symbolic_options(true));
 }
 
-// ---- known issues, kept as tests (`fixme_*`: they pass while the issue
-// stands, and fail once it is fixed, to be turned into ordinary checks) ----
+// ---- regressions: shrunk cases from failed campaigns, pasted as tests ----
+//
+// A failed campaign prints its shrunk case as a test function calling
+// `check_regression`: paste it below. (The first one is not a regression:
+// a generated case as printed, kept to show the format and that it compiles.)
 
-/// Both checkers raise clock caps for a query and keep them raised
-/// (documented on `ExplicitChecker` and `SymbolicChecker`), so
-/// `Verdict::reachable_states` and `count_satisfying` depend on the
-/// queries asked *before*: here `y` is never compared in the model (2
-/// values) until `y >= 1` raises its cap (3 values), after which `Q.L0`
-/// reports 3 reachable states on the same checker and 2 on a fresh one.
-/// The engines agree with each other only because the harness asks them
-/// the same questions in the same order; a user asking in another order
-/// gets other counts. Found by the differential harness (seed 9, shrunk).
-/// Once counts are per query, add `FreshPerQuestion` to [`engines`] so
-/// that no answer may depend on the questions before it.
+/// Counts used to depend on the queries asked before (both checkers raised
+/// clock caps for a query and kept them raised): `y` is never compared in
+/// the model (2 values) until `y >= 1` is asked (3 values), after which
+/// `Q.L0` reported 3 reachable states on the same checker and 2 on a fresh
+/// one. Found by the differential harness (seed 9, shrunk). Each query now
+/// has its own caps: 2 states for `Q.L0` whatever was asked before, on every
+/// engine (the fresh-per-question one among them).
 #[test]
-fn fixme_counts_depend_on_earlier_queries() {
+fn counts_do_not_depend_on_earlier_queries() {
     let net = NetDesc {
         decls: vec![DeclDesc::Clock { name: "y".into() }],
         templates: vec![TemplateDesc {
@@ -207,39 +216,34 @@ fn fixme_counts_depend_on_earlier_queries() {
             Query::Atom(at_l0),
         ],
     };
-    let options = Options::new();
-    let fresh = options.clone();
-    let engines = [
-        engines(&options, &symbolic_options(false)).remove(0),
-        Engine::new("fresh per question", move |net| {
-            Ok(Box::new(FreshPerQuestion {
-                net,
-                options: fresh.clone(),
-            }))
-        }),
-    ];
-    match run_case(&case, &engines) {
-        Err(CaseError::Disagreement(d)) => {
-            assert_eq!(
-                d.question,
-                Question::Verdict {
-                    index: 1,
-                    query: "Q.L0".into()
-                },
-                "{d}"
-            );
-            assert_eq!(d.answers[0].1, "holds (3 reachable states)", "{d}");
-            assert_eq!(d.answers[1].1, "holds (2 reachable states)", "{d}");
+    for time_divergence in [false, true] {
+        let options = Options::new().time_divergence(time_divergence);
+        let engines = engines(&options, &symbolic_options(false));
+        match run_case(&case, &engines) {
+            Ok(agreement) => {
+                assert_eq!(agreement.reachable_states, Some(2u32.into()));
+                assert_eq!(agreement.holds, [Some(false), Some(true)]);
+                assert!(!agreement.inconclusive);
+            }
+            Err(e) => panic!("{e:?}"),
         }
-        other => panic!("fixed? (see the doc comment) {other:?}"),
+    }
+    // And directly: `Q.L0` after `y >= 1`, on one checker of each engine.
+    let built = case.net.build().unwrap();
+    let queries = ["y >= 1", "Q.L0"];
+    let mut checkers: Vec<Box<dyn Checker>> = vec![
+        Box::new(ExplicitChecker::new(&built).unwrap()),
+        Box::new(SymbolicChecker::new(&built).unwrap()),
+    ];
+    for c in &mut checkers {
+        let counts: Vec<BigUint> = queries
+            .iter()
+            .map(|q| c.check(q).unwrap().reachable_states)
+            .collect();
+        assert_eq!(counts, [3u32.into(), 2u32.into()]);
+        assert_eq!(c.reachable_states().unwrap(), 2u32.into());
     }
 }
-
-// ---- regressions: shrunk cases from failed campaigns, pasted as tests ----
-//
-// A failed campaign prints its shrunk case as a test function calling
-// `check_regression`: paste it below. (The first one is not a regression:
-// a generated case as printed, kept to show the format and that it compiles.)
 
 /// Asks every engine, under every option set the campaigns use, about a
 /// pasted case; the error is the first disagreement.

@@ -1,5 +1,5 @@
-//! The explicit checker as a `Checker`: work limits, caps kept raised,
-//! counts, and agreement between the spellings of a query.
+//! The explicit checker as a `Checker`: work limits, counts, and
+//! agreement between the spellings of a query.
 
 mod common;
 

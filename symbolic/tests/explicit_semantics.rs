@@ -295,22 +295,38 @@ fn clock_caps_do_not_change_verdicts() {
     assert_eq!(before, [true, true, true, true, true, true]);
     assert_eq!(small.reachable_states().unwrap(), 5u32.into());
 
-    // A query comparing x with 50 raises its cap to 51 for good: A has
+    // A query comparing x with 50 is checked with x capped at 51: A has
     // x in 0..=2, B has x in 2..=51, so 3 + 50 = 53 states.
     let mut big = ExplicitChecker::new(&net).unwrap();
     let v = big.check("E<> P.B and P.x > 50").unwrap();
     assert!(v.holds);
     assert_eq!(v.reachable_states, 53u32.into());
     assert_eq!(big.caps(), [51]);
+    // The same queries beside a tautology comparing x with 50: the same
+    // verdicts on the finer graph.
     let after: Vec<bool> = queries
         .iter()
-        .map(|q| big.check(q).unwrap().holds)
+        .map(|q| {
+            let v = big
+                .check(&format!("({q}) and (P.x > 50 or P.x <= 50)"))
+                .unwrap();
+            assert_eq!(v.reachable_states, 53u32.into(), "{q}");
+            v.holds
+        })
         .collect();
     assert_eq!(before, after);
-    assert_eq!(big.reachable_states().unwrap(), 53u32.into());
-    // The lasso of `E[] (P.A or P.x >= 2)` now loops at x = 51.
+    // Each question has its own caps, whatever was asked before.
+    assert_eq!(big.reachable_states().unwrap(), 5u32.into());
+    assert_eq!(big.caps(), [3]);
     let v = big.check("E[] (P.A or P.x >= 2)").unwrap();
+    assert_eq!(v.reachable_states, 5u32.into());
     let (_, t) = trace_of(&v);
+    replay(&net, big.caps(), t).unwrap();
+    assert_eq!(t.last().clocks, vec![3]);
+    // With x compared with 50, the lasso loops at x = 51.
+    let v = big.check("E[] (P.A or P.x >= 2 or P.x > 50)").unwrap();
+    let (_, t) = trace_of(&v);
+    assert_eq!(big.caps(), [51]);
     replay(&net, big.caps(), t).unwrap();
     assert_eq!(t.last().clocks, vec![51]);
     assert!(!big.check("E<> P.A and P.x > 2").unwrap().holds);

@@ -321,7 +321,8 @@ fn same_verdicts(net: &Network, queries: &[&str]) {
     for fair in [false, true] {
         let opts = Options::new().time_divergence(fair);
         for so in all_options() {
-            // Fresh checkers: caps raised by one query stay raised.
+            // One pair of checkers for all the queries: each query has its
+            // own caps, so earlier ones do not matter.
             let mut e = ExplicitChecker::with_options(net, opts.clone()).unwrap();
             let mut s = SymbolicChecker::with_options(net, opts.clone(), so).unwrap();
             for q in queries {
@@ -481,4 +482,107 @@ fn work_limits_end_a_check_with_an_error() {
             ..
         })
     ));
+}
+
+/// Each question is answered with its own clock caps (the model's raised
+/// by that query's constants, `Formula::clock_caps`): asking the same
+/// queries in another order, or between calls of `reachable_states()`,
+/// gives the same verdicts, counts and traces on both engines as a checker
+/// built afresh for each question — here with queries comparing the clocks
+/// with larger constants than the model does.
+#[test]
+fn answers_do_not_depend_on_the_order_of_questions() {
+    use clocksmith_symbolic::explicit::ExplicitChecker;
+    use clocksmith_symbolic::trace::replay;
+    use num_bigint::BigUint;
+    let mut b = NetworkBuilder::new();
+    b.clock("y"); // never compared in the model: capped at 1
+    let p = b.automaton("P");
+    p.clock("x");
+    p.location("A").initial().invariant("x <= 2");
+    p.location("B");
+    p.edge("A", "B").guard("x == 2");
+    let net = b.build().unwrap();
+    let queries = [
+        "E<> P.B and P.x > 5",
+        "E<> y == 4",
+        "A[] (P.B imply y <= 3)",
+        "P.A --> P.B",
+        "E[] (P.A or P.x >= 2 or P.x > 9)",
+        "A<> P.B",
+    ];
+    let formulas: Vec<Formula> = queries
+        .iter()
+        .map(|q| Formula::parse(&net, q).unwrap())
+        .collect();
+    // (holds, reachable states, satisfying states, trace kind and length)
+    type Answer = (bool, BigUint, BigUint, Option<(TraceKind, usize)>);
+    let ask = |c: &mut dyn Checker, i: usize| -> Answer {
+        let (q, f) = (queries[i], &formulas[i]);
+        let v = c.check_formula(q, f).unwrap();
+        let trace = v.trace.as_ref().map(|(kind, t)| {
+            replay(&net, &f.clock_caps(&net), t).unwrap();
+            (*kind, t.steps.len())
+        });
+        let count = c.count_satisfying(f).unwrap();
+        (v.holds, v.reachable_states, count, trace)
+    };
+    // The model's caps give 5 states; the queries' caps more, and each of
+    // them its own number (the semantics' breadth-first search agrees).
+    let model_states = oracle(&net, &Semantics::model_caps(&net)).unwrap();
+    assert_eq!(model_states, 5);
+    let states: Vec<usize> = formulas
+        .iter()
+        .map(|f| oracle(&net, &f.clock_caps(&net)).unwrap())
+        .collect();
+    assert_eq!(states, [8, 7, 6, 5, 12, 5]);
+
+    let fresh: Vec<Answer> = (0..queries.len())
+        .map(|i| ask(&mut ExplicitChecker::new(&net).unwrap(), i))
+        .collect();
+    let holds: Vec<bool> = fresh.iter().map(|a| a.0).collect();
+    assert_eq!(holds, [true, true, false, true, true, true]);
+    for (a, n) in fresh.iter().zip(&states) {
+        assert_eq!(a.1, BigUint::from(*n));
+    }
+
+    let forward: Vec<usize> = (0..queries.len()).collect();
+    let backward: Vec<usize> = forward.iter().rev().copied().collect();
+    let shuffled = vec![4, 1, 5, 0, 3, 2, 4, 0];
+    for fair in [false, true] {
+        let options = Options::new().time_divergence(fair);
+        let fresh: Vec<Answer> = (0..queries.len())
+            .map(|i| {
+                let mut c = ExplicitChecker::with_options(&net, options.clone()).unwrap();
+                ask(&mut c, i)
+            })
+            .collect();
+        // `None`: the explicit checker.
+        let mut engines: Vec<Option<SymbolicOptions>> = vec![None];
+        engines.extend(all_options().into_iter().map(Some));
+        for engine in &engines {
+            let name = format!("{engine:?}");
+            for order in [&forward, &backward, &shuffled] {
+                let mut c: Box<dyn Checker> = match engine {
+                    None => Box::new(ExplicitChecker::with_options(&net, options.clone()).unwrap()),
+                    Some(so) => Box::new(
+                        SymbolicChecker::with_options(&net, options.clone(), so.clone()).unwrap(),
+                    ),
+                };
+                for &i in order {
+                    assert_eq!(
+                        c.reachable_states().unwrap(),
+                        BigUint::from(model_states),
+                        "{name}, fair: {fair}"
+                    );
+                    let a = ask(c.as_mut(), i);
+                    assert_eq!(
+                        a, fresh[i],
+                        "{name}, `{}` in order {order:?}, fair: {fair}",
+                        queries[i]
+                    );
+                }
+            }
+        }
+    }
 }

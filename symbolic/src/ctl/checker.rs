@@ -12,6 +12,7 @@ use crate::encode::{Encoding, Layout, OrderHint};
 use crate::model::{Network, Valuation};
 use crate::relation::{build_relation, PreImage, Relation, StateSet};
 use crate::semantics::{Semantics, StepError};
+use crate::space::{SpaceCache, SpaceKey};
 use crate::trace::extract::Extractor;
 use num_bigint::BigUint;
 use std::cell::OnceCell;
@@ -129,19 +130,33 @@ struct Reach {
 /// [`crate::relation`] and the module `ctl::fixpoint` (one function per
 /// operator, the recurrence in its doc) for how it works.
 ///
-/// The clock caps are the model's own (largest compared constant + 1),
-/// raised for each query's constants ([`Formula::clock_constants`]) and
-/// never lowered again; raising them re-encodes the network.
+/// **Clock caps.** Each query is checked with its own caps,
+/// [`Formula::clock_caps`]: the model's (largest compared constant + 1),
+/// raised for that query's constants only; a question without a query
+/// ([`Checker::reachable_states`]) uses the model's own. So every verdict
+/// and count is the same whatever was asked before. Other caps mean
+/// another encoding of the network; the last few encodings (with their
+/// reachable sets and the satisfaction sets computed in them) are kept,
+/// so asking again on the same caps costs nothing more. With a node
+/// limit ([`Options::max_nodes`]) only one is kept, so that the limit
+/// bounds the checker's BDDs as a whole.
 pub struct SymbolicChecker<'n> {
     net: &'n Network,
     options: Options,
     symbolic: SymbolicOptions,
-    caps: Vec<i64>,
-    model: Option<Model>,
+    /// The space of the last question (the model's own before any).
+    current: SpaceKey,
+    /// The encodings, by space, most recently used kept.
+    models: SpaceCache<Model>,
     /// Figures of the work done outside checks (encoding, reachability)
     /// since the last verdict, added to the next verdict's stats.
     pending: Stats,
 }
+
+/// How many encodings a checker without a node limit keeps: the model's
+/// own, and those of a few queries with larger clock constants (a
+/// vacuity check asks variants of one query, whose caps can differ).
+const KEPT_MODELS: usize = 3;
 
 impl<'n> SymbolicChecker<'n> {
     /// A checker with default options.
@@ -155,17 +170,22 @@ impl<'n> SymbolicChecker<'n> {
         options: Options,
         symbolic: SymbolicOptions,
     ) -> Result<Self, CheckError> {
-        let caps = Semantics::model_caps(net);
+        let kept = if options.max_nodes.is_some() {
+            1
+        } else {
+            KEPT_MODELS
+        };
+        let current = SpaceKey::model(net);
         let mut c = SymbolicChecker {
             net,
             options,
             symbolic,
-            caps,
-            model: None,
+            current: current.clone(),
+            models: SpaceCache::new(kept),
             pending: Stats::default(),
         };
-        let mut work = Work::new(&c.options);
-        c.ensure_model(&mut work)?;
+        let work = Work::new(&c.options);
+        c.ensure_model(&current)?;
         c.pending = Stats {
             seconds: work.start.elapsed().as_secs_f64(),
             iterations: work.iterations,
@@ -174,24 +194,34 @@ impl<'n> SymbolicChecker<'n> {
         Ok(c)
     }
 
-    /// The clock caps in use (largest value of each clock).
+    /// The clock caps of the last question (largest value of each clock):
+    /// the model's own before any, and after a check those of its query
+    /// ([`Formula::clock_caps`]), with which its trace replays.
     pub fn caps(&self) -> &[i64] {
-        &self.caps
+        &self.current.caps
     }
 
-    /// The BDD layout in use (for diagnostics and the benchmark).
+    /// The encoding of the last question, if it is still kept.
+    fn current_model(&self) -> Option<&Model> {
+        self.models.get(&self.current)
+    }
+
+    /// The BDD layout of the last question (for diagnostics and the
+    /// benchmark).
     pub fn layout(&self) -> Option<&Layout> {
-        self.model.as_ref().map(|m| &m.enc.layout)
+        self.current_model().map(|m| &m.enc.layout)
     }
 
     /// Number of transition partitions (the tick included).
     pub fn partition_count(&self) -> usize {
-        self.model.as_ref().map_or(0, |m| m.rel.partitions.len())
+        self.current_model().map_or(0, |m| m.rel.partitions.len())
     }
 
-    /// The current number of live BDD nodes, where the backend knows it.
+    /// The current number of live BDD nodes of the last question's
+    /// encoding, where the backend knows it.
     pub fn live_nodes(&self) -> Option<usize> {
-        self.model.as_ref().and_then(|m| m.enc.manager.live_nodes())
+        self.current_model()
+            .and_then(|m| m.enc.manager.live_nodes())
     }
 
     fn bdd_options(&self) -> BddOptions {
@@ -205,11 +235,26 @@ impl<'n> SymbolicChecker<'n> {
         o
     }
 
-    fn ensure_model(&mut self, _work: &mut Work) -> Result<(), CheckError> {
-        if self.model.is_some() {
-            return Ok(());
+    /// The encoding for `key`, made if it is not kept; `key` becomes the
+    /// current space.
+    fn ensure_model(&mut self, key: &SpaceKey) -> Result<&mut Model, CheckError> {
+        self.current = key.clone();
+        if self.models.get(key).is_none() {
+            if self.options.max_nodes.is_some() {
+                // Free the kept encodings first: the limit is on all of them.
+                self.models.shrink_to(0);
+            }
+            let model = self.encode(key)?;
+            self.models.insert(key.clone(), model);
         }
-        let layout = Layout::new(self.net, &self.caps, &self.symbolic.order);
+        self.models
+            .get_mut(key)
+            .ok_or_else(|| CheckError::Internal("no model after encoding".into()))
+    }
+
+    /// A new encoding of the network with `key`'s clock caps.
+    fn encode(&self, key: &SpaceKey) -> Result<Model, CheckError> {
+        let layout = Layout::new(self.net, &key.caps, &self.symbolic.order);
         let opts = self.bdd_options();
         let manager = crate::bdd::Manager::new(2 * layout.bits, &opts).map_err(|e| match e {
             crate::bdd::BddError::OutOfNodes { limit } => CheckError::Limit {
@@ -228,57 +273,32 @@ impl<'n> SymbolicChecker<'n> {
                 memo: HashMap::new(),
             })
         })();
-        match built {
-            Ok(m) => {
-                self.model = Some(m);
-                Ok(())
-            }
-            Err(f) => Err(match f {
-                Fail::Bdd(crate::bdd::BddError::OutOfNodes { limit }) => CheckError::Limit {
-                    limit: crate::check::Limit::Nodes(limit),
-                    progress: "(encoding the transition relation)".into(),
-                },
-                Fail::Bdd(e) => CheckError::Internal(format!("BDD operation failed: {e}")),
-                Fail::Encode(e) => CheckError::Internal(format!("cannot encode the network: {e}")),
-                Fail::Check(e) => e,
-            }),
-        }
+        built.map_err(|f| match f {
+            Fail::Bdd(crate::bdd::BddError::OutOfNodes { limit }) => CheckError::Limit {
+                limit: crate::check::Limit::Nodes(limit),
+                progress: "(encoding the transition relation)".into(),
+            },
+            Fail::Bdd(e) => CheckError::Internal(format!("BDD operation failed: {e}")),
+            Fail::Encode(e) => CheckError::Internal(format!("cannot encode the network: {e}")),
+            Fail::Check(e) => e,
+        })
     }
 
-    /// Raises the caps to cover `f`'s constants; re-encodes if they changed.
-    fn raise_caps(&mut self, f: &Formula) {
-        let need = f.clock_constants(self.net);
-        let mut changed = false;
-        for (cap, c) in self.caps.iter_mut().zip(need) {
-            let want = c.saturating_add(1);
-            if want > *cap {
-                *cap = want;
-                changed = true;
-            }
-        }
-        if changed {
-            self.model = None;
-        }
-    }
-
-    /// Encodes (if needed) and computes the reachable set (if needed).
-    fn ensure_reach(&mut self, work: &mut Work) -> Result<(), CheckError> {
-        self.ensure_model(work)?;
+    /// Encodes `key`'s space (if needed) and computes its reachable set
+    /// (if needed).
+    fn ensure_reach(&mut self, key: &SpaceKey, work: &mut Work) -> Result<(), CheckError> {
         let net = self.net;
-        let caps = self.caps.clone();
         let time_div = self.options.time_divergence;
         let how = self.symbolic.pre_image;
         let strategy = self.symbolic.reachability;
-        let Some(model) = self.model.as_mut() else {
-            return Err(CheckError::Internal("no model after encoding".into()));
-        };
+        let model = self.ensure_model(key)?;
         if model.reach.is_some() {
             return Ok(());
         }
         let m = &model.enc.manager;
         let init = StateSet::from_bdd(model.rel.initial.clone());
         let r = reachability(
-            net, &caps, &model.enc, &model.rel, init, work, time_div, how, strategy,
+            net, &key.caps, &model.enc, &model.rel, init, work, time_div, how, strategy,
         );
         match r {
             Ok(reach) => {
@@ -299,21 +319,20 @@ impl<'n> SymbolicChecker<'n> {
     }
 
     /// Whether `f` holds initially with a trace (`want_trace`), or else its
-    /// satisfaction set and whether it holds initially.
+    /// satisfaction set and whether it holds initially, on `f`'s space
+    /// `key`.
     fn run_check(
         &mut self,
+        key: &SpaceKey,
         f: &Formula,
         work: &mut Work,
         want_trace: bool,
     ) -> Result<(Option<StateSet>, bool, Option<Evidence>), CheckError> {
-        self.raise_caps(f);
-        self.ensure_reach(work)?;
+        self.ensure_reach(key, work)?;
         let net = self.net;
-        let caps = self.caps.clone();
+        let caps = &key.caps;
         let how = self.symbolic.pre_image;
-        let Some(model) = self.model.as_mut() else {
-            return Err(CheckError::Internal("no model after encoding".into()));
-        };
+        let model = self.ensure_model(key)?;
         let Some(reach) = model.reach.as_ref() else {
             return Err(CheckError::Internal("no reachable set".into()));
         };
@@ -357,7 +376,7 @@ impl<'n> SymbolicChecker<'n> {
                 };
                 let mut ex = Extractor {
                     net,
-                    caps: &caps,
+                    caps,
                     enc: &model.enc,
                     space: &mut space,
                     initial,
@@ -675,8 +694,9 @@ impl Checker for SymbolicChecker<'_> {
 
     fn check_formula(&mut self, text: &str, f: &Formula) -> Result<Verdict, CheckError> {
         let mut work = Work::new(&self.options);
-        let (_, holds, trace) = self.run_check(f, &mut work, true)?;
-        let reachable_states = self.reachable_count()?;
+        let key = SpaceKey::query(self.net, f);
+        let (_, holds, trace) = self.run_check(&key, f, &mut work, true)?;
+        let reachable_states = self.reachable_count(&key)?;
         let stats = self.finish_stats(&work);
         Ok(Verdict::new(
             self.net,
@@ -690,12 +710,10 @@ impl Checker for SymbolicChecker<'_> {
 
     fn count_satisfying(&mut self, f: &Formula) -> Result<BigUint, CheckError> {
         let mut work = Work::new(&self.options);
-        let (s, _, _) = self.run_check(f, &mut work, false)?;
+        let key = SpaceKey::query(self.net, f);
+        let (s, _, _) = self.run_check(&key, f, &mut work, false)?;
         let s = s.ok_or_else(|| CheckError::Internal("no satisfaction set".into()))?;
-        let model = self
-            .model
-            .as_ref()
-            .ok_or_else(|| CheckError::Internal("no model".into()))?;
+        let model = self.model(&key)?;
         model
             .enc
             .manager
@@ -705,12 +723,13 @@ impl Checker for SymbolicChecker<'_> {
 
     fn reachable_states(&mut self) -> Result<BigUint, CheckError> {
         let mut work = Work::new(&self.options);
-        let r = self.ensure_reach(&mut work);
+        let key = SpaceKey::model(self.net);
+        let r = self.ensure_reach(&key, &mut work);
         self.pending.seconds += work.start.elapsed().as_secs_f64();
         self.pending.iterations += work.iterations;
         self.pending.peak_nodes = self.pending.peak_nodes.max(work.peak_nodes);
         r?;
-        self.reachable_count()
+        self.reachable_count(&key)
     }
 
     /// One fixpoint over all valuations at once: the parameters are state
@@ -723,29 +742,29 @@ impl Checker for SymbolicChecker<'_> {
     /// from the other valuations' initial states.
     fn synthesize_formula(&mut self, text: &str, f: &Formula) -> Result<Synthesis, CheckError> {
         let mut work = Work::new(&self.options);
-        self.raise_caps(f);
-        self.ensure_reach(&mut work)?;
+        let key = SpaceKey::query(self.net, f);
+        self.ensure_reach(&key, &mut work)?;
         let faults = self
-            .model
+            .model(&key)?
+            .reach
             .as_ref()
-            .and_then(|m| m.reach.as_ref())
             .is_some_and(|r| r.fault.is_some());
         let (holding, faulty) = if faults {
-            let faulty = self.faulting_valuations(&mut work)?;
+            let faulty = self.faulting_valuations(&key, &mut work)?;
             let clean: Vec<Valuation> = self
                 .net
                 .valuations()
                 .into_iter()
                 .filter(|v| faulty.binary_search(v).is_err())
                 .collect();
-            let (sat, ..) = self.check_from(f, &mut work, &clean, false)?;
-            (self.initially_in(&sat)?, faulty)
+            let (sat, ..) = self.check_from(&key, f, &mut work, &clean, false)?;
+            (self.initially_in(&key, &sat)?, faulty)
         } else {
-            let (sat, _, _) = self.run_check(f, &mut work, false)?;
+            let (sat, _, _) = self.run_check(&key, f, &mut work, false)?;
             let sat = sat.ok_or_else(|| {
                 CheckError::Internal("a check without a trace gave no satisfaction set".into())
             })?;
-            (self.initially_in(&sat)?, Vec::new())
+            (self.initially_in(&key, &sat)?, Vec::new())
         };
         let stats = self.finish_stats(&work);
         let total = self.net.valuation_count();
@@ -767,8 +786,9 @@ impl Checker for SymbolicChecker<'_> {
     ) -> Result<Verdict, CheckError> {
         valuation_of(self.net, v)?;
         let mut work = Work::new(&self.options);
+        let key = SpaceKey::query(self.net, f);
         let (_, holds, reachable_states, trace) =
-            self.check_from(f, &mut work, std::slice::from_ref(v), true)?;
+            self.check_from(&key, f, &mut work, std::slice::from_ref(v), true)?;
         let stats = self.finish_stats(&work);
         Ok(Verdict::new(
             self.net,
@@ -787,23 +807,20 @@ impl SymbolicChecker<'_> {
     /// them satisfies `f`, the number of their reachable states, and a
     /// trace (if `want_trace`) from one where `f` fails (or any, if it
     /// holds). The cached reachable set is not used, so a model error
-    /// reachable only from other valuations does not matter.
+    /// reachable only from other valuations does not matter. `key` is
+    /// `f`'s space.
     fn check_from(
         &mut self,
+        key: &SpaceKey,
         f: &Formula,
         work: &mut Work,
         valuations: &[Valuation],
         want_trace: bool,
     ) -> Result<(StateSet, bool, BigUint, Option<Evidence>), CheckError> {
-        self.raise_caps(f);
-        self.ensure_model(work)?;
-        let (net, caps) = (self.net, self.caps.clone());
+        let (net, caps) = (self.net, &key.caps);
         let (time_div, how) = (self.options.time_divergence, self.symbolic.pre_image);
         let strategy = self.symbolic.reachability;
-        let model = self
-            .model
-            .as_ref()
-            .ok_or_else(|| CheckError::Internal("no model after encoding".into()))?;
+        let model: &Model = self.ensure_model(key)?;
         let (m, enc) = (&model.enc.manager, &model.enc);
         let result = (|| -> Result<_, Fail> {
             let sem = Semantics::new(net);
@@ -814,7 +831,7 @@ impl SymbolicChecker<'_> {
             let init = StateSet::from_bdd(init);
             let reach = reachability(
                 net,
-                &caps,
+                caps,
                 enc,
                 &model.rel,
                 init.clone(),
@@ -846,7 +863,7 @@ impl SymbolicChecker<'_> {
                 let initial = if holds { init } else { init.minus(m, &sat)? };
                 let mut ex = Extractor {
                     net,
-                    caps: &caps,
+                    caps,
                     enc,
                     space: &mut space,
                     initial,
@@ -862,12 +879,13 @@ impl SymbolicChecker<'_> {
 
     /// The valuations from whose initial state a model error is reachable
     /// (sorted): one forward search over all valuations that does not expand
-    /// the states where a transition faults.
-    fn faulting_valuations(&mut self, work: &mut Work) -> Result<Vec<Valuation>, CheckError> {
-        let model = self
-            .model
-            .as_ref()
-            .ok_or_else(|| CheckError::Internal("no model".into()))?;
+    /// the states where a transition faults, on the space `key`.
+    fn faulting_valuations(
+        &self,
+        key: &SpaceKey,
+        work: &mut Work,
+    ) -> Result<Vec<Valuation>, CheckError> {
+        let model = self.model(key)?;
         let (m, enc, rel) = (&model.enc.manager, &model.enc, &model.rel);
         let result = (|| -> Result<_, Fail> {
             let fault = StateSet::from_bdd(rel.fault.clone());
@@ -902,12 +920,10 @@ impl SymbolicChecker<'_> {
         result.map_err(|e| work_error(m, e))
     }
 
-    /// The valuations whose initial state lies in `sat`.
-    fn initially_in(&self, sat: &StateSet) -> Result<Vec<Valuation>, CheckError> {
-        let model = self
-            .model
-            .as_ref()
-            .ok_or_else(|| CheckError::Internal("no model".into()))?;
+    /// The valuations whose initial state lies in `sat` (a set of the
+    /// space `key`).
+    fn initially_in(&self, key: &SpaceKey, sat: &StateSet) -> Result<Vec<Valuation>, CheckError> {
+        let model = self.model(key)?;
         let (m, sem) = (&model.enc.manager, Semantics::new(self.net));
         let bdd = |e: crate::bdd::BddError| CheckError::Internal(e.to_string());
         let inside = m.and(&model.rel.initial, sat.bdd()).map_err(bdd)?;
@@ -921,11 +937,16 @@ impl SymbolicChecker<'_> {
         Ok(out)
     }
 
-    fn reachable_count(&self) -> Result<BigUint, CheckError> {
-        let model = self
-            .model
-            .as_ref()
-            .ok_or_else(|| CheckError::Internal("no model".into()))?;
+    /// The encoding of `key`, which must be kept.
+    fn model(&self, key: &SpaceKey) -> Result<&Model, CheckError> {
+        self.models
+            .get(key)
+            .ok_or_else(|| CheckError::Internal("no model".into()))
+    }
+
+    /// The number of states reachable in `key`'s space (computed).
+    fn reachable_count(&self, key: &SpaceKey) -> Result<BigUint, CheckError> {
+        let model = self.model(key)?;
         let reach = model
             .reach
             .as_ref()
@@ -940,16 +961,17 @@ impl SymbolicChecker<'_> {
             .map_err(|e| CheckError::Internal(e.to_string()))
     }
 
-    /// The number of breadth-first layers of the reachable set (its
-    /// diameter from the initial state, plus one); 0 when it was computed
-    /// by chaining.
+    /// The number of breadth-first layers of the reachable set with the
+    /// model's own caps (its diameter from the initial state, plus one); 0
+    /// when it was computed by chaining.
     pub fn reachability_layers(&mut self) -> Result<usize, CheckError> {
         let mut work = Work::new(&self.options);
-        self.ensure_reach(&mut work)?;
+        let key = SpaceKey::model(self.net);
+        self.ensure_reach(&key, &mut work)?;
         Ok(self
-            .model
+            .model(&key)?
+            .reach
             .as_ref()
-            .and_then(|m| m.reach.as_ref())
             .map_or(0, |r| r.layers.len()))
     }
 }

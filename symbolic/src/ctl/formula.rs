@@ -2,6 +2,7 @@
 
 use crate::model::resolve::{Context, Resolver};
 use crate::model::{Expr, ModelError, Network};
+use crate::semantics::Semantics;
 use crate::syntax::{self, ast, SyntaxError};
 use std::fmt;
 use thiserror::Error;
@@ -110,12 +111,26 @@ impl Formula {
     }
 
     /// The largest constant each clock is compared with in this formula
-    /// (indexed by clock; 0 where it is not compared). A checker raises its
-    /// clock caps to cover these before checking.
+    /// (indexed by clock; 0 where it is not compared); see
+    /// [`Formula::clock_caps`].
     pub fn clock_constants(&self, net: &Network) -> Vec<i64> {
         let mut out = vec![0i64; net.clocks().len()];
         self.collect_clock_constants(net, &mut out);
         out
+    }
+
+    /// The clock caps this formula is checked with, indexed by clock: the
+    /// model's own ([`Semantics::model_caps`]), each raised to the largest
+    /// constant the clock is compared with in this formula + 1 (DESIGN.md,
+    /// "Clocks"). They depend on this formula alone, never on other queries
+    /// asked before, so neither a verdict nor a count does. Pass them to
+    /// [`replay`](crate::trace::replay) to replay a trace of this formula.
+    pub fn clock_caps(&self, net: &Network) -> Vec<i64> {
+        Semantics::model_caps(net)
+            .into_iter()
+            .zip(self.clock_constants(net))
+            .map(|(cap, c)| cap.max(c.saturating_add(1)))
+            .collect()
     }
 
     fn collect_clock_constants(&self, net: &Network, out: &mut [i64]) {

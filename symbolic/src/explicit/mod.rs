@@ -15,14 +15,17 @@
 //! (`witness.rs`). Every trace is replayed on the semantics before it is
 //! returned; one that does not replay is a [`CheckError::Internal`].
 //!
-//! **Clock caps.** The graph is built with each clock capped at its
-//! largest compared constant + 1, counting the model's constants and those
-//! of every query checked so far. A query that compares a clock with a
-//! larger constant than the current caps allow makes the checker rebuild
-//! the graph with raised caps, and the caps stay raised (monotone): the
-//! verdict's `reachable_states` then counts the states of that finer
-//! graph, which can be more than before for the same model. The answers
-//! to earlier queries do not change (capping is exact either way).
+//! **Clock caps.** Each query is checked on the graph built with its own
+//! caps, [`Formula::clock_caps`]: each clock capped at its largest
+//! constant compared in the model or in that query + 1. A question without
+//! a query ([`Checker::reachable_states`], [`ExplicitChecker::reachable_edges`],
+//! …) uses the model's own caps. So a verdict's `reachable_states`, like
+//! every other answer, is the same whatever was asked before (a query with
+//! a larger clock constant than the model's counts the states of a finer
+//! graph, the same on every asking). The last few graphs are kept, so
+//! asking again on the same caps explores nothing; with a state limit
+//! ([`Options::max_states`]) only one is kept, so that the limit bounds
+//! the checker's memory as a whole.
 //!
 //! **Parameters.** On a network with parameters the checker is a sweep: one
 //! checker per valuation, each on the network with the parameters fixed
@@ -66,22 +69,26 @@ use crate::check::{valuation_of, CheckError, Checker, Options, Stats, Synthesis,
 use crate::ctl::{Formula, QueryError};
 use crate::model::{ModelError, Network, Valuation};
 use crate::semantics::Semantics;
+use crate::space::{SpaceCache, SpaceKey};
 use graph::{Budget, Graph};
 use label::Labeller;
 use num_bigint::BigUint;
 use std::time::Instant;
+
+/// How many graphs a checker without a state limit keeps: the model's own
+/// and those of a few queries with larger clock constants.
+const KEPT_GRAPHS: usize = 3;
 
 /// The explicit-state checker; see the [module docs](self).
 #[derive(Debug)]
 pub struct ExplicitChecker {
     net: Network,
     options: Options,
-    /// Current clock caps (monotone: raised for queries, never lowered).
-    caps: Vec<i64>,
-    /// The graph for `caps`, once built.
-    graph: Option<Graph>,
-    /// The fault met building the graph for `caps`, if any.
-    fault: Option<CheckError>,
+    /// The space of the last question (the model's own before any).
+    current: SpaceKey,
+    /// The graphs built, by space, most recently used kept; or the model
+    /// fault met building one.
+    graphs: SpaceCache<Result<Graph, CheckError>>,
     /// With parameters: one checker per valuation, in lexicographic order
     /// (this checker then only delegates).
     sweep: Vec<(Valuation, ExplicitChecker)>,
@@ -106,12 +113,16 @@ impl ExplicitChecker {
                 sweep.push((v, ExplicitChecker::with_options(&fixed, options.clone())?));
             }
         }
+        let kept = if options.max_states.is_some() {
+            1
+        } else {
+            KEPT_GRAPHS
+        };
         Ok(ExplicitChecker {
             net: net.clone(),
             options,
-            caps: Semantics::model_caps(net),
-            graph: None,
-            fault: None,
+            current: SpaceKey::model(net),
+            graphs: SpaceCache::new(kept),
             sweep,
         })
     }
@@ -155,7 +166,7 @@ impl ExplicitChecker {
             }
         }
         if let Some((_, c)) = self.sweep.first() {
-            self.caps = c.caps.clone();
+            self.current = c.current.clone();
         }
         fault.map_or(Ok(out), Err)
     }
@@ -173,11 +184,12 @@ impl ExplicitChecker {
         &self.options
     }
 
-    /// The clock caps the current graph is (or will be) built with, by
-    /// clock; pass them to [`trace::replay`](crate::trace::replay) to replay
-    /// this checker's traces.
+    /// The clock caps of the last question, by clock: the model's own
+    /// before any, and after a check those of its query
+    /// ([`Formula::clock_caps`]); pass them to
+    /// [`trace::replay`](crate::trace::replay) to replay that check's trace.
     pub fn caps(&self) -> &[i64] {
-        &self.caps
+        &self.current.caps
     }
 
     /// The number of edges of the reachable graph (distinct pairs of states
@@ -188,8 +200,8 @@ impl ExplicitChecker {
         }
         let options = self.options.clone();
         let mut budget = Budget::new(&options);
-        let caps = self.caps.clone();
-        Ok(self.graph(&caps, &mut budget)?.1.edges())
+        let key = SpaceKey::model(&self.net);
+        Ok(self.graph(&key, &mut budget)?.1.edges())
     }
 
     /// The number of reachable time-locks: states without any successor
@@ -200,8 +212,8 @@ impl ExplicitChecker {
         }
         let options = self.options.clone();
         let mut budget = Budget::new(&options);
-        let caps = self.caps.clone();
-        Ok(self.graph(&caps, &mut budget)?.1.timelock.count())
+        let key = SpaceKey::model(&self.net);
+        Ok(self.graph(&key, &mut budget)?.1.timelock.count())
     }
 
     /// An error unless every atom of `f` names items of this network.
@@ -228,45 +240,36 @@ impl ExplicitChecker {
         Ok(())
     }
 
-    /// The caps `f` needs: the current ones, raised to each clock's
-    /// largest constant in `f` plus one.
-    fn caps_for(&self, f: &Formula) -> Vec<i64> {
-        let wanted = f.clock_constants(&self.net);
-        self.caps
-            .iter()
-            .zip(wanted.iter().chain(std::iter::repeat(&0)))
-            .map(|(&c, &w)| c.max(w.saturating_add(1)))
-            .collect()
-    }
-
-    /// The network and the graph for `caps` (raised monotonically),
-    /// building the graph if needed.
+    /// The network and the graph of `key`'s space, building the graph if
+    /// it is not kept; `key` becomes the current space.
     fn graph(
         &mut self,
-        caps: &[i64],
+        key: &SpaceKey,
         budget: &mut Budget<'_>,
     ) -> Result<(&Network, &Graph), CheckError> {
-        if caps != self.caps.as_slice() {
-            self.caps = caps.to_vec();
-            self.graph = None;
-            self.fault = None;
-        }
-        if let Some(e) = &self.fault {
-            return Err(e.clone());
-        }
-        if self.graph.is_none() {
-            match Graph::build(&self.net, &self.caps, &self.options, budget) {
-                Ok(g) => self.graph = Some(g),
+        self.current = key.clone();
+        if self.graphs.get(key).is_none() {
+            if self.options.max_states.is_some() {
+                // Free the kept graphs first: the limit is on all of them.
+                self.graphs.shrink_to(0);
+            }
+            match Graph::build(&self.net, &key.caps, &self.options, budget) {
+                Ok(g) => {
+                    self.graphs.insert(key.clone(), Ok(g));
+                }
+                // A model fault is the answer on this space for good; a
+                // work limit is not kept (another call may have more).
                 Err(e) => {
                     if matches!(e, CheckError::Fault(_)) {
-                        self.fault = Some(e.clone());
+                        self.graphs.insert(key.clone(), Err(e.clone()));
                     }
                     return Err(e);
                 }
             }
         }
-        match &self.graph {
-            Some(g) => Ok((&self.net, g)),
+        match self.graphs.get_mut(key) {
+            Some(Ok(g)) => Ok((&self.net, g)),
+            Some(Err(e)) => Err(e.clone()),
             None => Err(CheckError::Internal(
                 "explicit checker: graph missing".into(),
             )),
@@ -287,8 +290,8 @@ impl Checker for ExplicitChecker {
         let options = self.options.clone();
         let mut budget = Budget::new(&options);
         self.check_belongs(f)?;
-        let caps = self.caps_for(f);
-        let (net, graph) = self.graph(&caps, &mut budget)?;
+        let key = SpaceKey::query(&self.net, f);
+        let (net, graph) = self.graph(&key, &mut budget)?;
         let mut labeller = Labeller::new(net, graph, options.time_divergence, &mut budget);
         let holds = labeller.label(f)?.contains(0);
         let evidence = labeller.evidence(f, holds)?;
@@ -323,8 +326,8 @@ impl Checker for ExplicitChecker {
         let options = self.options.clone();
         let mut budget = Budget::new(&options);
         self.check_belongs(f)?;
-        let caps = self.caps_for(f);
-        let (net, graph) = self.graph(&caps, &mut budget)?;
+        let key = SpaceKey::query(&self.net, f);
+        let (net, graph) = self.graph(&key, &mut budget)?;
         let mut labeller = Labeller::new(net, graph, options.time_divergence, &mut budget);
         Ok(BigUint::from(labeller.label(f)?.count()))
     }
@@ -336,8 +339,8 @@ impl Checker for ExplicitChecker {
         }
         let options = self.options.clone();
         let mut budget = Budget::new(&options);
-        let caps = self.caps.clone();
-        Ok(BigUint::from(self.graph(&caps, &mut budget)?.1.len()))
+        let key = SpaceKey::model(&self.net);
+        Ok(BigUint::from(self.graph(&key, &mut budget)?.1.len()))
     }
 
     fn synthesize_formula(&mut self, text: &str, f: &Formula) -> Result<Synthesis, CheckError> {
@@ -369,7 +372,7 @@ impl Checker for ExplicitChecker {
                     Err(e) => return Err(e),
                 }
             }
-            self.caps = self.caps_for(f);
+            self.current = SpaceKey::query(&self.net, f);
         }
         let stats = Stats {
             seconds: start.elapsed().as_secs_f64(),
@@ -396,7 +399,7 @@ impl Checker for ExplicitChecker {
         self.check_belongs(f)?;
         let verdict = self.instance(v)?.check_formula(text, f);
         if !self.sweep.is_empty() {
-            self.caps = self.caps_for(f);
+            self.current = SpaceKey::query(&self.net, f);
         }
         verdict
     }

@@ -297,11 +297,10 @@ pub fn compare(
 ) -> Result<Agreement, Disagreement> {
     let names: Vec<String> = engines.iter().map(|(n, _)| n.to_string()).collect();
     let mut out = Agreement::default();
-    let model_caps: Vec<i64> = net.clocks().iter().map(|c| c.max_constant + 1).collect();
-    // Engines may cap clocks at the model's constants, at the query's, or
-    // (the explicit checker) at the largest of every query asked so far;
-    // traces are accepted under any of these.
-    let mut cumulative = model_caps.clone();
+    // Every engine answers a question with its own clock caps: the
+    // model's for `reachable_states()`, the query's (`Formula::clock_caps`)
+    // for a query; its traces must replay under those.
+    let model_caps = Semantics::model_caps(net);
 
     let results: Vec<_> = engines
         .iter_mut()
@@ -334,16 +333,7 @@ pub fn compare(
 
     for (index, (text, f)) in queries.iter().enumerate() {
         let of = format!("query #{index} `{text}`");
-        let own: Vec<i64> = f
-            .clock_constants(net)
-            .iter()
-            .zip(&model_caps)
-            .map(|(q, m)| (q + 1).max(*m))
-            .collect();
-        for (c, o) in cumulative.iter_mut().zip(&own) {
-            *c = (*c).max(*o);
-        }
-        let caps = [model_caps.clone(), own, cumulative.clone()];
+        let caps = [f.clock_caps(net)];
         let verdicts: Vec<_> = engines
             .iter_mut()
             .map(|(_, c)| c.check_formula(text, f))

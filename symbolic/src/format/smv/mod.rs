@@ -5,7 +5,8 @@
 //! - one `MODULE main`; a location variable `l_<i>` per process (a range
 //!   over its location indices), `v_<i>` per integer variable (its range),
 //!   `c_<i>` per clock (`0..cap`, the cap being the IR's, raised for the
-//!   constants of the exported queries, as the checkers do), and `err`;
+//!   constants of all the exported queries at once, where the checkers
+//!   raise it for each query alone: the verdicts are the same), and `err`;
 //!   comments name each variable;
 //! - an input variable `step` chooses the transition: one value per action
 //!   transition (internal edge, binary pair, broadcast combination; selects
