@@ -8,7 +8,9 @@
 //!
 //! Four tests run the same seeds under four option sets (time divergence
 //! off and on, × the symbolic checker's default and its relational
-//! pre-images with chained reachability). Case counts — CI runs the
+//! pre-images with chained reachability); the explicit oracle is built
+//! afresh for every query in the first, so that no answer may depend on
+//! the questions asked before it (see [`engines`]). Case counts — CI runs the
 //! defaults, 500 cases per test, 2,000 in all, about ten seconds of CPU in
 //! release mode:
 //!
@@ -41,28 +43,36 @@ use num_bigint::BigUint;
 /// Default number of cases per test (four tests: 2,000 cases in all).
 const CASES: u64 = 500;
 
-/// The engines compared, all built with `options`: the explicit checker
-/// (the oracle), the explicit checker built afresh for every question (so
-/// that no answer may depend on the questions asked before it), and the
-/// symbolic one with `symbolic` — and, when it is compiled in (`--features
-/// biodivine`), the symbolic one on the second BDD backend too. Another
-/// engine is one more line here.
-fn engines(options: &Options, symbolic: &SymbolicOptions) -> Vec<Engine> {
-    let (explicit, fresh) = (options.clone(), options.clone());
-    let mut list = vec![
+/// The engines compared, all built with `options`: an explicit checker
+/// (the oracle) and the symbolic one with [`symbolic_options`]`(alternative)`
+/// — and, when it is compiled in (`--features biodivine`), the symbolic one
+/// on the second BDD backend too. The oracle is [`FreshPerQuery`] with the
+/// default symbolic options (`alternative` false), so that no answer of
+/// any engine may depend on the questions asked before it, and one
+/// explicit checker for all the questions with the alternative ones, so
+/// that its own answers are checked too. (The explicit answers do not
+/// depend on the symbolic options; both oracles in every campaign would
+/// add a third to its time for nothing more.) Another engine is one more
+/// line here.
+fn engines(options: &Options, alternative: bool) -> Vec<Engine> {
+    let symbolic = symbolic_options(alternative);
+    let explicit = options.clone();
+    let mut list = vec![if alternative {
         Engine::new("explicit", move |net| {
             Ok(Box::new(ExplicitChecker::with_options(
                 net,
                 explicit.clone(),
             )?))
-        }),
-        Engine::new("explicit, fresh per question", move |net| {
-            Ok(Box::new(FreshPerQuestion {
+        })
+    } else {
+        Engine::new("explicit, fresh per query", move |net| {
+            Ok(Box::new(FreshPerQuery {
                 net,
-                options: fresh.clone(),
+                options: explicit.clone(),
+                last: None,
             }))
-        }),
-    ];
+        })
+    }];
     let mut configs = vec![("symbolic", symbolic.clone())];
     if Backend::Biodivine.is_compiled_in() {
         configs.push((
@@ -98,27 +108,42 @@ fn symbolic_options(alternative: bool) -> SymbolicOptions {
     }
 }
 
-/// A checker that builds a new explicit checker for every question.
-struct FreshPerQuestion<'n> {
+/// A checker that builds a new explicit checker for every query and for
+/// every question without one: an answer can depend on nothing asked
+/// before, except that the count of a formula asked right after its
+/// verdict (as the harness asks them) comes from the checker of that
+/// verdict, which has seen that formula alone. (A new checker for the
+/// count as well would explore the same graph again, for half again the
+/// time of a campaign.)
+struct FreshPerQuery<'n> {
     net: &'n Network,
     options: Options,
+    /// The checker of the last verdict, and its formula.
+    last: Option<(Formula, ExplicitChecker)>,
 }
 
-impl FreshPerQuestion<'_> {
-    fn checker(&self) -> Result<ExplicitChecker, CheckError> {
+impl FreshPerQuery<'_> {
+    fn checker(&mut self) -> Result<ExplicitChecker, CheckError> {
+        self.last = None;
         ExplicitChecker::with_options(self.net, self.options.clone())
     }
 }
 
-impl Checker for FreshPerQuestion<'_> {
+impl Checker for FreshPerQuery<'_> {
     fn network(&self) -> &Network {
         self.net
     }
     fn check_formula(&mut self, text: &str, f: &Formula) -> Result<Verdict, CheckError> {
-        self.checker()?.check_formula(text, f)
+        let mut c = self.checker()?;
+        let verdict = c.check_formula(text, f);
+        self.last = Some((f.clone(), c));
+        verdict
     }
     fn count_satisfying(&mut self, f: &Formula) -> Result<BigUint, CheckError> {
-        self.checker()?.count_satisfying(f)
+        match self.last.take() {
+            Some((g, mut c)) if g == *f => c.count_satisfying(f),
+            _ => self.checker()?.count_satisfying(f),
+        }
     }
     fn reachable_states(&mut self) -> Result<BigUint, CheckError> {
         self.checker()?.reachable_states()
@@ -136,36 +161,34 @@ impl Checker for FreshPerQuestion<'_> {
     }
 }
 
-fn campaign(options: Options, symbolic: SymbolicOptions) {
-    let engines = engines(&options, &symbolic);
+/// A campaign with `options` and [`engines`]`(options, alternative)`.
+fn campaign(options: Options, alternative: bool) {
+    let engines = engines(&options, alternative);
     let (first, cases) = (first_seed_from_env(), cases_from_env(CASES));
     match run_campaign(first, cases, &GenConfig::default(), &engines) {
-        Ok(stats) => eprintln!("{options:?}, {symbolic:?}: {stats}"),
+        Ok(stats) => eprintln!("{options:?}, {:?}: {stats}", symbolic_options(alternative)),
         Err(failure) => panic!("{failure}"),
     }
 }
 
 #[test]
 fn engines_agree() {
-    campaign(Options::new(), symbolic_options(false));
+    campaign(Options::new(), false);
 }
 
 #[test]
 fn engines_agree_under_time_divergence() {
-    campaign(
-        Options::new().time_divergence(true),
-        symbolic_options(false),
-    );
+    campaign(Options::new().time_divergence(true), false);
 }
 
 #[test]
 fn engines_agree_relational_chaining() {
-    campaign(Options::new(), symbolic_options(true));
+    campaign(Options::new(), true);
 }
 
 #[test]
 fn engines_agree_relational_chaining_under_time_divergence() {
-    campaign(Options::new().time_divergence(true), symbolic_options(true));
+    campaign(Options::new().time_divergence(true), true);
 }
 
 // ---- regressions: shrunk cases from failed campaigns, pasted as tests ----
@@ -180,7 +203,7 @@ fn engines_agree_relational_chaining_under_time_divergence() {
 /// `Q.L0` reported 3 reachable states on the same checker and 2 on a fresh
 /// one. Found by the differential harness (seed 9, shrunk). Each query now
 /// has its own caps: 2 states for `Q.L0` whatever was asked before, on every
-/// engine (the fresh-per-question one among them).
+/// engine (the explicit checker fresh per query among them).
 #[test]
 fn counts_do_not_depend_on_earlier_queries() {
     let net = NetDesc {
@@ -218,7 +241,7 @@ fn counts_do_not_depend_on_earlier_queries() {
     };
     for time_divergence in [false, true] {
         let options = Options::new().time_divergence(time_divergence);
-        let engines = engines(&options, &symbolic_options(false));
+        let engines = engines(&options, false);
         match run_case(&case, &engines) {
             Ok(agreement) => {
                 assert_eq!(agreement.reachable_states, Some(2u32.into()));
@@ -255,7 +278,7 @@ fn check_regression(net: &Network, queries: &[&str]) -> Result<(), Box<dyn std::
     for time_divergence in [false, true] {
         for alternative in [false, true] {
             let options = Options::new().time_divergence(time_divergence);
-            let engines = engines(&options, &symbolic_options(alternative));
+            let engines = engines(&options, alternative);
             compare_engines(net, &formulas, &engines)?;
         }
     }
