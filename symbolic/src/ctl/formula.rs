@@ -119,20 +119,6 @@ impl Formula {
         out
     }
 
-    /// The clock caps this formula is checked with, indexed by clock: the
-    /// model's own ([`Semantics::model_caps`]), each raised to the largest
-    /// constant the clock is compared with in this formula + 1 (DESIGN.md,
-    /// "Clocks"). They depend on this formula alone, never on other queries
-    /// asked before, so neither a verdict nor a count does. Pass them to
-    /// [`replay`](crate::trace::replay) to replay a trace of this formula.
-    pub fn clock_caps(&self, net: &Network) -> Vec<i64> {
-        Semantics::model_caps(net)
-            .into_iter()
-            .zip(self.clock_constants(net))
-            .map(|(cap, c)| cap.max(c.saturating_add(1)))
-            .collect()
-    }
-
     fn collect_clock_constants(&self, net: &Network, out: &mut [i64]) {
         if let Formula::Atom(e) = self {
             e.visit(&mut |sub| {
@@ -145,6 +131,20 @@ impl Formula {
         for c in self.children() {
             c.collect_clock_constants(net, out);
         }
+    }
+
+    /// The clock caps this formula is checked with, indexed by clock: the
+    /// model's own ([`Semantics::model_caps`]), each raised to the largest
+    /// constant the clock is compared with in this formula + 1 (DESIGN.md,
+    /// "Clocks"). They depend on this formula alone, never on other queries
+    /// asked before, so neither a verdict nor a count does. Pass them to
+    /// [`replay`](crate::trace::replay) to replay a trace of this formula.
+    pub fn clock_caps(&self, net: &Network) -> Vec<i64> {
+        Semantics::model_caps(net)
+            .into_iter()
+            .zip(self.clock_constants(net))
+            .map(|(cap, c)| cap.max(c.saturating_add(1)))
+            .collect()
     }
 }
 
