@@ -8,7 +8,9 @@
 //!
 //! Four tests run the same seeds under four option sets (time divergence
 //! off and on, × the symbolic checker's default and its relational
-//! pre-images with chained reachability). Case counts — CI runs the
+//! pre-images with chained reachability); the explicit oracle is built
+//! afresh for every query in the first, so that no answer may depend on
+//! the questions asked before it (see [`engines`]). Case counts — CI runs the
 //! defaults, 500 cases per test, 2,000 in all, about ten seconds of CPU in
 //! release mode:
 //!
@@ -32,8 +34,8 @@ use clocksmith_symbolic::model::{Network, Valuation};
 use clocksmith_symbolic::relation::PreImage;
 use clocksmith_symbolic::syntax::ast::{BinOp, Expr, Path, ProcRef, Query};
 use clocksmith_symbolic::testing::{
-    cases_from_env, compare_engines, first_seed_from_env, run_campaign, run_case, Case, CaseError,
-    DeclDesc, Engine, GenConfig, InstanceDesc, LocationDesc, NetDesc, Question, TemplateDesc,
+    cases_from_env, compare_engines, first_seed_from_env, run_campaign, run_case, Case, DeclDesc,
+    Engine, GenConfig, InstanceDesc, LocationDesc, NetDesc, TemplateDesc,
 };
 use clocksmith_symbolic::{SymbolicChecker, SymbolicOptions};
 use num_bigint::BigUint;
@@ -41,18 +43,36 @@ use num_bigint::BigUint;
 /// Default number of cases per test (four tests: 2,000 cases in all).
 const CASES: u64 = 500;
 
-/// The engines compared, all built with `options`: the explicit checker
-/// (the oracle) and the symbolic one with `symbolic` — and, when it is
-/// compiled in (`--features biodivine`), the symbolic one on the second BDD
-/// backend too. Another engine is one more line here.
-fn engines(options: &Options, symbolic: &SymbolicOptions) -> Vec<Engine> {
+/// The engines compared, all built with `options`: an explicit checker
+/// (the oracle) and the symbolic one with [`symbolic_options`]`(alternative)`
+/// — and, when it is compiled in (`--features biodivine`), the symbolic one
+/// on the second BDD backend too. The oracle is [`FreshPerQuery`] with the
+/// default symbolic options (`alternative` false), so that no answer of
+/// any engine may depend on the questions asked before it, and one
+/// explicit checker for all the questions with the alternative ones, so
+/// that its own answers are checked too. (The explicit answers do not
+/// depend on the symbolic options; both oracles in every campaign would
+/// add a third to its time for nothing more.) Another engine is one more
+/// line here.
+fn engines(options: &Options, alternative: bool) -> Vec<Engine> {
+    let symbolic = symbolic_options(alternative);
     let explicit = options.clone();
-    let mut list = vec![Engine::new("explicit", move |net| {
-        Ok(Box::new(ExplicitChecker::with_options(
-            net,
-            explicit.clone(),
-        )?))
-    })];
+    let mut list = vec![if alternative {
+        Engine::new("explicit", move |net| {
+            Ok(Box::new(ExplicitChecker::with_options(
+                net,
+                explicit.clone(),
+            )?))
+        })
+    } else {
+        Engine::new("explicit, fresh per query", move |net| {
+            Ok(Box::new(FreshPerQuery {
+                net,
+                options: explicit.clone(),
+                last: None,
+            }))
+        })
+    }];
     let mut configs = vec![("symbolic", symbolic.clone())];
     if Backend::Biodivine.is_compiled_in() {
         configs.push((
@@ -88,27 +108,42 @@ fn symbolic_options(alternative: bool) -> SymbolicOptions {
     }
 }
 
-/// A checker that builds a new explicit checker for every question.
-struct FreshPerQuestion<'n> {
+/// A checker that builds a new explicit checker for every query and for
+/// every question without one: an answer can depend on nothing asked
+/// before, except that the count of a formula asked right after its
+/// verdict (as the harness asks them) comes from the checker of that
+/// verdict, which has seen that formula alone. (A new checker for the
+/// count as well would explore the same graph again, for half again the
+/// time of a campaign.)
+struct FreshPerQuery<'n> {
     net: &'n Network,
     options: Options,
+    /// The checker of the last verdict, and its formula.
+    last: Option<(Formula, ExplicitChecker)>,
 }
 
-impl FreshPerQuestion<'_> {
-    fn checker(&self) -> Result<ExplicitChecker, CheckError> {
+impl FreshPerQuery<'_> {
+    fn checker(&mut self) -> Result<ExplicitChecker, CheckError> {
+        self.last = None;
         ExplicitChecker::with_options(self.net, self.options.clone())
     }
 }
 
-impl Checker for FreshPerQuestion<'_> {
+impl Checker for FreshPerQuery<'_> {
     fn network(&self) -> &Network {
         self.net
     }
     fn check_formula(&mut self, text: &str, f: &Formula) -> Result<Verdict, CheckError> {
-        self.checker()?.check_formula(text, f)
+        let mut c = self.checker()?;
+        let verdict = c.check_formula(text, f);
+        self.last = Some((f.clone(), c));
+        verdict
     }
     fn count_satisfying(&mut self, f: &Formula) -> Result<BigUint, CheckError> {
-        self.checker()?.count_satisfying(f)
+        match self.last.take() {
+            Some((g, mut c)) if g == *f => c.count_satisfying(f),
+            _ => self.checker()?.count_satisfying(f),
+        }
     }
     fn reachable_states(&mut self) -> Result<BigUint, CheckError> {
         self.checker()?.reachable_states()
@@ -126,54 +161,51 @@ impl Checker for FreshPerQuestion<'_> {
     }
 }
 
-fn campaign(options: Options, symbolic: SymbolicOptions) {
-    let engines = engines(&options, &symbolic);
+/// A campaign with `options` and [`engines`]`(options, alternative)`.
+fn campaign(options: Options, alternative: bool) {
+    let engines = engines(&options, alternative);
     let (first, cases) = (first_seed_from_env(), cases_from_env(CASES));
     match run_campaign(first, cases, &GenConfig::default(), &engines) {
-        Ok(stats) => eprintln!("{options:?}, {symbolic:?}: {stats}"),
+        Ok(stats) => eprintln!("{options:?}, {:?}: {stats}", symbolic_options(alternative)),
         Err(failure) => panic!("{failure}"),
     }
 }
 
 #[test]
 fn engines_agree() {
-    campaign(Options::new(), symbolic_options(false));
+    campaign(Options::new(), false);
 }
 
 #[test]
 fn engines_agree_under_time_divergence() {
-    campaign(
-        Options::new().time_divergence(true),
-        symbolic_options(false),
-    );
+    campaign(Options::new().time_divergence(true), false);
 }
 
 #[test]
 fn engines_agree_relational_chaining() {
-    campaign(Options::new(), symbolic_options(true));
+    campaign(Options::new(), true);
 }
 
 #[test]
 fn engines_agree_relational_chaining_under_time_divergence() {
-    campaign(Options::new().time_divergence(true), symbolic_options(true));
+    campaign(Options::new().time_divergence(true), true);
 }
 
-// ---- known issues, kept as tests (`fixme_*`: they pass while the issue
-// stands, and fail once it is fixed, to be turned into ordinary checks) ----
+// ---- regressions: shrunk cases from failed campaigns, pasted as tests ----
+//
+// A failed campaign prints its shrunk case as a test function calling
+// `check_regression`: paste it below. (The first one is not a regression:
+// a generated case as printed, kept to show the format and that it compiles.)
 
-/// Both checkers raise clock caps for a query and keep them raised
-/// (documented on `ExplicitChecker` and `SymbolicChecker`), so
-/// `Verdict::reachable_states` and `count_satisfying` depend on the
-/// queries asked *before*: here `y` is never compared in the model (2
-/// values) until `y >= 1` raises its cap (3 values), after which `Q.L0`
-/// reports 3 reachable states on the same checker and 2 on a fresh one.
-/// The engines agree with each other only because the harness asks them
-/// the same questions in the same order; a user asking in another order
-/// gets other counts. Found by the differential harness (seed 9, shrunk).
-/// Once counts are per query, add `FreshPerQuestion` to [`engines`] so
-/// that no answer may depend on the questions before it.
+/// Counts used to depend on the queries asked before (both checkers raised
+/// clock caps for a query and kept them raised): `y` is never compared in
+/// the model (2 values) until `y >= 1` is asked (3 values), after which
+/// `Q.L0` reported 3 reachable states on the same checker and 2 on a fresh
+/// one. Found by the differential harness (seed 9, shrunk). Each query now
+/// has its own caps: 2 states for `Q.L0` whatever was asked before, on every
+/// engine (the explicit checker fresh per query among them).
 #[test]
-fn fixme_counts_depend_on_earlier_queries() {
+fn counts_do_not_depend_on_earlier_queries() {
     let net = NetDesc {
         decls: vec![DeclDesc::Clock { name: "y".into() }],
         templates: vec![TemplateDesc {
@@ -207,39 +239,34 @@ fn fixme_counts_depend_on_earlier_queries() {
             Query::Atom(at_l0),
         ],
     };
-    let options = Options::new();
-    let fresh = options.clone();
-    let engines = [
-        engines(&options, &symbolic_options(false)).remove(0),
-        Engine::new("fresh per question", move |net| {
-            Ok(Box::new(FreshPerQuestion {
-                net,
-                options: fresh.clone(),
-            }))
-        }),
-    ];
-    match run_case(&case, &engines) {
-        Err(CaseError::Disagreement(d)) => {
-            assert_eq!(
-                d.question,
-                Question::Verdict {
-                    index: 1,
-                    query: "Q.L0".into()
-                },
-                "{d}"
-            );
-            assert_eq!(d.answers[0].1, "holds (3 reachable states)", "{d}");
-            assert_eq!(d.answers[1].1, "holds (2 reachable states)", "{d}");
+    for time_divergence in [false, true] {
+        let options = Options::new().time_divergence(time_divergence);
+        let engines = engines(&options, false);
+        match run_case(&case, &engines) {
+            Ok(agreement) => {
+                assert_eq!(agreement.reachable_states, Some(2u32.into()));
+                assert_eq!(agreement.holds, [Some(false), Some(true)]);
+                assert!(!agreement.inconclusive);
+            }
+            Err(e) => panic!("{e:?}"),
         }
-        other => panic!("fixed? (see the doc comment) {other:?}"),
+    }
+    // And directly: `Q.L0` after `y >= 1`, on one checker of each engine.
+    let built = case.net.build().unwrap();
+    let queries = ["y >= 1", "Q.L0"];
+    let mut checkers: Vec<Box<dyn Checker>> = vec![
+        Box::new(ExplicitChecker::new(&built).unwrap()),
+        Box::new(SymbolicChecker::new(&built).unwrap()),
+    ];
+    for c in &mut checkers {
+        let counts: Vec<BigUint> = queries
+            .iter()
+            .map(|q| c.check(q).unwrap().reachable_states)
+            .collect();
+        assert_eq!(counts, [3u32.into(), 2u32.into()]);
+        assert_eq!(c.reachable_states().unwrap(), 2u32.into());
     }
 }
-
-// ---- regressions: shrunk cases from failed campaigns, pasted as tests ----
-//
-// A failed campaign prints its shrunk case as a test function calling
-// `check_regression`: paste it below. (The first one is not a regression:
-// a generated case as printed, kept to show the format and that it compiles.)
 
 /// Asks every engine, under every option set the campaigns use, about a
 /// pasted case; the error is the first disagreement.
@@ -251,7 +278,7 @@ fn check_regression(net: &Network, queries: &[&str]) -> Result<(), Box<dyn std::
     for time_divergence in [false, true] {
         for alternative in [false, true] {
             let options = Options::new().time_divergence(time_divergence);
-            let engines = engines(&options, &symbolic_options(alternative));
+            let engines = engines(&options, alternative);
             compare_engines(net, &formulas, &engines)?;
         }
     }
