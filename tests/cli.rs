@@ -96,6 +96,53 @@ fn a_failing_query_exits_1_with_a_counterexample_on_both_engines() {
 }
 
 #[test]
+fn active_clocks_count_a_smaller_space_with_the_same_verdicts() {
+    let path = model("fischer_weak.xml");
+    let full = json(&clocksmith(&["check", path.to_str().unwrap(), "--json"]));
+    assert_eq!(full["space"], "full");
+    for engine in ["symbolic", "explicit"] {
+        let out = clocksmith(&[
+            "check",
+            path.to_str().unwrap(),
+            "--engine",
+            engine,
+            "--json",
+            "--trace",
+            "--active-clocks",
+        ]);
+        assert_eq!(out.status.code(), Some(1), "engine {engine}");
+        let reduced = json(&out);
+        assert_eq!(reduced["space"], "active-clocks");
+        let reduced_net = fischer(3, 2, true)
+            .unwrap()
+            .reduce_clocks(&Default::default());
+        assert_eq!(reduced["reachable_states"], explicit_count(&reduced_net));
+        assert!(
+            reduced["reachable_states"].as_u64() < full["reachable_states"].as_u64(),
+            "engine {engine}"
+        );
+        let verdicts = |r: &Value| -> Vec<Value> {
+            r["queries"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|q| q["holds"].clone())
+                .collect()
+        };
+        assert_eq!(verdicts(&reduced), verdicts(&full), "engine {engine}");
+        // The counterexample (lifted to the full space and replayed by the
+        // checker) still ends with two processes in `cs`.
+        let states = reduced["queries"][0]["trace"]["states"].as_array().unwrap();
+        let last = &states.last().unwrap()["state"];
+        let in_cs = ["P(1)", "P(2)", "P(3)"]
+            .iter()
+            .filter(|p| last[**p] == "cs")
+            .count();
+        assert_eq!(in_cs, 2, "engine {engine}: {last}");
+    }
+}
+
+#[test]
 fn queries_from_the_command_line_replace_the_files() {
     let path = model("fischer.xml");
     let out = clocksmith(&[

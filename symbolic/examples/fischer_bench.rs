@@ -11,7 +11,10 @@
 //!
 //! Environment: `FISCHER_ORDER` passes an order hint (see [`order_hint`]),
 //! `FISCHER_REACH_ONLY` skips `-->` and the explicit checker,
-//! `FISCHER_CACHE_LOG2=n` sets the apply cache to 2^n entries (default 22).
+//! `FISCHER_CACHE_LOG2=n` sets the apply cache to 2^n entries (default 22),
+//! `FISCHER_ACTIVE` turns on the active-clock reduction
+//! ([`Options::active_clocks`]; the state counts are then of the reduced
+//! space).
 
 use clocksmith_symbolic::check::{Checker, Options};
 use clocksmith_symbolic::ctl::Formula;
@@ -22,6 +25,12 @@ use clocksmith_symbolic::model::{Expr, LocationId, Network, NetworkBuilder, Proc
 use clocksmith_symbolic::relation::PreImage;
 use clocksmith_symbolic::{SymbolicChecker, SymbolicOptions};
 use std::time::{Duration, Instant};
+
+/// The options of both engines: the active-clock reduction with
+/// `FISCHER_ACTIVE` set.
+fn base_options() -> Options {
+    Options::new().active_clocks(std::env::var_os("FISCHER_ACTIVE").is_some())
+}
 
 fn fischer(n: i64, k: i64) -> Network {
     let mut b = NetworkBuilder::new();
@@ -62,7 +71,7 @@ fn mutex(net: &Network) -> Formula {
 /// mutual-exclusion verdict, with the time both took.
 fn explicit_run(net: &Network, budget: f64) -> Option<(usize, bool, f64)> {
     let t = Instant::now();
-    let opts = Options::new().timeout(Duration::from_secs_f64(budget));
+    let opts = base_options().timeout(Duration::from_secs_f64(budget));
     let mut e = ExplicitChecker::with_options(net, opts).ok()?;
     let v = e.check_formula("mutex", &mutex(net)).ok()?;
     let n: usize = v.reachable_states.try_into().ok()?;
@@ -134,17 +143,14 @@ fn main() {
             .unwrap_or(22)
             .min(30);
     for n in 2..=max_n {
-        let mut net = fischer(n, 10);
-        if std::env::var_os("FISCHER_ACTIVE").is_some() {
-            net = net.reduce_clocks(&Default::default());
-        }
+        let net = fischer(n, 10);
         let t = Instant::now();
         let so = SymbolicOptions::new()
             .pre_image(how)
             .reachability(strategy)
             .cache_capacity(cache_entries)
             .order(order_hint(n));
-        let mut c = SymbolicChecker::with_options(&net, Options::new(), so).expect("encodes");
+        let mut c = SymbolicChecker::with_options(&net, base_options(), so).expect("encodes");
         let states = c.reachable_states().expect("reachable set");
         let reach_s = t.elapsed().as_secs_f64();
         let layers = c.reachability_layers().unwrap_or(0);

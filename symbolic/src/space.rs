@@ -4,9 +4,11 @@
 //! constants), so no answer depends on the questions asked before; the
 //! cache only saves rebuilding a space that a recent question used.
 
+use crate::check::{CheckError, Options};
 use crate::ctl::Formula;
-use crate::model::Network;
-use crate::semantics::Semantics;
+use crate::model::{ClockId, Network};
+use crate::semantics::{Semantics, Trace};
+use std::collections::BTreeSet;
 
 /// Everything a state space (the explicit graph, or the symbolic encoding
 /// and its reachable set) depends on besides the network and the options:
@@ -15,21 +17,71 @@ use crate::semantics::Semantics;
 pub(crate) struct SpaceKey {
     /// The clock caps, indexed by clock.
     pub caps: Vec<i64>,
+    /// With the active-clock reduction ([`Options::active_clocks`]): the
+    /// clocks kept alive everywhere, those the query reads.
+    pub reduction: Option<BTreeSet<ClockId>>,
 }
 
 impl SpaceKey {
     /// The model's own space, for questions without a query
     /// (`reachable_states()` and the like).
-    pub fn model(net: &Network) -> SpaceKey {
+    pub fn model(net: &Network, options: &Options) -> SpaceKey {
         SpaceKey {
             caps: Semantics::model_caps(net),
+            reduction: options.active_clocks.then(BTreeSet::new),
         }
     }
 
-    /// The space `f` is checked on ([`Formula::clock_caps`]).
-    pub fn query(net: &Network, f: &Formula) -> SpaceKey {
+    /// The space `f` is checked on ([`Formula::clock_caps`], and the
+    /// reduction keeping `f`'s clocks).
+    pub fn query(net: &Network, f: &Formula, options: &Options) -> SpaceKey {
         SpaceKey {
             caps: f.clock_caps(net),
+            reduction: options.active_clocks.then(|| f.clocks(net)),
+        }
+    }
+
+    /// The network this space explores: `net`, or its reduction.
+    pub fn network(&self, net: &Network) -> Network {
+        match &self.reduction {
+            Some(keep) => net.reduce_clocks(keep),
+            None => net.clone(),
+        }
+    }
+
+    /// Which space a count on this key is of.
+    pub fn space(&self) -> crate::check::Space {
+        match self.reduction {
+            Some(_) => crate::check::Space::ActiveClocks,
+            None => crate::check::Space::Full,
+        }
+    }
+
+    /// A trace of this space as a run of the full network `net` (see
+    /// [`crate::trace::lift`]); unchanged without the reduction.
+    pub fn lift(&self, net: &Network, trace: Trace) -> Result<Trace, CheckError> {
+        if self.reduction.is_none() {
+            return Ok(trace);
+        }
+        let lifted = crate::trace::lift(net, &self.caps, &trace).map_err(|e| {
+            CheckError::Internal(format!("a trace of the reduced space does not lift: {e}"))
+        })?;
+        crate::trace::replay(net, &self.caps, &lifted)
+            .map_err(|e| CheckError::Internal(format!("a lifted trace does not replay: {e}")))?;
+        Ok(lifted)
+    }
+
+    /// `r` with the run of a model error lifted (see [`SpaceKey::lift`]).
+    pub fn lift_fault<T>(&self, net: &Network, r: Result<T, CheckError>) -> Result<T, CheckError> {
+        match r {
+            Err(CheckError::Fault(mut report)) if self.reduction.is_some() => {
+                let lifted = crate::trace::lift(net, &self.caps, &report.trace).map_err(|e| {
+                    CheckError::Internal(format!("the run to a model error does not lift: {e}"))
+                })?;
+                report.trace = lifted;
+                Err(CheckError::Fault(report))
+            }
+            r => r,
         }
     }
 }
@@ -89,7 +141,10 @@ mod tests {
     use super::*;
 
     fn key(c: i64) -> SpaceKey {
-        SpaceKey { caps: vec![c] }
+        SpaceKey {
+            caps: vec![c],
+            reduction: None,
+        }
     }
 
     #[test]

@@ -11,7 +11,7 @@
 //! pre-images with chained reachability); the explicit oracle is built
 //! afresh for every query in the first, so that no answer may depend on
 //! the questions asked before it (see [`engines`]). Case counts — CI runs the
-//! defaults, 500 cases per test, 2,000 in all, about ten seconds of CPU in
+//! defaults, 500 cases per test, 3,000 in all, about fifteen seconds of CPU in
 //! release mode:
 //!
 //! - `CLOCKSMITH_CASES=N` runs N cases in each test instead; a long
@@ -189,6 +189,23 @@ fn engines_agree_relational_chaining() {
 #[test]
 fn engines_agree_relational_chaining_under_time_divergence() {
     campaign(Options::new().time_divergence(true), true);
+}
+
+/// The active-clock reduction: every engine explores the reduced space, so
+/// counts agree among them, and every trace, lifted to the full space,
+/// replays on the network as given (the reduction's own soundness against
+/// the full space is `tests/active_clocks.rs`).
+#[test]
+fn engines_agree_with_active_clocks() {
+    campaign(Options::new().active_clocks(true), false);
+}
+
+#[test]
+fn engines_agree_with_active_clocks_under_time_divergence() {
+    campaign(
+        Options::new().active_clocks(true).time_divergence(true),
+        true,
+    );
 }
 
 // ---- regressions: shrunk cases from failed campaigns, pasted as tests ----

@@ -17,6 +17,7 @@ use crate::trace::extract::Extractor;
 use num_bigint::BigUint;
 use std::cell::OnceCell;
 use std::collections::HashMap;
+use std::rc::Rc;
 
 /// Options of the symbolic engine only; none of them changes a verdict or a
 /// count.
@@ -114,6 +115,9 @@ enum Want {
 
 /// One encoding of the network with its reachable set.
 struct Model {
+    /// The network this space explores: the checker's, or its reduction
+    /// under [`Options::active_clocks`].
+    net: Rc<Network>,
     enc: Encoding,
     rel: Relation,
     /// `None` until computed.
@@ -189,7 +193,7 @@ impl<'n> SymbolicChecker<'n> {
         } else {
             KEPT_MODELS
         };
-        let current = SpaceKey::model(net);
+        let current = SpaceKey::model(net, &options);
         let mut c = SymbolicChecker {
             net,
             options,
@@ -268,7 +272,8 @@ impl<'n> SymbolicChecker<'n> {
 
     /// A new encoding of the network with `key`'s clock caps.
     fn encode(&self, key: &SpaceKey) -> Result<Model, CheckError> {
-        let layout = Layout::new(self.net, &key.caps, &self.symbolic.order);
+        let net = Rc::new(key.network(self.net));
+        let layout = Layout::new(&net, &key.caps, &self.symbolic.order);
         let opts = self.bdd_options();
         let manager = crate::bdd::Manager::new(2 * layout.bits, &opts).map_err(|e| match e {
             crate::bdd::BddError::OutOfNodes { limit } => CheckError::Limit {
@@ -279,10 +284,11 @@ impl<'n> SymbolicChecker<'n> {
         })?;
         let built = (|| -> Result<Model, Fail> {
             let enc = Encoding::new(manager, layout)?;
-            let rel = build_relation(self.net, &enc)?;
+            let rel = build_relation(&net, &enc)?;
             Ok(Model {
                 enc,
                 rel,
+                net: net.clone(),
                 reach: None,
                 memo: HashMap::new(),
             })
@@ -301,7 +307,6 @@ impl<'n> SymbolicChecker<'n> {
     /// Encodes `key`'s space (if needed) and computes its reachable set
     /// (if needed).
     fn ensure_reach(&mut self, key: &SpaceKey, work: &mut Work) -> Result<(), CheckError> {
-        let net = self.net;
         let time_div = self.options.time_divergence;
         let how = self.symbolic.pre_image;
         let strategy = self.symbolic.reachability;
@@ -309,6 +314,8 @@ impl<'n> SymbolicChecker<'n> {
         if model.reach.is_some() {
             return Ok(());
         }
+        let net = model.net.clone();
+        let net: &Network = &net;
         let m = &model.enc.manager;
         let init = StateSet::from_bdd(model.rel.initial.clone());
         let r = reachability(
@@ -343,10 +350,11 @@ impl<'n> SymbolicChecker<'n> {
     ) -> Result<(Option<StateSet>, bool, Option<Evidence>), CheckError> {
         let want_trace = want == Want::Trace;
         self.ensure_reach(key, work)?;
-        let net = self.net;
         let caps = &key.caps;
         let how = self.symbolic.pre_image;
         let model = self.ensure_model(key)?;
+        let net = model.net.clone();
+        let net: &Network = &net;
         let Some(reach) = model.reach.as_ref() else {
             return Err(CheckError::Internal("no reachable set".into()));
         };
@@ -709,25 +717,16 @@ impl Checker for SymbolicChecker<'_> {
     }
 
     fn check_formula(&mut self, text: &str, f: &Formula) -> Result<Verdict, CheckError> {
-        let mut work = Work::new(&self.options);
-        let key = SpaceKey::query(self.net, f);
-        let (_, holds, trace) = self.run_check(&key, f, &mut work, Want::Trace)?;
-        let reachable_states = self.reachable_count(&key)?;
-        let stats = self.finish_stats(&work);
-        Ok(Verdict::new(
-            self.net,
-            text,
-            holds,
-            reachable_states,
-            trace,
-            stats,
-        ))
+        let key = SpaceKey::query(self.net, f, &self.options);
+        let r = self.verdict(&key, text, f);
+        key.lift_fault(self.net, r)
     }
 
     fn holds_formula(&mut self, _text: &str, f: &Formula) -> Result<bool, CheckError> {
         let mut work = Work::new(&self.options);
-        let key = SpaceKey::query(self.net, f);
-        let (_, holds, _) = self.run_check(&key, f, &mut work, Want::Holds)?;
+        let key = SpaceKey::query(self.net, f, &self.options);
+        let r = self.run_check(&key, f, &mut work, Want::Holds);
+        let (_, holds, _) = key.lift_fault(self.net, r)?;
         // As a verdict would, it takes the figures of the work before it.
         let _ = self.finish_stats(&work);
         Ok(holds)
@@ -735,8 +734,9 @@ impl Checker for SymbolicChecker<'_> {
 
     fn count_satisfying(&mut self, f: &Formula) -> Result<BigUint, CheckError> {
         let mut work = Work::new(&self.options);
-        let key = SpaceKey::query(self.net, f);
-        let (s, _, _) = self.run_check(&key, f, &mut work, Want::Set)?;
+        let key = SpaceKey::query(self.net, f, &self.options);
+        let r = self.run_check(&key, f, &mut work, Want::Set);
+        let (s, _, _) = key.lift_fault(self.net, r)?;
         let s = s.ok_or_else(|| CheckError::Internal("no satisfaction set".into()))?;
         let model = self.model(&key)?;
         model
@@ -748,13 +748,14 @@ impl Checker for SymbolicChecker<'_> {
 
     fn reachable_states(&mut self) -> Result<BigUint, CheckError> {
         let mut work = Work::new(&self.options);
-        let key = SpaceKey::model(self.net);
+        let key = SpaceKey::model(self.net, &self.options);
         let r = self.ensure_reach(&key, &mut work);
         self.pending.seconds += work.start.elapsed().as_secs_f64();
         self.pending.iterations += work.iterations;
         self.pending.peak_nodes = self.pending.peak_nodes.max(work.peak_nodes);
-        r?;
-        self.reachable_count(&key)
+        key.lift_fault(self.net, r)?;
+        let n = self.reachable_count(&key);
+        key.lift_fault(self.net, n)
     }
 
     /// One fixpoint over all valuations at once: the parameters are state
@@ -766,8 +767,67 @@ impl Checker for SymbolicChecker<'_> {
     /// forward search that stops at faults, and the fixpoint is computed
     /// from the other valuations' initial states.
     fn synthesize_formula(&mut self, text: &str, f: &Formula) -> Result<Synthesis, CheckError> {
+        let key = SpaceKey::query(self.net, f, &self.options);
+        let r = self.synthesis(&key, text, f);
+        key.lift_fault(self.net, r)
+    }
+
+    fn check_valuation_formula(
+        &mut self,
+        text: &str,
+        f: &Formula,
+        v: &Valuation,
+    ) -> Result<Verdict, CheckError> {
+        valuation_of(self.net, v)?;
         let mut work = Work::new(&self.options);
-        let key = SpaceKey::query(self.net, f);
+        let key = SpaceKey::query(self.net, f, &self.options);
+        let r = self.check_from(&key, f, &mut work, std::slice::from_ref(v), true);
+        let (_, holds, reachable_states, trace) = key.lift_fault(self.net, r)?;
+        let stats = self.finish_stats(&work);
+        self.verdict_of(&key, text, holds, reachable_states, trace, stats)
+    }
+}
+
+impl SymbolicChecker<'_> {
+    /// [`Checker::check_formula`] on the space `key`, its trace lifted to
+    /// the full space (a model error's run is lifted by the caller).
+    fn verdict(&mut self, key: &SpaceKey, text: &str, f: &Formula) -> Result<Verdict, CheckError> {
+        let mut work = Work::new(&self.options);
+        let (_, holds, trace) = self.run_check(key, f, &mut work, Want::Trace)?;
+        let reachable_states = self.reachable_count(key)?;
+        let stats = self.finish_stats(&work);
+        self.verdict_of(key, text, holds, reachable_states, trace, stats)
+    }
+
+    /// The verdict of a check on `key`'s space, its trace lifted to the
+    /// full space.
+    fn verdict_of(
+        &self,
+        key: &SpaceKey,
+        text: &str,
+        holds: bool,
+        reachable_states: BigUint,
+        trace: Option<Evidence>,
+        stats: Stats,
+    ) -> Result<Verdict, CheckError> {
+        let trace = match trace {
+            Some((kind, t)) => Some((kind, key.lift(self.net, t)?)),
+            None => None,
+        };
+        let mut v = Verdict::new(self.net, text, holds, reachable_states, trace, stats);
+        v.space = key.space();
+        Ok(v)
+    }
+
+    /// [`Checker::synthesize_formula`] on the space `key`.
+    fn synthesis(
+        &mut self,
+        key: &SpaceKey,
+        text: &str,
+        f: &Formula,
+    ) -> Result<Synthesis, CheckError> {
+        let key = key.clone();
+        let mut work = Work::new(&self.options);
         self.ensure_reach(&key, &mut work)?;
         let faults = self
             .model(&key)?
@@ -803,30 +863,6 @@ impl Checker for SymbolicChecker<'_> {
         ))
     }
 
-    fn check_valuation_formula(
-        &mut self,
-        text: &str,
-        f: &Formula,
-        v: &Valuation,
-    ) -> Result<Verdict, CheckError> {
-        valuation_of(self.net, v)?;
-        let mut work = Work::new(&self.options);
-        let key = SpaceKey::query(self.net, f);
-        let (_, holds, reachable_states, trace) =
-            self.check_from(&key, f, &mut work, std::slice::from_ref(v), true)?;
-        let stats = self.finish_stats(&work);
-        Ok(Verdict::new(
-            self.net,
-            text,
-            holds,
-            reachable_states,
-            trace,
-            stats,
-        ))
-    }
-}
-
-impl SymbolicChecker<'_> {
     /// `f` checked from the initial states of `valuations` alone: their
     /// reachable set, the satisfaction set within it, whether every one of
     /// them satisfies `f`, the number of their reachable states, and a
@@ -842,10 +878,11 @@ impl SymbolicChecker<'_> {
         valuations: &[Valuation],
         want_trace: bool,
     ) -> Result<(StateSet, bool, BigUint, Option<Evidence>), CheckError> {
-        let (net, caps) = (self.net, &key.caps);
+        let caps = &key.caps;
         let (time_div, how) = (self.options.time_divergence, self.symbolic.pre_image);
         let strategy = self.symbolic.reachability;
         let model: &Model = self.ensure_model(key)?;
+        let net: &Network = &model.net;
         let (m, enc) = (&model.enc.manager, &model.enc);
         let result = (|| -> Result<_, Fail> {
             let sem = Semantics::new(net);
@@ -995,7 +1032,7 @@ impl SymbolicChecker<'_> {
     /// when it was computed by chaining.
     pub fn reachability_layers(&mut self) -> Result<usize, CheckError> {
         let mut work = Work::new(&self.options);
-        let key = SpaceKey::model(self.net);
+        let key = SpaceKey::model(self.net, &self.options);
         self.ensure_reach(&key, &mut work)?;
         Ok(self
             .model(&key)?

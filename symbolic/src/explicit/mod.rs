@@ -86,9 +86,10 @@ pub struct ExplicitChecker {
     options: Options,
     /// The space of the last question (the model's own before any).
     current: SpaceKey,
-    /// The graphs built, by space, most recently used kept; or the model
-    /// fault met building one.
-    graphs: SpaceCache<Result<Graph, CheckError>>,
+    /// The graphs built, by space, with the network each explores (the
+    /// reduced one under [`Options::active_clocks`]), most recently used
+    /// kept; or the model fault met building one.
+    graphs: SpaceCache<Result<(Network, Graph), CheckError>>,
     /// With parameters: one checker per valuation, in lexicographic order
     /// (this checker then only delegates).
     sweep: Vec<(Valuation, ExplicitChecker)>,
@@ -120,8 +121,8 @@ impl ExplicitChecker {
         };
         Ok(ExplicitChecker {
             net: net.clone(),
+            current: SpaceKey::model(net, &options),
             options,
-            current: SpaceKey::model(net),
             graphs: SpaceCache::new(kept),
             sweep,
         })
@@ -200,7 +201,7 @@ impl ExplicitChecker {
         }
         let options = self.options.clone();
         let mut budget = Budget::new(&options);
-        let key = SpaceKey::model(&self.net);
+        let key = SpaceKey::model(&self.net, &self.options);
         Ok(self.graph(&key, &mut budget)?.1.edges())
     }
 
@@ -212,7 +213,7 @@ impl ExplicitChecker {
         }
         let options = self.options.clone();
         let mut budget = Budget::new(&options);
-        let key = SpaceKey::model(&self.net);
+        let key = SpaceKey::model(&self.net, &self.options);
         Ok(self.graph(&key, &mut budget)?.1.timelock.count())
     }
 
@@ -253,9 +254,11 @@ impl ExplicitChecker {
                 // Free the kept graphs first: the limit is on all of them.
                 self.graphs.shrink_to(0);
             }
-            match Graph::build(&self.net, &key.caps, &self.options, budget) {
+            let net = key.network(&self.net);
+            let built = Graph::build(&net, &key.caps, &self.options, budget);
+            match key.lift_fault(&self.net, built) {
                 Ok(g) => {
-                    self.graphs.insert(key.clone(), Ok(g));
+                    self.graphs.insert(key.clone(), Ok((net, g)));
                 }
                 // A model fault is the answer on this space for good; a
                 // work limit is not kept (another call may have more).
@@ -268,7 +271,7 @@ impl ExplicitChecker {
             }
         }
         match self.graphs.get_mut(key) {
-            Some(Ok(g)) => Ok((&self.net, g)),
+            Some(Ok((net, g))) => Ok((net, g)),
             Some(Err(e)) => Err(e.clone()),
             None => Err(CheckError::Internal(
                 "explicit checker: graph missing".into(),
@@ -286,35 +289,10 @@ impl Checker for ExplicitChecker {
         if !self.sweep.is_empty() {
             return self.check_sweep(text, f);
         }
-        let start = Instant::now();
-        let options = self.options.clone();
-        let mut budget = Budget::new(&options);
         self.check_belongs(f)?;
-        let key = SpaceKey::query(&self.net, f);
-        let (net, graph) = self.graph(&key, &mut budget)?;
-        let mut labeller = Labeller::new(net, graph, options.time_divergence, &mut budget);
-        let holds = labeller.label(f)?.contains(0);
-        let evidence = labeller.evidence(f, holds)?;
-        let iterations = labeller.labelled;
-        let trace = match evidence {
-            None => None,
-            Some(e) => {
-                let trace = graph.trace(net, &e.ids, e.loop_start)?;
-                crate::trace::replay(net, &graph.caps, &trace).map_err(|err| {
-                    CheckError::Internal(format!(
-                        "explicit checker: a trace for `{text}` does not replay: {err}"
-                    ))
-                })?;
-                Some((e.kind, trace))
-            }
-        };
-        let stats = Stats {
-            seconds: start.elapsed().as_secs_f64(),
-            iterations,
-            peak_nodes: 0,
-        };
-        let count = BigUint::from(graph.len());
-        Ok(Verdict::new(net, text, holds, count, trace, stats))
+        let key = SpaceKey::query(&self.net, f, &self.options);
+        let r = self.verdict(&key, text, f);
+        key.lift_fault(&self.net, r)
     }
 
     fn count_satisfying(&mut self, f: &Formula) -> Result<BigUint, CheckError> {
@@ -326,10 +304,11 @@ impl Checker for ExplicitChecker {
         let options = self.options.clone();
         let mut budget = Budget::new(&options);
         self.check_belongs(f)?;
-        let key = SpaceKey::query(&self.net, f);
+        let key = SpaceKey::query(&self.net, f, &self.options);
         let (net, graph) = self.graph(&key, &mut budget)?;
         let mut labeller = Labeller::new(net, graph, options.time_divergence, &mut budget);
-        Ok(BigUint::from(labeller.label(f)?.count()))
+        let r = labeller.label(f).map(|s| BigUint::from(s.count()));
+        key.lift_fault(&self.net, r)
     }
 
     fn reachable_states(&mut self) -> Result<BigUint, CheckError> {
@@ -339,7 +318,7 @@ impl Checker for ExplicitChecker {
         }
         let options = self.options.clone();
         let mut budget = Budget::new(&options);
-        let key = SpaceKey::model(&self.net);
+        let key = SpaceKey::model(&self.net, &self.options);
         Ok(BigUint::from(self.graph(&key, &mut budget)?.1.len()))
     }
 
@@ -372,7 +351,7 @@ impl Checker for ExplicitChecker {
                     Err(e) => return Err(e),
                 }
             }
-            self.current = SpaceKey::query(&self.net, f);
+            self.current = SpaceKey::query(&self.net, f, &self.options);
         }
         let stats = Stats {
             seconds: start.elapsed().as_secs_f64(),
@@ -399,13 +378,52 @@ impl Checker for ExplicitChecker {
         self.check_belongs(f)?;
         let verdict = self.instance(v)?.check_formula(text, f);
         if !self.sweep.is_empty() {
-            self.current = SpaceKey::query(&self.net, f);
+            self.current = SpaceKey::query(&self.net, f, &self.options);
         }
         verdict
     }
 }
 
 impl ExplicitChecker {
+    /// [`Checker::check_formula`] on the space `key` (no parameters), its
+    /// trace lifted to the full space (a model error's run is lifted by the
+    /// caller).
+    fn verdict(&mut self, key: &SpaceKey, text: &str, f: &Formula) -> Result<Verdict, CheckError> {
+        let start = Instant::now();
+        let options = self.options.clone();
+        let mut budget = Budget::new(&options);
+        let (net, graph) = self.graph(key, &mut budget)?;
+        let mut labeller = Labeller::new(net, graph, options.time_divergence, &mut budget);
+        let holds = labeller.label(f)?.contains(0);
+        let evidence = labeller.evidence(f, holds)?;
+        let iterations = labeller.labelled;
+        let trace = match evidence {
+            None => None,
+            Some(e) => {
+                let trace = graph.trace(net, &e.ids, e.loop_start)?;
+                crate::trace::replay(net, &graph.caps, &trace).map_err(|err| {
+                    CheckError::Internal(format!(
+                        "explicit checker: a trace for `{text}` does not replay: {err}"
+                    ))
+                })?;
+                Some((e.kind, trace))
+            }
+        };
+        let stats = Stats {
+            seconds: start.elapsed().as_secs_f64(),
+            iterations,
+            peak_nodes: 0,
+        };
+        let count = BigUint::from(graph.len());
+        let trace = match trace {
+            Some((kind, t)) => Some((kind, key.lift(&self.net, t)?)),
+            None => None,
+        };
+        let mut verdict = Verdict::new(&self.net, text, holds, count, trace, stats);
+        verdict.space = key.space();
+        Ok(verdict)
+    }
+
     /// [`Checker::check_formula`] with parameters: every valuation's verdict,
     /// combined.
     fn check_sweep(&mut self, text: &str, f: &Formula) -> Result<Verdict, CheckError> {
@@ -426,12 +444,15 @@ impl ExplicitChecker {
         }
         let holds = failing.is_none();
         let shown = failing.or(first);
+        let space = shown.as_ref().map(|v| v.space).unwrap_or_default();
         let trace = shown.and_then(|v| v.trace);
         let stats = Stats {
             seconds: start.elapsed().as_secs_f64(),
             iterations,
             peak_nodes: 0,
         };
-        Ok(Verdict::new(&self.net, text, holds, count, trace, stats))
+        let mut verdict = Verdict::new(&self.net, text, holds, count, trace, stats);
+        verdict.space = space;
+        Ok(verdict)
     }
 }
