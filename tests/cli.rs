@@ -113,10 +113,17 @@ fn active_clocks_count_a_smaller_space_with_the_same_verdicts() {
         assert_eq!(out.status.code(), Some(1), "engine {engine}");
         let reduced = json(&out);
         assert_eq!(reduced["space"], "active-clocks");
-        let reduced_net = fischer(3, 2, true)
-            .unwrap()
-            .reduce_clocks(&Default::default());
-        assert_eq!(reduced["reachable_states"], explicit_count(&reduced_net));
+        let reduced_count = ExplicitChecker::with_options(
+            &fischer(3, 2, true).unwrap(),
+            clocksmith::check::Options::new().active_clocks(true),
+        )
+        .unwrap()
+        .reachable_states()
+        .unwrap();
+        assert_eq!(
+            reduced["reachable_states"],
+            u64::try_from(&reduced_count).unwrap()
+        );
         assert!(
             reduced["reachable_states"].as_u64() < full["reachable_states"].as_u64(),
             "engine {engine}"
@@ -140,6 +147,18 @@ fn active_clocks_count_a_smaller_space_with_the_same_verdicts() {
             .count();
         assert_eq!(in_cs, 2, "engine {engine}: {last}");
     }
+}
+
+#[test]
+fn an_infinite_timeout_means_none() {
+    let path = model("fischer.xml");
+    let out = clocksmith(&["check", path.to_str().unwrap(), "--timeout", "inf"]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
 }
 
 #[test]

@@ -75,7 +75,8 @@ impl Options {
 
     /// The deadline of a check starting at `start`.
     pub fn deadline(&self, start: Instant) -> Option<Instant> {
-        self.timeout.map(|t| start + t)
+        // A timeout too large for the clock means no deadline.
+        self.timeout.and_then(|t| start.checked_add(t))
     }
 }
 
@@ -123,7 +124,10 @@ pub struct Verdict {
     /// [`Checker::reachable_states`] when the query compares a clock with a
     /// larger constant than the model does, and the same on every asking.
     pub reachable_states: BigUint,
-    /// Which state space `reachable_states` counts.
+    /// Which state space `reachable_states` counts. Under the active-clock
+    /// reduction the space also depends on the clocks the query reads
+    /// (they are kept), so the count may differ from
+    /// [`Checker::reachable_states`]'s even with equal caps.
     pub space: Space,
     /// A witness or counterexample, where the query kind has one.
     pub trace: Option<(TraceKind, Trace)>,

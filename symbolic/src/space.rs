@@ -63,9 +63,7 @@ impl SpaceKey {
         if self.reduction.is_none() {
             return Ok(trace);
         }
-        let lifted = crate::trace::lift(net, &self.caps, &trace).map_err(|e| {
-            CheckError::Internal(format!("a trace of the reduced space does not lift: {e}"))
-        })?;
+        let lifted = crate::trace::lift(net, &self.caps, &trace).map_err(lift_error)?;
         crate::trace::replay(net, &self.caps, &lifted)
             .map_err(|e| CheckError::Internal(format!("a lifted trace does not replay: {e}")))?;
         Ok(lifted)
@@ -75,14 +73,25 @@ impl SpaceKey {
     pub fn lift_fault<T>(&self, net: &Network, r: Result<T, CheckError>) -> Result<T, CheckError> {
         match r {
             Err(CheckError::Fault(mut report)) if self.reduction.is_some() => {
-                let lifted = crate::trace::lift(net, &self.caps, &report.trace).map_err(|e| {
-                    CheckError::Internal(format!("the run to a model error does not lift: {e}"))
-                })?;
+                let lifted =
+                    crate::trace::lift(net, &self.caps, &report.trace).map_err(lift_error)?;
                 report.trace = lifted;
                 Err(CheckError::Fault(report))
             }
             r => r,
         }
+    }
+}
+
+/// A trace that does not lift: a work limit when it is only too long, a bug
+/// otherwise.
+fn lift_error(e: crate::trace::LiftError) -> CheckError {
+    match e {
+        crate::trace::LiftError::TooLong => CheckError::Limit {
+            limit: crate::check::Limit::States(crate::trace::MAX_LIFTED_STEPS),
+            progress: "(showing a lasso of the reduced space in the full space)".into(),
+        },
+        e => CheckError::Internal(format!("a trace of the reduced space does not lift: {e}")),
     }
 }
 

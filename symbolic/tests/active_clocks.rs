@@ -1,4 +1,4 @@
-//! The active-clock reduction ([`Network::reduce_clocks`]): where it holds
+//! The active-clock reduction ([`Options::active_clocks`]): where it holds
 //! clocks, and that it changes no verdict — random networks and queries are
 //! checked on the full and the reduced space by the explicit checker, and
 //! on the reduced space by the symbolic one, which must count the same
@@ -6,13 +6,15 @@
 
 mod common;
 
-use clocksmith_symbolic::check::{CheckError, Checker, Options};
+use clocksmith_symbolic::check::{CheckError, Checker, Options, Space};
 use clocksmith_symbolic::ctl::Formula;
 use clocksmith_symbolic::explicit::ExplicitChecker;
-use clocksmith_symbolic::model::{ClockId, LocationId, Network, NetworkBuilder, ProcessId};
+use clocksmith_symbolic::model::{
+    ActiveClocks, ClockId, LocationId, Network, NetworkBuilder, ProcessId,
+};
 use clocksmith_symbolic::semantics::Semantics;
 use clocksmith_symbolic::testing::{cases_from_env, first_seed_from_env, gen_case, GenConfig};
-use clocksmith_symbolic::trace::{lift, replay};
+use clocksmith_symbolic::trace::replay;
 use clocksmith_symbolic::{SymbolicChecker, SymbolicOptions};
 use std::collections::BTreeSet;
 
@@ -22,16 +24,22 @@ fn loc(net: &Network, p: u32, name: &str) -> LocationId {
         .expect("location exists")
 }
 
+fn dead(net: &Network, keep: &BTreeSet<ClockId>, p: u32, l: &str) -> Vec<ClockId> {
+    ActiveClocks::analyse(net, keep)
+        .dead_at(ProcessId(p), loc(net, p, l))
+        .to_vec()
+}
+
 #[test]
 fn fischer_clock_is_dead_at_a_and_cs_only() {
-    let net = common::fischer(3, 2, false).reduce_clocks(&BTreeSet::new());
+    let net = common::fischer(3, 2, false);
+    let none = BTreeSet::new();
     for p in 0..3 {
         let x = net.clock_named(&format!("P({}).x", p + 1)).unwrap();
-        let held = |l: &str| net.held_clocks(ProcessId(p), loc(&net, p, l)).to_vec();
-        assert_eq!(held("A"), vec![x]);
-        assert_eq!(held("cs"), vec![x]);
-        assert!(held("req").is_empty());
-        assert!(held("wait").is_empty());
+        assert_eq!(dead(&net, &none, p, "A"), vec![x]);
+        assert_eq!(dead(&net, &none, p, "cs"), vec![x]);
+        assert!(dead(&net, &none, p, "req").is_empty());
+        assert!(dead(&net, &none, p, "wait").is_empty());
     }
 }
 
@@ -39,13 +47,11 @@ fn fischer_clock_is_dead_at_a_and_cs_only() {
 fn clocks_read_by_the_query_or_by_two_processes_are_never_held() {
     let net = common::fischer(2, 2, false);
     let x1 = net.clock_named("P(1).x").unwrap();
-    let kept = net.reduce_clocks(&BTreeSet::from([x1]));
+    let keep = BTreeSet::from([x1]);
     for l in ["A", "req", "wait", "cs"] {
-        assert!(kept.held_clocks(ProcessId(0), loc(&kept, 0, l)).is_empty());
+        assert!(dead(&net, &keep, 0, l).is_empty());
     }
-    assert!(!kept
-        .held_clocks(ProcessId(1), loc(&kept, 1, "A"))
-        .is_empty());
+    assert!(!dead(&net, &keep, 1, "A").is_empty());
 
     // A global clock read by one process and reset by another.
     let mut b = NetworkBuilder::new();
@@ -57,8 +63,8 @@ fn clocks_read_by_the_query_or_by_two_processes_are_never_held() {
     let q = b.automaton("Q");
     q.location("C").initial();
     q.edge("C", "C").update("g = 0");
-    let net = b.build().unwrap().reduce_clocks(&BTreeSet::new());
-    assert!(net.reduction().is_none());
+    let net = b.build().unwrap();
+    assert!(ActiveClocks::analyse(&net, &BTreeSet::new()).is_empty());
 }
 
 #[test]
@@ -71,37 +77,70 @@ fn a_reset_inside_a_conditional_does_not_kill_the_clock() {
     p.location("B");
     p.edge("A", "B").update("if (v == 0) { x = 0; }");
     p.edge("B", "A").guard("x >= 3");
-    let net = b.build().unwrap().reduce_clocks(&BTreeSet::new());
-    let x: ClockId = net.clock_named("P.x").unwrap();
-    assert!(net.held_clocks(ProcessId(0), loc(&net, 0, "A")).is_empty());
-    assert!(net.held_clocks(ProcessId(0), loc(&net, 0, "B")).is_empty());
-    let _ = x;
+    let net = b.build().unwrap();
+    assert!(ActiveClocks::analyse(&net, &BTreeSet::new()).is_empty());
+}
+
+fn reduced_options() -> Options {
+    Options::new().active_clocks(true)
 }
 
 #[test]
 fn the_reduced_fischer_has_fewer_states_and_the_same_verdicts() {
     let net = common::fischer(3, 2, false);
-    let reduced = net.reduce_clocks(&BTreeSet::new());
     let mutex = "A[] not (P(1).cs and P(2).cs)";
     let live = "P(1).req --> P(1).cs";
     for q in [mutex, live] {
         let full = ExplicitChecker::new(&net).unwrap().check(q).unwrap();
-        let red = ExplicitChecker::new(&reduced).unwrap().check(q).unwrap();
-        let sym = SymbolicChecker::new(&reduced).unwrap().check(q).unwrap();
+        let red = ExplicitChecker::with_options(&net, reduced_options())
+            .unwrap()
+            .check(q)
+            .unwrap();
+        let so = SymbolicOptions::default();
+        let sym = SymbolicChecker::with_options(&net, reduced_options(), so)
+            .unwrap()
+            .check(q)
+            .unwrap();
         assert_eq!(full.holds, red.holds, "{q}");
         assert_eq!(sym.holds, red.holds, "{q}");
         assert_eq!(sym.reachable_states, red.reachable_states, "{q}");
         assert!(red.reachable_states < full.reachable_states, "{q}");
+        assert_eq!(red.space, Space::ActiveClocks);
+        assert_eq!(full.space, Space::Full);
     }
-    // The tick keeps held clocks at 0 on the semantics itself.
-    let sem = Semantics::new(&reduced);
-    let s0 = sem.initial();
-    let ticked = sem.successors(&s0).unwrap();
-    let tick = ticked
-        .iter()
-        .find(|(t, _)| *t == clocksmith_symbolic::semantics::Transition::Tick)
-        .expect("time may pass initially");
-    assert!(tick.1.clocks.iter().all(|&c| c == 0));
+}
+
+/// A lasso through a location where a clock with a large cap is dead: in
+/// the full space the clock climbs to its cap before the run repeats, so
+/// the lifted lasso walks the loop that often.
+#[test]
+fn a_lasso_lifts_past_a_large_cap() {
+    let mut b = NetworkBuilder::new();
+    let p = b.automaton("P");
+    p.clock("x");
+    p.location("C").initial();
+    p.location("A");
+    p.edge("C", "A").update("x = 0");
+    p.edge("A", "C").guard("x >= 300");
+    let net = b.build().unwrap();
+    let full = ExplicitChecker::new(&net)
+        .unwrap()
+        .check("E[] P.C")
+        .unwrap();
+    for reduced in [
+        ExplicitChecker::with_options(&net, reduced_options())
+            .unwrap()
+            .check("E[] P.C")
+            .unwrap(),
+        SymbolicChecker::with_options(&net, reduced_options(), SymbolicOptions::default())
+            .unwrap()
+            .check("E[] P.C")
+            .unwrap(),
+    ] {
+        assert_eq!(reduced.holds, full.holds);
+        let (_, trace) = reduced.trace.as_ref().expect("E[] has a witness");
+        replay(&net, &Semantics::model_caps(&net), trace).unwrap();
+    }
 }
 
 /// What a checker says about one query, in a form two spaces share.
@@ -134,8 +173,7 @@ fn random_networks_keep_their_verdicts_under_the_reduction() {
             let Ok(f) = Formula::resolve(&net, q) else {
                 continue;
             };
-            let reduced = net.reduce_clocks(&f.clocks(&net));
-            if reduced.reduction().is_none() {
+            if ActiveClocks::analyse(&net, &f.clocks(&net)).is_empty() {
                 continue;
             }
             reduced_cases += 1;
@@ -145,14 +183,14 @@ fn random_networks_keep_their_verdicts_under_the_reduction() {
                 ExplicitChecker::with_options(&net, opts.clone())
                     .and_then(|mut c| c.check_formula(&text, &f)),
             );
-            let mut ex = ExplicitChecker::with_options(&reduced, opts).unwrap();
+            let mut ex = ExplicitChecker::with_options(&net, opts.active_clocks(true)).unwrap();
             let red_result = ex.check_formula(&text, &f);
+            let caps = f.clock_caps(&net);
             if let Err(CheckError::Fault(report)) = &red_result {
-                // The run to a model error lifts to one that faults too.
-                let caps = ex.caps().to_vec();
-                let lifted = lift(&net, &caps, &report.trace)
+                // The run to a model error, lifted, faults in the full space.
+                replay(&net, &caps, &report.trace)
                     .unwrap_or_else(|e| panic!("seed {seed}: fault trace: {e}"));
-                let last = Semantics::with_caps(&net, &caps).successors(lifted.last());
+                let last = Semantics::with_caps(&net, &caps).successors(report.trace.last());
                 assert!(
                     last.is_err(),
                     "seed {seed}: lifted fault trace does not fault"
@@ -169,10 +207,11 @@ fn random_networks_keep_their_verdicts_under_the_reduction() {
                 "seed {seed}: `{text}` full vs reduced (explicit)"
             );
             let so = SymbolicOptions::new().cache_capacity(1 << 10);
-            let mut sym = SymbolicChecker::with_options(&reduced, Options::new(), so).unwrap();
+            let mut sym =
+                SymbolicChecker::with_options(&net, Options::new().active_clocks(true), so)
+                    .unwrap();
             let s = sym.check_formula(&text, &f);
-            // Traces of the reduced space lift to runs of the full one.
-            let caps = ex.caps().to_vec();
+            // Traces come lifted to the full space.
             for (trace, who) in [
                 (s.as_ref().ok().and_then(|v| v.trace.clone()), "symbolic"),
                 (
@@ -181,11 +220,8 @@ fn random_networks_keep_their_verdicts_under_the_reduction() {
                 ),
             ] {
                 if let Some((_, t)) = trace {
-                    let lifted = lift(&net, &caps, &t)
+                    replay(&net, &caps, &t)
                         .unwrap_or_else(|e| panic!("seed {seed}: `{text}` {who}: {e}"));
-                    assert!(lifted.steps.len() >= t.steps.len());
-                    replay(&net, &caps, &lifted)
-                        .unwrap_or_else(|e| panic!("seed {seed}: `{text}` {who} lifted: {e}"));
                     lifted_traces += 1;
                 }
             }
@@ -209,5 +245,39 @@ fn random_networks_keep_their_verdicts_under_the_reduction() {
     assert!(
         compared * 5 >= cases as usize,
         "only {compared} comparisons ({reduced_cases} reduced queries) in {cases} cases"
+    );
+}
+
+#[test]
+fn lifting_a_malformed_trace_is_an_error_not_a_panic() {
+    let net = common::fischer(2, 2, false);
+    let caps = Semantics::model_caps(&net);
+    let bad = clocksmith_symbolic::semantics::Trace {
+        initial: Semantics::new(&net).initial(),
+        steps: Vec::new(),
+        loop_start: Some(3),
+    };
+    assert!(clocksmith_symbolic::trace::lift(&net, &caps, &bad).is_err());
+}
+
+#[test]
+fn a_timeout_too_large_for_the_clock_means_none() {
+    let net = common::fischer(2, 2, false);
+    let opts = Options::new().timeout(std::time::Duration::MAX);
+    let q = "A[] not (P(1).cs and P(2).cs)";
+    assert!(
+        ExplicitChecker::with_options(&net, opts.clone())
+            .unwrap()
+            .check(q)
+            .unwrap()
+            .holds
+    );
+    let so = SymbolicOptions::default();
+    assert!(
+        SymbolicChecker::with_options(&net, opts, so)
+            .unwrap()
+            .check(q)
+            .unwrap()
+            .holds
     );
 }

@@ -120,7 +120,10 @@ fn make_checker<'n>(
         .time_divergence(args.time_divergence)
         .active_clocks(args.active_clocks);
     if let Some(s) = args.timeout {
-        options = options.timeout(Duration::from_secs_f64(s.max(0.0)));
+        // A timeout too large (or infinite) to represent means none.
+        if let Ok(d) = Duration::try_from_secs_f64(s.max(0.0)) {
+            options = options.timeout(d);
+        }
     }
     if let Some(n) = args.max_states {
         options = options.max_states(n);

@@ -119,8 +119,8 @@ impl Formula {
         out
     }
 
-    /// The clocks this formula reads (the active-clock reduction keeps them).
-    /// (through the functions it calls, too).
+    /// The clocks this formula reads, through the functions it calls too
+    /// (the active-clock reduction keeps them).
     pub fn clocks(&self, net: &Network) -> std::collections::BTreeSet<crate::model::ClockId> {
         let mut out = std::collections::BTreeSet::new();
         let mut stack = vec![self];

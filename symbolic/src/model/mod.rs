@@ -639,9 +639,10 @@ impl Network {
     /// This network with the active-clock reduction (see [`ActiveClocks`]):
     /// every clock that is dead where its process is is held at 0. The
     /// clocks in `keep` — those a query reads — are never held. Queries
-    /// must not read other clocks; [`crate::check::Options::active_clocks`]
-    /// makes a checker do this per query.
-    pub fn reduce_clocks(&self, keep: &std::collections::BTreeSet<ClockId>) -> Network {
+    /// must not read other clocks, so this is not public: users ask for it
+    /// with [`crate::check::Options::active_clocks`], which keeps each
+    /// query's clocks.
+    pub(crate) fn reduce_clocks(&self, keep: &std::collections::BTreeSet<ClockId>) -> Network {
         let mut net = self.clone();
         net.reduction = None;
         let a = ActiveClocks::analyse(&net, keep);

@@ -8,5 +8,5 @@ mod lift;
 mod replay;
 
 pub use display::{StateDisplay, TraceDisplay, TransitionDisplay};
-pub use lift::lift;
+pub use lift::{lift, LiftError, MAX_LIFTED_STEPS};
 pub use replay::{replay, ReplayError};
