@@ -220,7 +220,15 @@ fn stmt_clocks(s: &Stmt, fn_clocks: &[BTreeSet<ClockId>]) -> BTreeSet<ClockId> {
 }
 
 fn collect_stmt(s: &Stmt, fn_clocks: &[BTreeSet<ClockId>], out: &mut BTreeSet<ClockId>) {
+    // `visit_exprs` already reaches the expressions of nested statements;
+    // the resets and effect calls are collected separately.
     s.visit_exprs(&mut |e| out.extend(expr_clocks(e, fn_clocks)));
+    collect_effects(s, fn_clocks, out);
+}
+
+/// The clocks reset by `s` and its nested statements, and those the
+/// functions it calls for their effect mention.
+fn collect_effects(s: &Stmt, fn_clocks: &[BTreeSet<ClockId>], out: &mut BTreeSet<ClockId>) {
     match s {
         Stmt::Reset { clock, .. } => {
             out.insert(*clock);
@@ -235,8 +243,8 @@ fn collect_stmt(s: &Stmt, fn_clocks: &[BTreeSet<ClockId>], out: &mut BTreeSet<Cl
         } => then
             .iter()
             .chain(otherwise)
-            .for_each(|s| collect_stmt(s, fn_clocks, out)),
-        Stmt::For { body, .. } => body.iter().for_each(|s| collect_stmt(s, fn_clocks, out)),
+            .for_each(|s| collect_effects(s, fn_clocks, out)),
+        Stmt::For { body, .. } => body.iter().for_each(|s| collect_effects(s, fn_clocks, out)),
         Stmt::Assign { .. } | Stmt::Return(_) => {}
     }
 }
