@@ -14,7 +14,7 @@
 //! instead, whose threads have 1 GiB stacks; the hand-over costs a few
 //! microseconds, which such deep operations dwarf.
 
-use std::collections::HashSet;
+use rustc_hash::FxHashSet;
 use std::hash::BuildHasherDefault;
 
 use num_bigint::BigUint;
@@ -371,7 +371,7 @@ fn top_level(f: &BCDDFunction) -> LevelNo {
 /// Whether `f` has at most `limit` nodes; stops counting past it.
 pub(super) fn at_most_nodes(f: &BCDDFunction, limit: usize) -> bool {
     f.with_manager_shared(|manager, root| {
-        let mut seen = HashSet::new();
+        let mut seen = FxHashSet::default();
         let mut stack = vec![root];
         while let Some(e) = stack.pop() {
             if !seen.insert(e.node_id()) {
@@ -390,7 +390,7 @@ pub(super) fn at_most_nodes(f: &BCDDFunction, limit: usize) -> bool {
 
 pub(super) fn visit_inner_nodes(f: &BCDDFunction, mut visit: impl FnMut(u32)) -> usize {
     f.with_manager_shared(|manager, root| {
-        let mut seen = HashSet::new();
+        let mut seen = FxHashSet::default();
         let mut stack = vec![root];
         while let Some(e) = stack.pop() {
             if !seen.insert(e.node_id()) {

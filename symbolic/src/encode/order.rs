@@ -2,7 +2,7 @@
 
 use super::{OrderHint, SlotKind};
 use crate::model::{ClockId, Expr, LValue, Network, ProcessId, Stmt, VarId};
-use std::collections::BTreeSet;
+use std::collections::{BTreeMap, BTreeSet};
 
 /// The variables and clocks a process reads or writes: in guards,
 /// invariants, channel indices and updates, through called functions.
@@ -94,10 +94,126 @@ impl Touched {
     }
 }
 
-/// The order of the slots, first placed topmost: hinted slots, then per
-/// process the globals it touches (not yet placed), its location, its
-/// locals and local clocks; then the remaining globals.
+/// The *data* variables, each with the variables its values are computed
+/// from: a variable is data if some assignment gives it a value read from
+/// the state (a variable, a clock, a location, a local or a function's
+/// result). The others (assigned constants only, or never) are *control*
+/// variables, like locations and clocks.
+pub fn data_inputs(net: &Network) -> BTreeMap<VarId, BTreeSet<VarId>> {
+    fn constant(e: &Expr) -> bool {
+        let mut constant = true;
+        e.visit(&mut |sub| {
+            if !matches!(
+                sub,
+                Expr::Const(_)
+                    | Expr::Unary(..)
+                    | Expr::Binary(..)
+                    | Expr::Cond(..)
+                    | Expr::Builtin(..)
+            ) {
+                constant = false;
+            }
+        });
+        constant
+    }
+    fn stmts(net: &Network, body: &[Stmt], data: &mut BTreeMap<VarId, BTreeSet<VarId>>) {
+        for s in body {
+            match s {
+                Stmt::Assign { target, value } if !constant(value) => {
+                    let targets: Vec<VarId> = match target {
+                        LValue::Var(v) => vec![*v],
+                        LValue::Elem { array, .. } => {
+                            let a = net.array(*array);
+                            (0..a.len).map(|i| VarId(a.first.0 + i)).collect()
+                        }
+                        LValue::Local(_) => Vec::new(),
+                    };
+                    let mut reads = Touched::default();
+                    reads.expr(net, value, 0);
+                    for v in targets {
+                        data.entry(v).or_default().extend(&reads.vars);
+                    }
+                }
+                Stmt::If {
+                    then, otherwise, ..
+                } => {
+                    stmts(net, then, data);
+                    stmts(net, otherwise, data);
+                }
+                Stmt::For { body, .. } => stmts(net, body, data),
+                _ => {}
+            }
+        }
+    }
+    let mut data = BTreeMap::new();
+    // Every function body once (so calls need not be followed), then
+    // every edge.
+    for f in net.functions() {
+        stmts(net, &f.body, &mut data);
+    }
+    for p in net.processes() {
+        for e in &p.edges {
+            stmts(net, &e.update, &mut data);
+        }
+    }
+    data
+}
+
+/// The order of the slots, first placed topmost: hinted slots; then the
+/// control slots — per process the control globals it touches (not yet
+/// placed), its location, its control locals and local clocks, then the
+/// remaining control globals; then the data variables ([`data_inputs`]),
+/// in the same process-by-process order except that a data variable goes
+/// below the narrower data variables it is computed from.
+///
+/// Control above data: a set of states usually holds few control
+/// valuations, each with many data valuations (positions, sums), so with
+/// the control on top the data parts below are shared. Narrow inputs above
+/// a wide result (the line tracer's heading `theta` above the positions
+/// `x` and `y` computed from it), as for the operands of an adder; only
+/// narrower ones, which keeps the rule free of cycles. On the line tracer's
+/// interleaving variant this order made reachability about 2× faster and
+/// its nested queries 5× (docs/performance.md).
 pub fn slot_order(net: &Network, hint: &OrderHint) -> Vec<SlotKind> {
+    let data = data_inputs(net);
+    let is_data = |k: &SlotKind| matches!(k, SlotKind::Var(v) if data.contains_key(v));
+    let width = |v: VarId| {
+        let var = net.var(v);
+        super::bits_for(var.hi - var.lo)
+    };
+    let (grouped, hinted) = process_order(net, hint);
+    let (hinted, rest) = grouped.split_at(hinted);
+    let mut out: Vec<SlotKind> = hinted.to_vec();
+    out.extend(rest.iter().filter(|k| !is_data(k)));
+    // The data variables left, in order; each is placed once the narrower
+    // data variables it reads are (or were hinted).
+    let mut left: Vec<VarId> = rest
+        .iter()
+        .filter_map(|k| match k {
+            SlotKind::Var(v) if data.contains_key(v) => Some(*v),
+            _ => None,
+        })
+        .collect();
+    while !left.is_empty() {
+        let ready = left
+            .iter()
+            .position(|v| {
+                data[v]
+                    .iter()
+                    .all(|u| width(*u) >= width(*v) || !left.contains(u))
+            })
+            // Reading only strictly narrower variables, the narrowest
+            // variable left is always ready.
+            .unwrap_or(0);
+        out.push(SlotKind::Var(left.remove(ready)));
+    }
+    out
+}
+
+/// Hinted slots, then per process the globals it touches (not yet placed),
+/// its location, its locals and local clocks; then the remaining globals.
+/// Also the number of hinted slots placed.
+fn process_order(net: &Network, hint: &OrderHint) -> (Vec<SlotKind>, usize) {
     let mut placed = BTreeSet::new();
     let mut out = Vec::new();
     let mut place = |k: SlotKind, out: &mut Vec<SlotKind>| {
@@ -114,6 +230,7 @@ pub fn slot_order(net: &Network, hint: &OrderHint) -> Vec<SlotKind> {
             place(SlotKind::Location(ProcessId(p as u32)), &mut out);
         }
     }
+    let hinted = out.len();
     for p in net.process_ids() {
         let t = Touched::of_process(net, p);
         for v in &t.vars {
@@ -144,5 +261,5 @@ pub fn slot_order(net: &Network, hint: &OrderHint) -> Vec<SlotKind> {
     for i in 0..net.clocks().len() {
         place(SlotKind::Clock(ClockId(i as u32)), &mut out);
     }
-    out
+    (out, hinted)
 }

@@ -36,6 +36,11 @@ impl Relation {
         if !s.0.has_at_most_nodes(FEW_STATES * vars.len() + 1) {
             return Ok(None);
         }
+        // Counting is one walk of the diagram; enumerating a set that turns
+        // out too large would be `FEW_STATES` picks and subtractions.
+        if m.sat_count(&s.0, &self.current)? > num_bigint::BigUint::from(FEW_STATES) {
+            return Ok(None);
+        }
         let mut rest = s.0.clone();
         let mut out = Vec::new();
         while let Some(assign) = m.pick_one(&rest, &self.current)? {
