@@ -118,8 +118,8 @@ fn main() {
     let budget: f64 = args.get(1).and_then(|a| a.parse().ok()).unwrap_or(60.0);
     let max_n: i64 = args.get(2).and_then(|a| a.parse().ok()).unwrap_or(12);
     let how = match args.get(3).map(String::as_str) {
-        Some("relational") => PreImage::Relational,
-        _ => PreImage::Substitution,
+        Some("substitution") => PreImage::Substitution,
+        _ => PreImage::Relational,
     };
     let strategy = match args.get(4).map(String::as_str) {
         Some("chaining") => Reachability::Chaining,

@@ -44,7 +44,7 @@ fn all_options() -> Vec<SymbolicOptions> {
     let mut v = vec![
         SymbolicOptions::new(),
         SymbolicOptions::new()
-            .pre_image(PreImage::Relational)
+            .pre_image(PreImage::Substitution)
             .reachability(Reachability::Chaining),
     ];
     if Backend::Biodivine.is_compiled_in() {

@@ -59,7 +59,7 @@ impl Default for SymbolicOptions {
         SymbolicOptions {
             backend: Backend::Oxidd,
             order: OrderHint::default(),
-            pre_image: PreImage::Substitution,
+            pre_image: PreImage::default(),
             cache_capacity: 1 << 20,
             threads: 1,
             reachability: Reachability::default(),

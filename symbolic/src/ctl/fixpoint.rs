@@ -183,14 +183,10 @@ impl<'a> Space<'a> {
     }
 
     /// `pre'(S) = Reach ∩ (pre(S) ∪ (Dead ∩ S))`: the states with a
-    /// successor in `S`, the time-lock self-loops included. A set of a few
-    /// states is taken state by state ([`Relation::pre_few_within`]);
-    /// other small sets are cut to the partitions' ranges.
+    /// successor in `S`, the time-lock self-loops included. Small sets are
+    /// cut to the partitions' ranges.
     pub fn pre(&mut self, s: &StateSet) -> Result<StateSet, Fail> {
         let stutter = self.dead.intersect(self.m, s)?;
-        if let Some(p) = self.rel.pre_few_within(self.m, s, self.reach)? {
-            return Ok(p.union(self.m, &stutter)?);
-        }
         let ranges = if s.bdd().has_at_most_nodes(SMALL_SET_NODES) {
             self.ranges()?
         } else {

@@ -315,7 +315,6 @@ pub(super) fn build_clustered(
         fault: builder.fault,
         initial,
         action_enabled,
-        current: enc.current.clone(),
     })
 }
 
@@ -534,7 +533,6 @@ impl PartitionBuilder<'_> {
             clusters: schedule_clusters(m, clusters)?,
             urgent,
             target,
-            cur_w: m.var_set(&cv)?,
             to_cur,
             to_next,
             subst: m.substitution(&subst_pairs)?,

@@ -62,12 +62,19 @@ pub(super) fn schedule_clusters(
 }
 
 /// How pre-images are computed; both give the same sets.
+///
+/// The relational product is the default: substitution composes `S` with
+/// the update functions, which is cheap for Fischer's constant updates
+/// (`-->` at N = 6 about 1.3× faster) but explodes where updates are
+/// arithmetic on wide variables (the line tracer's interleaving variant:
+/// `x > 280 --> C.turnLeft` took about 1 s relationally and did not finish
+/// in 13 minutes by substitution).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum PreImage {
     /// `en(x) ∧ S[x_w ↦ f_w(x)]`: one substitution, no next copies.
-    #[default]
     Substitution,
     /// `∃ x'_W. R(x, x'_W) ∧ S[x_W ↦ x'_W]`: rename, then a relational product.
+    #[default]
     Relational,
 }
 
@@ -109,21 +116,16 @@ impl Partition {
 impl Relation {
     /// `post(S)` through every partition in `parts`, united.
     ///
-    /// A set of at most [`FEW_STATES`](super::FEW_STATES) states is taken state by state (see
-    /// the `few` module). Otherwise, when `S` is small ([`SMALL_SET_NODES`]),
-    /// a partition not enabled anywhere in `S` is skipped: the test `S ∧ en`
-    /// is far cheaper than the image with its renaming. On large sets the
-    /// test costs more than it saves (Fischer).
+    /// When `S` is small ([`SMALL_SET_NODES`]), a partition not enabled
+    /// anywhere in `S` is skipped: the test `S ∧ en` is far cheaper than
+    /// the image with its renaming. On large sets the test costs more than
+    /// it saves (Fischer).
     pub fn post_of<'a>(
         &self,
         m: &Manager,
         parts: impl IntoIterator<Item = &'a Partition>,
         s: &StateSet,
     ) -> Result<StateSet, BddError> {
-        let parts: Vec<&Partition> = parts.into_iter().collect();
-        if let Some(img) = self.post_few(m, parts.iter().copied(), s)? {
-            return Ok(img);
-        }
         let small = s.0.has_at_most_nodes(SMALL_SET_NODES);
         let mut acc = m.ff();
         for p in parts {
@@ -210,5 +212,95 @@ impl Relation {
             acc = m.or(&acc, &img.0)?;
         }
         Ok(StateSet(acc))
+    }
+}
+
+#[cfg(all(test, feature = "testing"))]
+mod tests {
+    use crate::bdd::Manager;
+    use crate::encode::{Encoding, Layout, OrderHint};
+    use crate::model::Network;
+    use crate::relation::build::build_clustered;
+    use crate::relation::{PreImage, Relation, StateSet};
+    use crate::semantics::Semantics;
+    use crate::testing::{gen_case, GenConfig};
+
+    /// The random network of `seed` and its encoding, if it builds.
+    fn encoded(seed: u64) -> Option<(Network, Encoding)> {
+        let case = gen_case(seed, &GenConfig::default());
+        let net = case.net.build().ok()?;
+        let caps = Semantics::model_caps(&net);
+        let layout = Layout::new(&net, &caps, &OrderHint::default());
+        let opts = crate::bdd::BddOptions::default().with_cache_capacity(1 << 10);
+        let m = Manager::new(2 * layout.bits, &opts).ok()?;
+        let enc = Encoding::new(m, layout).ok()?;
+        Some((net, enc))
+    }
+
+    /// Sets to take images of: the first breadth-first layers (faulting
+    /// states included: the images are the same functions there too),
+    /// single states, and the whole set found.
+    fn sets(enc: &Encoding, rel: &Relation, m: &Manager) -> (StateSet, Vec<StateSet>) {
+        let mut all = StateSet(rel.initial.clone());
+        let mut frontier = all.clone();
+        let mut out = Vec::new();
+        while !frontier.is_empty() && out.len() < 40 {
+            out.push(frontier.clone());
+            let mut img = m.ff();
+            for p in &rel.partitions {
+                img = m.or(&img, &p.post(m, &frontier).unwrap().0).unwrap();
+            }
+            frontier = StateSet(img).minus(m, &all).unwrap();
+            all = all.union(m, &frontier).unwrap();
+        }
+        let mut rest = all.clone();
+        for _ in 0..20 {
+            let Some(a) = m.pick_one(&rest.0, &enc.current).unwrap() else {
+                break;
+            };
+            let one = StateSet(m.cube(&a).unwrap());
+            rest = rest.minus(m, &one).unwrap();
+            out.push(one);
+        }
+        out.push(all.clone());
+        (all, out)
+    }
+
+    /// On random networks, the images through relations split into one
+    /// cluster per written slot equal those through the whole relation.
+    #[test]
+    fn clustered_images_equal_the_whole_relation_images() {
+        let mut compared = 0usize;
+        let mut split = 0usize;
+        for seed in 0..120 {
+            let Some((net, enc)) = encoded(seed) else {
+                continue;
+            };
+            let (Ok(whole), Ok(apart)) = (
+                build_clustered(&net, &enc, usize::MAX),
+                build_clustered(&net, &enc, 0),
+            ) else {
+                continue;
+            };
+            let m = &enc.manager;
+            let (_, sets) = sets(&enc, &whole, m);
+            for (w, a) in whole.partitions.iter().zip(&apart.partitions) {
+                assert_eq!(w.clusters.len(), 1, "seed {seed}");
+                split += usize::from(a.clusters.len() > 1);
+                assert_eq!(w.relation(m).unwrap(), a.relation(m).unwrap());
+                for s in &sets {
+                    assert_eq!(w.post(m, s).unwrap(), a.post(m, s).unwrap(), "seed {seed}");
+                    let how = PreImage::Relational;
+                    assert_eq!(
+                        w.pre(m, s, how).unwrap(),
+                        a.pre(m, s, how).unwrap(),
+                        "seed {seed}"
+                    );
+                    compared += 1;
+                }
+            }
+        }
+        assert!(split > 100, "only {split} partitions with several clusters");
+        assert!(compared > 10_000, "only {compared} images compared");
     }
 }

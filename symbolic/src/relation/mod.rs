@@ -51,11 +51,9 @@
 //!   one is used is [`PreImage`].
 
 mod build;
-mod few;
 mod image;
 
 pub use build::build_relation;
-pub use few::FEW_STATES;
 pub use image::{PreImage, CLUSTER_NODES, RANGE_REACH_NODES, SMALL_SET_NODES};
 
 use crate::bdd::{Bdd, BddError, Manager, Substitution, VarSet};
@@ -116,8 +114,6 @@ pub struct Partition {
     /// The participants' target locations (⊤ for the tick): every state
     /// the partition leads to satisfies it.
     pub(crate) target: Bdd,
-    /// The current copies of `W`.
-    pub(crate) cur_w: VarSet,
     /// `x'_W ↦ x_W`.
     pub(crate) to_cur: Vec<(u32, u32)>,
     /// `x_W ↦ x'_W`.
@@ -165,8 +161,6 @@ pub struct Relation {
     pub initial: Bdd,
     /// States where some action transition exists: `⋁ en` over the action partitions.
     pub action_enabled: Bdd,
-    /// All current copies (the variables a state is an assignment of).
-    pub(crate) current: VarSet,
 }
 
 impl Relation {
