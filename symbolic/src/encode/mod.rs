@@ -17,12 +17,17 @@
 //! # Order
 //!
 //! The slots are ordered by [`order::slot_order`]: slots named in the user's
-//! [`OrderHint`] first, in the hint's order; then, process by process in
-//! system order, the not-yet-placed global variables and clocks the process
-//! reads or writes (so that a process sits next to the globals it touches),
-//! followed by the process's location, its local variables and its local
-//! clocks; then any remaining global. Bits of a slot stay together, most
-//! significant first.
+//! [`OrderHint`] first, in the hint's order; then the *control* slots —
+//! process by process in system order, the not-yet-placed control globals
+//! and clocks the process reads or writes (so that a process sits next to
+//! the globals it touches), followed by the process's location, its control
+//! locals and its local clocks; then any remaining control global; last the
+//! *data* variables, those some assignment computes from the state
+//! ([`order::data_inputs`]: the line tracer's positions, heading and
+//! sensor readings), in the same order except that each goes below the
+//! narrower data variables it is computed from. Control variables are the
+//! ones only ever assigned constants (Fischer's `id`). Bits of a slot stay
+//! together, most significant first.
 //!
 //! # Expressions
 //!

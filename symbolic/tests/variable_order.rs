@@ -1,0 +1,107 @@
+//! The static variable order: control slots above data variables, each
+//! data variable below the narrower ones it is computed from, hints first.
+
+use clocksmith_symbolic::encode::order::data_inputs;
+use clocksmith_symbolic::encode::{Layout, OrderHint};
+use clocksmith_symbolic::model::{Network, NetworkBuilder};
+use clocksmith_symbolic::semantics::Semantics;
+
+fn names(net: &Network, hint: &[&str]) -> Vec<String> {
+    let hint = OrderHint {
+        first: hint.iter().map(|s| s.to_string()).collect(),
+    };
+    let caps = Semantics::model_caps(net);
+    Layout::new(net, &caps, &hint)
+        .slots
+        .iter()
+        .map(|s| s.name.clone())
+        .collect()
+}
+
+fn fischer(n: i64) -> Network {
+    let mut b = NetworkBuilder::new();
+    b.constant("K", 2).int("id", 0, n, 0);
+    let p = b.template("P");
+    p.param("pid", 1, n);
+    p.clock("x");
+    p.location("A").initial();
+    p.location("req").invariant("x <= K");
+    p.location("wait");
+    p.location("cs");
+    p.edge("A", "req").guard("id == 0").update("x = 0");
+    p.edge("req", "wait")
+        .guard("x <= K")
+        .update("x = 0; id = pid");
+    p.edge("wait", "req").guard("id == 0").update("x = 0");
+    p.edge("wait", "cs").guard("x > K && id == pid");
+    p.edge("cs", "A").update("id = 0");
+    b.instances("P");
+    b.build().expect("Fischer builds")
+}
+
+/// A robot in the small: `speed` is set to constants (control), `heading`
+/// is computed from itself and `speed`, `pos` (the widest) from `heading`
+/// and itself, `seen` (one bit) from `pos`.
+fn robot() -> Network {
+    let mut b = NetworkBuilder::new();
+    b.int("pos", 0, 1000, 0)
+        .int("seen", 0, 1, 0)
+        .int("heading", 0, 35, 0)
+        .int("speed", 0, 3, 1)
+        .clock("t");
+    let r = b.automaton("R");
+    r.location("go").initial().invariant("t <= 1");
+    r.edge("go", "go")
+        .guard("t >= 1")
+        .update("t = 0; heading = (heading + speed) % 36; pos = (pos + heading) % 1001; seen = pos > 500 ? 1 : 0");
+    r.edge("go", "go").guard("heading == 0").update("speed = 2");
+    b.build().expect("the robot builds")
+}
+
+#[test]
+fn a_network_without_data_keeps_the_process_order() {
+    let net = fischer(3);
+    assert!(
+        data_inputs(&net).is_empty(),
+        "`id` is only assigned constants"
+    );
+    assert_eq!(
+        names(&net, &[]),
+        [
+            "id",
+            "P(1)@location",
+            "P(1).x",
+            "P(2)@location",
+            "P(2).x",
+            "P(3)@location",
+            "P(3).x"
+        ]
+    );
+}
+
+#[test]
+fn data_goes_below_control_and_below_its_narrower_inputs() {
+    let net = robot();
+    let data: Vec<String> = data_inputs(&net)
+        .keys()
+        .map(|v| net.var(*v).name.clone())
+        .collect();
+    assert_eq!(data, ["pos", "seen", "heading"]);
+    // Control first (the process's globals, its location); then the data
+    // in the process's order, `pos` held back below `heading`, which is
+    // narrower and one of its inputs; `seen` reads `pos`, which is wider,
+    // so nothing holds it back.
+    assert_eq!(
+        names(&net, &[]),
+        ["speed", "t", "R@location", "seen", "heading", "pos"]
+    );
+}
+
+#[test]
+fn hinted_slots_come_first_whatever_their_kind() {
+    let net = robot();
+    assert_eq!(
+        names(&net, &["pos", "R"]),
+        ["pos", "R@location", "speed", "t", "seen", "heading"]
+    );
+}
