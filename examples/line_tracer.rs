@@ -24,7 +24,6 @@ use clocksmith::model::{Network, VarId};
 use clocksmith::models::line_tracer::{line_tracer, queries, ParamSet, Params, Query, SIN};
 use clocksmith::semantics::{simulate, State, Trace};
 // The facade does not re-export the engine's tuning types yet.
-use clocksmith_symbolic::relation::PreImage;
 use serde::Serialize;
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -225,7 +224,7 @@ fn checker(engine: Engine, net: &Network) -> Result<Box<dyn Checker + '_>, Check
         Engine::Symbolic => Box::new(SymbolicChecker::with_options(
             net,
             Options::default(),
-            SymbolicOptions::default().pre_image(PreImage::Relational),
+            SymbolicOptions::default(),
         )?),
     })
 }

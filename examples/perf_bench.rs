@@ -18,7 +18,6 @@ use clocksmith::ctl::{check_vacuity_given, Formula, SymbolicChecker, SymbolicOpt
 use clocksmith::models::line_tracer::{line_tracer, queries, Params};
 use clocksmith::models::{fischer, fischer_mutex_query};
 // The facade does not re-export the engine's tuning types yet.
-use clocksmith_symbolic::relation::PreImage;
 use std::time::{Duration, Instant};
 
 #[derive(Parser)]
@@ -69,7 +68,7 @@ fn line_tracer_table(p: &Params, timeout: Duration) -> Result<(u64, usize, usize
     let mut c = SymbolicChecker::with_options(
         &net,
         Options::default().timeout(timeout),
-        SymbolicOptions::default().pre_image(PreImage::Relational),
+        SymbolicOptions::default(),
     )
     .map_err(|e| e.to_string())?;
     let states = c.reachable_states().map_err(|e| e.to_string())?;

@@ -100,8 +100,33 @@ fn data_goes_below_control_and_below_its_narrower_inputs() {
 #[test]
 fn hinted_slots_come_first_whatever_their_kind() {
     let net = robot();
-    assert_eq!(
-        names(&net, &["pos", "R"]),
-        ["pos", "R@location", "speed", "t", "seen", "heading"]
-    );
+    let hinted = ["pos", "R@location", "speed", "t", "seen", "heading"];
+    assert_eq!(names(&net, &["pos", "R"]), hinted);
+    // Unknown names are ignored and repeated ones placed once.
+    assert_eq!(names(&net, &["pos", "nosuch", "pos", "R"]), hinted);
+}
+
+/// An assignment under a condition that reads the state is data, like the
+/// same choice written as `?:`; a constant table entry is not.
+#[test]
+fn conditional_assignments_are_data_and_constant_lookups_control() {
+    let mut b = NetworkBuilder::new();
+    b.int("y", 0, 100, 0)
+        .int("s", 0, 1, 0)
+        .int("k", 0, 9, 0)
+        .table("T", [3, 1, 4])
+        .clock("t");
+    let a = b.automaton("A");
+    a.location("l").initial();
+    a.edge("l", "l")
+        .update("y = (y + 7) % 101; if (y > 50) { s = 1; } else { s = 0; }; k = T[2]");
+    let net = b.build().expect("builds");
+    let data: Vec<String> = data_inputs(&net)
+        .keys()
+        .map(|v| net.var(*v).name.clone())
+        .collect();
+    assert_eq!(data, ["y", "s"]);
+    let order = names(&net, &[]);
+    // `t` is touched by no process, so it comes after the process.
+    assert_eq!(order, ["k", "A@location", "t", "y", "s"]);
 }

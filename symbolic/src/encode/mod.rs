@@ -149,6 +149,18 @@ impl Layout {
     /// order hint.
     pub fn new(net: &Network, caps: &[i64], hint: &OrderHint) -> Layout {
         let order = order::slot_order(net, hint);
+        debug_assert_eq!(
+            order
+                .iter()
+                .collect::<std::collections::BTreeSet<_>>()
+                .len(),
+            net.processes().len() + net.vars().len() + net.clocks().len(),
+            "the order places every slot exactly once"
+        );
+        debug_assert_eq!(
+            order.len(),
+            net.processes().len() + net.vars().len() + net.clocks().len()
+        );
         let mut slots = Vec::with_capacity(order.len());
         let mut location_slot = vec![SlotId(0); net.processes().len()];
         let mut var_slot = vec![SlotId(0); net.vars().len()];

@@ -97,15 +97,25 @@ impl Touched {
 /// The *data* variables, each with the variables its values are computed
 /// from: a variable is data if some assignment gives it a value read from
 /// the state (a variable, a clock, a location, a local or a function's
-/// result). The others (assigned constants only, or never) are *control*
-/// variables, like locations and clocks.
+/// result), or assigns it under a condition that reads the state (so
+/// `if (y > 5) s = 1; else s = 0;` and `s = y > 5 ? 1 : 0` agree). The
+/// others (assigned constants only, or never) are *control* variables, like
+/// locations and clocks.
+///
+/// A heuristic's classification, not a semantic one: inputs that reach an
+/// assignment through a function's parameters or a local are not followed,
+/// and a value read from a local (a `for` or `select` variable included)
+/// counts as read from the state.
 pub fn data_inputs(net: &Network) -> BTreeMap<VarId, BTreeSet<VarId>> {
     fn constant(e: &Expr) -> bool {
         let mut constant = true;
         e.visit(&mut |sub| {
+            // A table entry is constant when its index is: the index is
+            // visited too.
             if !matches!(
                 sub,
                 Expr::Const(_)
+                    | Expr::Table { .. }
                     | Expr::Unary(..)
                     | Expr::Binary(..)
                     | Expr::Cond(..)
@@ -116,10 +126,18 @@ pub fn data_inputs(net: &Network) -> BTreeMap<VarId, BTreeSet<VarId>> {
         });
         constant
     }
-    fn stmts(net: &Network, body: &[Stmt], data: &mut BTreeMap<VarId, BTreeSet<VarId>>) {
+    /// `conds`: the variables read by the conditions around `body`;
+    /// `guarded`: whether one of them reads the state.
+    fn stmts(
+        net: &Network,
+        body: &[Stmt],
+        conds: &BTreeSet<VarId>,
+        guarded: bool,
+        data: &mut BTreeMap<VarId, BTreeSet<VarId>>,
+    ) {
         for s in body {
             match s {
-                Stmt::Assign { target, value } if !constant(value) => {
+                Stmt::Assign { target, value } if guarded || !constant(value) => {
                     let targets: Vec<VarId> = match target {
                         LValue::Var(v) => vec![*v],
                         LValue::Elem { array, .. } => {
@@ -131,29 +149,39 @@ pub fn data_inputs(net: &Network) -> BTreeMap<VarId, BTreeSet<VarId>> {
                     let mut reads = Touched::default();
                     reads.expr(net, value, 0);
                     for v in targets {
-                        data.entry(v).or_default().extend(&reads.vars);
+                        let inputs = data.entry(v).or_default();
+                        inputs.extend(&reads.vars);
+                        inputs.extend(conds);
                     }
                 }
                 Stmt::If {
-                    then, otherwise, ..
+                    cond,
+                    then,
+                    otherwise,
                 } => {
-                    stmts(net, then, data);
-                    stmts(net, otherwise, data);
+                    let mut reads = Touched::default();
+                    reads.expr(net, cond, 0);
+                    let mut inner = conds.clone();
+                    inner.extend(&reads.vars);
+                    let guarded = guarded || !constant(cond);
+                    stmts(net, then, &inner, guarded, data);
+                    stmts(net, otherwise, &inner, guarded, data);
                 }
-                Stmt::For { body, .. } => stmts(net, body, data),
+                Stmt::For { body, .. } => stmts(net, body, conds, guarded, data),
                 _ => {}
             }
         }
     }
     let mut data = BTreeMap::new();
+    let none = BTreeSet::new();
     // Every function body once (so calls need not be followed), then
     // every edge.
     for f in net.functions() {
-        stmts(net, &f.body, &mut data);
+        stmts(net, &f.body, &none, false, &mut data);
     }
     for p in net.processes() {
         for e in &p.edges {
-            stmts(net, &e.update, &mut data);
+            stmts(net, &e.update, &none, false, &mut data);
         }
     }
     data
@@ -172,8 +200,8 @@ pub fn data_inputs(net: &Network) -> BTreeMap<VarId, BTreeSet<VarId>> {
 /// a wide result (the line tracer's heading `theta` above the positions
 /// `x` and `y` computed from it), as for the operands of an adder; only
 /// narrower ones, which keeps the rule free of cycles. On the line tracer's
-/// interleaving variant this order made reachability about 2× faster and
-/// its nested queries 5× (docs/performance.md).
+/// interleaving variant this order made reachability about 3× faster and
+/// its nested queries 5× or more (docs/performance.md).
 pub fn slot_order(net: &Network, hint: &OrderHint) -> Vec<SlotKind> {
     let data = data_inputs(net);
     let is_data = |k: &SlotKind| matches!(k, SlotKind::Var(v) if data.contains_key(v));
@@ -185,27 +213,39 @@ pub fn slot_order(net: &Network, hint: &OrderHint) -> Vec<SlotKind> {
     let (hinted, rest) = grouped.split_at(hinted);
     let mut out: Vec<SlotKind> = hinted.to_vec();
     out.extend(rest.iter().filter(|k| !is_data(k)));
-    // The data variables left, in order; each is placed once the narrower
-    // data variables it reads are (or were hinted).
-    let mut left: Vec<VarId> = rest
+    // The data variables left, in order: a topological sort (Kahn's) of
+    // "narrower input above", taking the earliest ready one each time.
+    let left: Vec<VarId> = rest
         .iter()
         .filter_map(|k| match k {
             SlotKind::Var(v) if data.contains_key(v) => Some(*v),
             _ => None,
         })
         .collect();
-    while !left.is_empty() {
-        let ready = left
-            .iter()
-            .position(|v| {
-                data[v]
-                    .iter()
-                    .all(|u| width(*u) >= width(*v) || !left.contains(u))
-            })
-            // Reading only strictly narrower variables, the narrowest
-            // variable left is always ready.
-            .unwrap_or(0);
-        out.push(SlotKind::Var(left.remove(ready)));
+    let rank: BTreeMap<VarId, usize> = left.iter().enumerate().map(|(i, v)| (*v, i)).collect();
+    let mut waiting = vec![0usize; left.len()];
+    let mut dependents = vec![Vec::new(); left.len()];
+    for (i, v) in left.iter().enumerate() {
+        for u in &data[v] {
+            if let Some(&j) = rank.get(u) {
+                if width(*u) < width(*v) {
+                    waiting[i] += 1;
+                    dependents[j].push(i);
+                }
+            }
+        }
+    }
+    let mut ready: BTreeSet<usize> = (0..left.len()).filter(|&i| waiting[i] == 0).collect();
+    // Inputs are strictly narrower, so the relation has no cycle and every
+    // variable becomes ready.
+    while let Some(i) = ready.pop_first() {
+        out.push(SlotKind::Var(left[i]));
+        for &d in &dependents[i] {
+            waiting[d] -= 1;
+            if waiting[d] == 0 {
+                ready.insert(d);
+            }
+        }
     }
     out
 }

@@ -65,7 +65,7 @@ pub(super) fn schedule_clusters(
 ///
 /// The relational product is the default: substitution composes `S` with
 /// the update functions, which is cheap for Fischer's constant updates
-/// (`-->` at N = 6 about 1.3× faster) but explodes where updates are
+/// (`-->` at N = 6 about 1.2× faster) but explodes where updates are
 /// arithmetic on wide variables (the line tracer's interleaving variant:
 /// `x > 280 --> C.turnLeft` took about 1 s relationally and did not finish
 /// in 13 minutes by substitution).
