@@ -1,6 +1,8 @@
 //! The static variable order: control slots above data variables, each
 //! data variable below the narrower ones it is computed from, hints first.
 
+mod common;
+
 use clocksmith_symbolic::encode::order::data_inputs;
 use clocksmith_symbolic::encode::{Layout, OrderHint};
 use clocksmith_symbolic::model::{Network, NetworkBuilder};
@@ -16,27 +18,6 @@ fn names(net: &Network, hint: &[&str]) -> Vec<String> {
         .iter()
         .map(|s| s.name.clone())
         .collect()
-}
-
-fn fischer(n: i64) -> Network {
-    let mut b = NetworkBuilder::new();
-    b.constant("K", 2).int("id", 0, n, 0);
-    let p = b.template("P");
-    p.param("pid", 1, n);
-    p.clock("x");
-    p.location("A").initial();
-    p.location("req").invariant("x <= K");
-    p.location("wait");
-    p.location("cs");
-    p.edge("A", "req").guard("id == 0").update("x = 0");
-    p.edge("req", "wait")
-        .guard("x <= K")
-        .update("x = 0; id = pid");
-    p.edge("wait", "req").guard("id == 0").update("x = 0");
-    p.edge("wait", "cs").guard("x > K && id == pid");
-    p.edge("cs", "A").update("id = 0");
-    b.instances("P");
-    b.build().expect("Fischer builds")
 }
 
 /// A robot in the small: `speed` is set to constants (control), `heading`
@@ -60,7 +41,7 @@ fn robot() -> Network {
 
 #[test]
 fn a_network_without_data_keeps_the_process_order() {
-    let net = fischer(3);
+    let net = common::fischer(3, 2, false);
     assert!(
         data_inputs(&net).is_empty(),
         "`id` is only assigned constants"
