@@ -245,9 +245,12 @@ impl<'a> Space<'a> {
             k += 1;
             self.work.step(self.m, || format!("E[ U ] iteration {k}"))?;
             let p = self.pre(&frontier)?;
-            let new = p.intersect(self.m, &open)?;
+            // `open ∖ left` shares its nodes with `open` off the new states'
+            // paths, which makes it cheap (see `ctl::checker::reachability`).
+            let left = open.minus(self.m, &p)?;
+            let new = open.minus(self.m, &left)?;
             z = z.union(self.m, &new)?;
-            open = open.minus(self.m, &new)?;
+            open = left;
             frontier = new;
         }
         Ok(z)
@@ -381,8 +384,9 @@ impl<'a> Space<'a> {
             self.work
                 .step(self.m, || format!("deadlock iteration {k}"))?;
             let p = self.pre_tick(&frontier)?;
-            let new = p.minus(self.m, &z)?;
-            z = z.union(self.m, &new)?;
+            let grown = z.union(self.m, &p)?;
+            let new = grown.minus(self.m, &z)?;
+            z = grown;
             frontier = new;
         }
         self.not(&z)
