@@ -218,9 +218,9 @@ fn params(args: &Args) -> Params {
 fn checker(engine: Engine, net: &Network) -> Result<Box<dyn Checker + '_>, CheckError> {
     Ok(match engine {
         Engine::Explicit => Box::new(ExplicitChecker::new(net)?),
-        // Relational pre-images are 2-3 times faster than substitution on
-        // this model (the update functions of x and y are large BDDs);
-        // measured with `--json`, see the README.
+        // The defaults take pre-images of the x, y and θ updates
+        // relationally: by substitution the interleaving variant's
+        // `x > 280 --> C.turnLeft` does not finish (docs/performance.md).
         Engine::Symbolic => Box::new(SymbolicChecker::with_options(
             net,
             Options::default(),

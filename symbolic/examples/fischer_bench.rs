@@ -6,7 +6,7 @@
 //! budget (first argument, seconds; default 60).
 //!
 //! ```text
-//! cargo run -p clocksmith-symbolic --release --example fischer_bench [budget] [max_n] [substitution|relational] [bfs|chaining]
+//! cargo run -p clocksmith-symbolic --release --example fischer_bench [budget] [max_n] [auto|substitution|relational] [bfs|chaining]
 //! ```
 //!
 //! Environment: `FISCHER_ORDER` passes an order hint (see [`order_hint`]),
@@ -119,7 +119,8 @@ fn main() {
     let max_n: i64 = args.get(2).and_then(|a| a.parse().ok()).unwrap_or(12);
     let how = match args.get(3).map(String::as_str) {
         Some("substitution") => PreImage::Substitution,
-        _ => PreImage::Relational,
+        Some("relational") => PreImage::Relational,
+        _ => PreImage::Auto,
     };
     let strategy = match args.get(4).map(String::as_str) {
         Some("chaining") => Reachability::Chaining,

@@ -93,15 +93,17 @@ fn engines(options: &Options, alternative: bool) -> Vec<Engine> {
     list
 }
 
-/// The symbolic configurations compared: the defaults (relational
-/// pre-images), and pre-images by substitution with chained reachability. Both with a small apply cache:
+/// The symbolic configurations compared: the defaults (per-partition
+/// pre-images), and relational pre-images everywhere with chained
+/// reachability (`symbolic_vs_explicit.rs` runs substitution everywhere).
+/// Both with a small apply cache:
 /// the default (2^20 entries) costs more to allocate than these models
 /// take to check, and no answer may depend on it.
 fn symbolic_options(alternative: bool) -> SymbolicOptions {
     let small = SymbolicOptions::new().cache_capacity(1 << 10);
     if alternative {
         small
-            .pre_image(PreImage::Substitution)
+            .pre_image(PreImage::Relational)
             .reachability(Reachability::Chaining)
     } else {
         small

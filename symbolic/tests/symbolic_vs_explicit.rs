@@ -46,6 +46,7 @@ fn all_options() -> Vec<SymbolicOptions> {
         SymbolicOptions::new()
             .pre_image(PreImage::Substitution)
             .reachability(Reachability::Chaining),
+        SymbolicOptions::new().pre_image(PreImage::Relational),
     ];
     if Backend::Biodivine.is_compiled_in() {
         v.push(SymbolicOptions::new().backend(Backend::Biodivine));

@@ -299,11 +299,14 @@ impl<'a> Space<'a> {
         while !removed.is_empty() {
             k += 1;
             self.work.step(m, || format!("E[] iteration {k}"))?;
-            // `Z` is counted only when `R` is not small anyway: counting
-            // costs a walk of all of `Z`, at every one of the many steps
-            // of a long run.
-            let small = removed.bdd().has_at_most_nodes(SMALL_SET_NODES)
-                || removed.bdd().has_at_most_nodes(z.bdd().node_count() / 4);
+            // `Z` is counted only up to four times `R`'s size, and only
+            // when `R` is not small anyway: a walk of all of `Z` at every
+            // one of the many steps of a long run was a third of the
+            // line tracer's `x > 280 --> C.turnLeft` (interleaving variant).
+            let small = removed.bdd().has_at_most_nodes(SMALL_SET_NODES) || {
+                let r = removed.bdd().node_count();
+                !z.bdd().has_at_most_nodes(4 * r)
+            };
             if !small {
                 // `R` is large next to `Z`: the plain step `Z ∩ pre'(Z)` is
                 // cheaper than three images of large sets.

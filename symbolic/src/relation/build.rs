@@ -523,6 +523,7 @@ impl PartitionBuilder<'_> {
             }
         }
         clusters.push((relation, relation_vars));
+        let constant_update = subst_pairs.iter().all(|(_, b)| b.is_true() || b.is_false());
         let cur_vars: Vec<u32> = to_next.iter().map(|p| p.0).collect();
         let mut cv = cur_vars.clone();
         cv.sort_unstable();
@@ -536,6 +537,7 @@ impl PartitionBuilder<'_> {
             to_cur,
             to_next,
             subst: m.substitution(&subst_pairs)?,
+            constant_update,
         })
     }
 }

@@ -61,20 +61,23 @@ pub(super) fn schedule_clusters(
     Ok(out)
 }
 
-/// How pre-images are computed; both give the same sets.
+/// How pre-images are computed; all give the same sets.
 ///
-/// The relational product is the default: substitution composes `S` with
-/// the update functions, which is cheap for Fischer's constant updates
-/// (`-->` at N = 6 about 1.2× faster) but explodes where updates are
-/// arithmetic on wide variables (the line tracer's interleaving variant:
-/// `x > 280 --> C.turnLeft` took about 1 s relationally and did not finish
-/// in 13 minutes by substitution).
+/// Substitution composes `S` with the update functions: cheap where they
+/// are constants (a reset, a location change, `id = pid`), explosive where
+/// they are arithmetic on wide variables (the line tracer's interleaving
+/// variant: `x > 280 --> C.turnLeft` took about 1 s relationally and did
+/// not finish in 13 minutes by substitution). The default takes each
+/// partition's cheap way.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum PreImage {
+    /// Per partition: substitution where every bit it writes gets a
+    /// constant, the relational product elsewhere (the tick, arithmetic).
+    #[default]
+    Auto,
     /// `en(x) ∧ S[x_w ↦ f_w(x)]`: one substitution, no next copies.
     Substitution,
     /// `∃ x'_W. R(x, x'_W) ∧ S[x_W ↦ x'_W]`: rename, then a relational product.
-    #[default]
     Relational,
 }
 
@@ -94,8 +97,13 @@ impl Partition {
     /// `pre(S) = { s | ∃ t ∈ S. s → t }` through this partition, over all
     /// encodings (intersect with a universe to stay inside it).
     pub fn pre(&self, m: &Manager, s: &StateSet, how: PreImage) -> Result<StateSet, BddError> {
+        let how = match how {
+            PreImage::Auto if self.constant_update => PreImage::Substitution,
+            PreImage::Auto => PreImage::Relational,
+            how => how,
+        };
         match how {
-            PreImage::Substitution => {
+            PreImage::Substitution | PreImage::Auto => {
                 let sub = m.substitute(&s.0, &self.subst)?;
                 Ok(StateSet(m.and(&self.enabled, &sub)?))
             }
@@ -302,5 +310,39 @@ mod tests {
         }
         assert!(split > 100, "only {split} partitions with several clusters");
         assert!(compared > 10_000, "only {compared} images compared");
+    }
+
+    /// On random networks, the three ways of taking pre-images give the same
+    /// sets, and the per-partition way takes both of the others somewhere.
+    #[test]
+    fn pre_images_agree_whichever_way() {
+        let mut by_kind = [0usize; 2];
+        for seed in 0..60 {
+            let Some((net, enc)) = encoded(seed) else {
+                continue;
+            };
+            let Ok(rel) = crate::relation::build_relation(&net, &enc) else {
+                continue;
+            };
+            let m = &enc.manager;
+            let (_, sets) = sets(&enc, &rel, m);
+            for p in &rel.partitions {
+                by_kind[usize::from(p.constant_update)] += 1;
+                for s in &sets {
+                    let r = p.pre(m, s, PreImage::Relational).unwrap();
+                    assert_eq!(
+                        p.pre(m, s, PreImage::Substitution).unwrap(),
+                        r,
+                        "seed {seed}"
+                    );
+                    assert_eq!(p.pre(m, s, PreImage::Auto).unwrap(), r, "seed {seed}");
+                }
+            }
+        }
+        let [arithmetic, constant] = by_kind;
+        assert!(
+            arithmetic > 50 && constant > 50,
+            "{arithmetic} arithmetic, {constant} constant partitions"
+        );
     }
 }

@@ -120,6 +120,8 @@ pub struct Partition {
     pub(crate) to_next: Vec<(u32, u32)>,
     /// `x_w ↦ f_w(x)`, bit by bit.
     pub(crate) subst: Substitution,
+    /// Whether every `f_w` bit is a constant (see [`PreImage::Auto`]).
+    pub(crate) constant_update: bool,
 }
 
 /// One conjunct of a partition's relation.
