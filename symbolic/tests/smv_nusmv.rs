@@ -209,6 +209,21 @@ fn synchronisations_agree_with_nusmv() {
     assert_eq!(cross_check(&net, &queries, "sync"), Some(false));
 }
 
+/// A parameter is free in its range initially, as in clocksmith's
+/// verdicts (every valuation): `A[] v != 3` fails because of `D = 3`
+/// alone, and `E<> P.B` holds for each (see `common::parametric`).
+#[test]
+fn parameters_are_free_initially_in_nusmv() {
+    let net = common::parametric();
+    let queries: Vec<String> = ["A[] v != 3", "E<> P.B", "A<> v >= 1", "E<> v == 2"]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+    assert_eq!(cross_check(&net, &queries, "parameter"), Some(false));
+    let mut c = SymbolicChecker::new(&net).expect("symbolic");
+    assert!(!c.check("A[] v != 3").expect("checks").holds);
+}
+
 #[test]
 fn random_networks_agree_with_nusmv() {
     let config = GenConfig::default();

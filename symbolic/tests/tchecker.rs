@@ -422,6 +422,8 @@ fn export_rejects_what_tchecker_cannot_say() {
         export(&net, &[]),
         Err(ExportError::Unsupported { .. })
     ));
+    let e = export(&common::parametric(), &[]).unwrap_err();
+    assert!(e.to_string().contains("parameter `D` (1..=3)"), "{e}");
     let net = common::fischer(2, 2, false);
     for q in [
         "A<> P(1).cs",

@@ -473,6 +473,14 @@ fn what_uppaal_cannot_express_is_an_export_error() {
     let lower_bound_invariant = b.build().unwrap();
     let e = uppaal::export(&lower_bound_invariant, &[]).unwrap_err();
     assert!(e.to_string().contains("x >= 0"), "{e}");
+    let parametric = common::parametric();
+    let e = uppaal::export(&parametric, &[]).unwrap_err();
+    assert!(e.to_string().contains("parameter `D` (1..=3)"), "{e}");
+    let one = parametric
+        .with_valuation(&clocksmith_symbolic::model::Valuation(vec![2]))
+        .unwrap();
+    let text = uppaal::export(&one, &[]).unwrap();
+    assert!(text.contains("x &lt;= D"), "{text}");
     let mut b = NetworkBuilder::new();
     let p = b.automaton("P");
     p.clock("x");

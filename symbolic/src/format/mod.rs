@@ -145,10 +145,35 @@ pub fn import(format: Format, text: &str) -> Result<Model, ImportError> {
 }
 
 /// Writes `net` and `queries` in `format`.
+///
+/// A network with parameters has one initial state per valuation, and a
+/// verdict holds when it holds for every valuation. NuSMV's `INIT` says the
+/// same (the parameters are left free in their ranges); UPPAAL and TChecker
+/// have a single initial state, so there it is an error: export one
+/// valuation ([`Network::with_valuation`]) instead.
 pub fn export(format: Format, net: &Network, queries: &[&str]) -> Result<String, ExportError> {
     match format {
         Format::Uppaal => uppaal::export(net, queries),
         Format::TChecker => tchecker::export(net, queries),
         Format::Smv => smv::export(net, queries),
+    }
+}
+
+/// An error unless `net` has a single initial state (no parameters), for
+/// the formats that have one.
+pub(crate) fn single_initial_state(net: &Network, format: Format) -> Result<(), ExportError> {
+    match net.parameters().first() {
+        None => Ok(()),
+        Some(p) => Err(ExportError::Unsupported {
+            format: format.name(),
+            what: format!(
+                "the parameter `{}` ({}..={}): the network has one initial state per \
+                 valuation, {} a single one; export a valuation (`Network::with_valuation`)",
+                p.name,
+                p.lo,
+                p.hi,
+                format.name()
+            ),
+        }),
     }
 }

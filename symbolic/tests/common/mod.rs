@@ -46,6 +46,19 @@ pub fn fischer(n: i64, k: i64, weak: bool) -> Network {
     b.build().expect("Fischer builds")
 }
 
+/// A network with a parameter `D` in `1..=3`: `P` waits `D` time units in
+/// `A`, then moves to `B` and sets `v = D`.
+pub fn parametric() -> Network {
+    let mut b = NetworkBuilder::new();
+    b.parameter("D", 1, 3).int("v", 0, 5, 0);
+    let p = b.automaton("P");
+    p.clock("x");
+    p.location("A").initial().invariant("x <= D");
+    p.location("B");
+    p.edge("A", "B").guard("x >= D").update("v = D");
+    b.build().expect("the parametric network builds")
+}
+
 /// Checks `query` with a fresh explicit checker (default options).
 pub fn check(net: &Network, query: &str) -> Verdict {
     check_with(net, Options::default(), query)

@@ -768,7 +768,11 @@ impl<'n> Writer<'n> {
             init.push(format!("l_{i} = {}", p.initial.index()));
         }
         for (i, v) in net.vars().iter().enumerate() {
-            init.push(format!("v_{i} = {}", num(v.init)));
+            // A parameter takes every value of its declared range initially:
+            // NuSMV's verdicts, like clocksmith's, are over all of them.
+            if !net.parameters().iter().any(|p| p.var.index() == i) {
+                init.push(format!("v_{i} = {}", num(v.init)));
+            }
         }
         for i in 0..net.clocks().len() {
             init.push(format!("c_{i} = 0"));

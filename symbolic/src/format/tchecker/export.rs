@@ -25,7 +25,9 @@ fn unsupported(what: impl Into<String>) -> ExportError {
 
 /// Writes `net` in TChecker's text format, with one set of location labels
 /// per query of `queries` (reachability only). See the [module docs](super).
+/// A network with parameters is an error (see [`crate::format::export`]).
 pub fn export(net: &Network, queries: &[&str]) -> Result<String, ExportError> {
+    crate::format::single_initial_state(net, crate::format::Format::TChecker)?;
     let names = Names::new(net)?;
     let mut w = Writer {
         net,

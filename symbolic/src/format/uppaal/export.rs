@@ -167,8 +167,10 @@ struct Names {
 /// guard or an invariant, `!=` on a clock, a lower bound on a clock in an
 /// invariant, a clock guard on an urgent channel; or when a query is not
 /// one of UPPAAL's forms (`A[] p`, `E<> p`, `A<> p`, `E[] p`, `p --> q`
-/// with `p`, `q` free of temporal operators).
+/// with `p`, `q` free of temporal operators); or when the network has
+/// parameters (see [`crate::format::export`]).
 pub fn export(net: &Network, queries: &[&str]) -> Result<String> {
+    crate::format::single_initial_state(net, crate::format::Format::Uppaal)?;
     let names = Names::new(net);
     let w = Writer { net, names: &names };
     let mut out = String::new();
