@@ -97,27 +97,22 @@ impl Partition {
     /// `pre(S) = { s | ∃ t ∈ S. s → t }` through this partition, over all
     /// encodings (intersect with a universe to stay inside it).
     pub fn pre(&self, m: &Manager, s: &StateSet, how: PreImage) -> Result<StateSet, BddError> {
-        let how = match how {
-            PreImage::Auto if self.constant_update => PreImage::Substitution,
-            PreImage::Auto => PreImage::Relational,
-            how => how,
+        let substitute = match how {
+            PreImage::Auto => self.constant_update,
+            PreImage::Substitution => true,
+            PreImage::Relational => false,
         };
-        match how {
-            PreImage::Substitution | PreImage::Auto => {
-                let sub = m.substitute(&s.0, &self.subst)?;
-                Ok(StateSet(m.and(&self.enabled, &sub)?))
-            }
-            PreImage::Relational => {
-                // A next copy occurs in its own cluster only: each
-                // cluster's are quantified right after it, last cluster
-                // (without `en`) first.
-                let mut img = m.rename(&s.0, &self.to_next)?;
-                for c in self.clusters.iter().rev() {
-                    img = m.and_exists(&c.rel, &img, &c.pre_quantify)?;
-                }
-                Ok(StateSet(img))
-            }
+        if substitute {
+            let sub = m.substitute(&s.0, &self.subst)?;
+            return Ok(StateSet(m.and(&self.enabled, &sub)?));
         }
+        // A next copy occurs in its own cluster only: each cluster's are
+        // quantified right after it, last cluster (without `en`) first.
+        let mut img = m.rename(&s.0, &self.to_next)?;
+        for c in self.clusters.iter().rev() {
+            img = m.and_exists(&c.rel, &img, &c.pre_quantify)?;
+        }
+        Ok(StateSet(img))
     }
 }
 
