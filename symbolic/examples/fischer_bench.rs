@@ -118,13 +118,21 @@ fn main() {
     let budget: f64 = args.get(1).and_then(|a| a.parse().ok()).unwrap_or(60.0);
     let max_n: i64 = args.get(2).and_then(|a| a.parse().ok()).unwrap_or(12);
     let how = match args.get(3).map(String::as_str) {
+        None | Some("auto") => PreImage::Auto,
         Some("substitution") => PreImage::Substitution,
         Some("relational") => PreImage::Relational,
-        _ => PreImage::Auto,
+        Some(other) => {
+            eprintln!("fischer_bench: pre-image `{other}`: auto, substitution or relational");
+            std::process::exit(2);
+        }
     };
     let strategy = match args.get(4).map(String::as_str) {
+        None | Some("bfs") => Reachability::Bfs,
         Some("chaining") => Reachability::Chaining,
-        _ => Reachability::Bfs,
+        Some(other) => {
+            eprintln!("fischer_bench: reachability `{other}`: bfs or chaining");
+            std::process::exit(2);
+        }
     };
     println!(
         "Fischer, K = 10, pre-image by {how:?}, reachability by {strategy:?}; budget {budget} s per run"

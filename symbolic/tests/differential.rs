@@ -96,9 +96,8 @@ fn engines(options: &Options, alternative: bool) -> Vec<Engine> {
 /// The symbolic configurations compared: the defaults (per-partition
 /// pre-images), and relational pre-images everywhere with chained
 /// reachability (`symbolic_vs_explicit.rs` runs substitution everywhere).
-/// Both with a small apply cache:
-/// the default (2^20 entries) costs more to allocate than these models
-/// take to check, and no answer may depend on it.
+/// Both with a small apply cache: the default (2^20 entries) costs more to
+/// allocate than these models take to check, and no answer may depend on it.
 fn symbolic_options(alternative: bool) -> SymbolicOptions {
     let small = SymbolicOptions::new().cache_capacity(1 << 10);
     if alternative {

@@ -423,7 +423,7 @@ fn export_rejects_what_tchecker_cannot_say() {
         Err(ExportError::Unsupported { .. })
     ));
     let e = export(&common::parametric(), &[]).unwrap_err();
-    assert!(e.to_string().contains("parameter `D` (1..=3)"), "{e}");
+    assert!(e.to_string().contains("parameters `D` (1..=3)"), "{e}");
     let net = common::fischer(2, 2, false);
     for q in [
         "A<> P(1).cs",

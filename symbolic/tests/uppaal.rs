@@ -475,7 +475,7 @@ fn what_uppaal_cannot_express_is_an_export_error() {
     assert!(e.to_string().contains("x >= 0"), "{e}");
     let parametric = common::parametric();
     let e = uppaal::export(&parametric, &[]).unwrap_err();
-    assert!(e.to_string().contains("parameter `D` (1..=3)"), "{e}");
+    assert!(e.to_string().contains("parameters `D` (1..=3)"), "{e}");
     let one = parametric
         .with_valuation(&clocksmith_symbolic::model::Valuation(vec![2]))
         .unwrap();

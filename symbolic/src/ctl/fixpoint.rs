@@ -287,7 +287,7 @@ impl<'a> Space<'a> {
     /// `C = Z_{k+1} ∩ pre(R) ∖ Dead` (a time-lock in `Z` loops on itself
     /// and stays). On a long run each iteration removes a few states, and
     /// every set stays small instead of taking the pre-image of all of `Z`.
-    /// When `R` has more than a quarter of `Z`'s nodes (and more than
+    /// When `R` has at least a quarter of `Z`'s nodes (and more than
     /// [`SMALL_SET_NODES`]) the plain step is taken.
     pub fn eg_greatest_fixpoint(&mut self, phi: &StateSet) -> Result<StateSet, Fail> {
         let m = self.m;
@@ -303,6 +303,7 @@ impl<'a> Space<'a> {
             // when `R` is not small anyway: a walk of all of `Z` at every
             // one of the many steps of a long run was a third of the
             // line tracer's `x > 280 --> C.turnLeft` (interleaving variant).
+            // Counting `R` costs no more than the subtraction that made it.
             let small = removed.bdd().has_at_most_nodes(SMALL_SET_NODES) || {
                 let r = removed.bdd().node_count();
                 !z.bdd().has_at_most_nodes(4 * r)

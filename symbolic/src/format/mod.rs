@@ -162,18 +162,21 @@ pub fn export(format: Format, net: &Network, queries: &[&str]) -> Result<String,
 /// An error unless `net` has a single initial state (no parameters), for
 /// the formats that have one.
 pub(crate) fn single_initial_state(net: &Network, format: Format) -> Result<(), ExportError> {
-    match net.parameters().first() {
-        None => Ok(()),
-        Some(p) => Err(ExportError::Unsupported {
-            format: format.name(),
-            what: format!(
-                "the parameter `{}` ({}..={}): the network has one initial state per \
-                 valuation, {} a single one; export a valuation (`Network::with_valuation`)",
-                p.name,
-                p.lo,
-                p.hi,
-                format.name()
-            ),
-        }),
+    if net.parameters().is_empty() {
+        return Ok(());
     }
+    let names: Vec<String> = net
+        .parameters()
+        .iter()
+        .map(|p| format!("`{}` ({}..={})", p.name, p.lo, p.hi))
+        .collect();
+    Err(ExportError::Unsupported {
+        format: format.name(),
+        what: format!(
+            "the parameters {}: the network has one initial state per valuation, \
+             {} a single one; export a valuation (`Network::with_valuation`)",
+            names.join(", "),
+            format.name()
+        ),
+    })
 }

@@ -70,6 +70,7 @@ pub(super) fn schedule_clusters(
 /// not finish in 13 minutes by substitution). The default takes each
 /// partition's cheap way.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+#[non_exhaustive]
 pub enum PreImage {
     /// Per partition: substitution where every bit it writes gets a
     /// constant, the relational product elsewhere (the tick, arithmetic).
@@ -330,6 +331,7 @@ mod tests {
                         r,
                         "seed {seed}"
                     );
+                    // `Auto` is one of the other two; this checks its dispatch.
                     assert_eq!(p.pre(m, s, PreImage::Auto).unwrap(), r, "seed {seed}");
                 }
             }

@@ -75,13 +75,14 @@ fn predecessors_in(
     // Counted first: on the line tracer's interleaving variant most layers
     // hold about a hundred states, and picking 17 of them one by one only to
     // find more left cost more than the symbolic pre-image.
+    // A set of k states has at most k nodes per variable and two terminals.
     let few_enough = cands
         .bdd()
-        .has_at_most_nodes((EXPLICIT_CANDIDATES + 1) * enc.layout.bits as usize)
+        .has_at_most_nodes(EXPLICIT_CANDIDATES * enc.layout.bits as usize + 2)
         && m.sat_count(cands.bdd(), &enc.current)? <= EXPLICIT_CANDIDATES.into();
     let mut few = Vec::new();
     let mut rest = cands.clone();
-    while few_enough && few.len() <= EXPLICIT_CANDIDATES && !rest.is_empty() {
+    while few_enough && !rest.is_empty() {
         let s = pick(net, enc, &rest)?;
         let single = StateSet::from_bdd(enc.state_bdd(&s)?);
         rest = rest.minus(m, &single)?;

@@ -8,7 +8,7 @@ use crate::ctl::Formula;
 use crate::format::ExportError;
 use crate::model::{
     BinOp, Builtin, ChannelId, ChannelRef, Direction, EdgeId, Expr, LValue, LocationKind, Network,
-    ProcessId, Stmt, UnOp,
+    ProcessId, Stmt, UnOp, VarId,
 };
 use std::fmt::Write as _;
 
@@ -770,7 +770,7 @@ impl<'n> Writer<'n> {
         for (i, v) in net.vars().iter().enumerate() {
             // A parameter takes every value of its declared range initially:
             // NuSMV's verdicts, like clocksmith's, are over all of them.
-            if !net.parameters().iter().any(|p| p.var.index() == i) {
+            if !net.is_parameter(VarId(i as u32)) {
                 init.push(format!("v_{i} = {}", num(v.init)));
             }
         }

@@ -7,7 +7,9 @@
 //!   `c_<i>` per clock (`0..cap`, the cap being the IR's, raised for the
 //!   constants of all the exported queries at once, where the checkers
 //!   raise it for each query alone: the verdicts are the same), and `err`;
-//!   comments name each variable;
+//!   comments name each variable; `INIT` fixes every initial value but a
+//!   network parameter's, which is free in its range (NuSMV's verdicts,
+//!   like clocksmith's, are then over every valuation);
 //! - an input variable `step` chooses the transition: one value per action
 //!   transition (internal edge, binary pair, broadcast combination; selects
 //!   unrolled), `tick`, `fault` and `stutter`. `en_<t>` (a `DEFINE`) says

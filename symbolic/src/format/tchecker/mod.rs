@@ -1,8 +1,8 @@
 //! TChecker's text format (`system:`, `process:`, `int:`, `clock:`,
 //! `event:`, `location:`, `edge:`, `sync:`; see TChecker's
 //! `doc/file-format.md`): [`import`] reads it, [`export`] writes any
-//! network in it. The mapping, what is exact and what is rejected, is in
-//! `docs/tchecker-nusmv.md`; in short:
+//! network without parameters in it. The mapping, what is exact and what
+//! is rejected, is in `docs/tchecker-nusmv.md`; in short:
 //!
 //! - **Processes** keep their names (TChecker's `P1` is clocksmith's `P1`),
 //!   each an automaton of its own; all variables and clocks are global, as

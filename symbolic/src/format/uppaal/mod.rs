@@ -1,6 +1,8 @@
 //! UPPAAL's XML model files: [`import`] reads one into a
 //! [`Model`](crate::format::Model), [`export`] writes any
-//! [`Network`](crate::model::Network) as one.
+//! [`Network`](crate::model::Network) without parameters as one (a network
+//! with parameters has one initial state per valuation, an UPPAAL system a
+//! single one: export a valuation).
 //!
 //! See `docs/uppaal.md` for what is read, how names and ranges map and what
 //! is rejected. In short: a file is read into builder calls, so an imported
