@@ -95,6 +95,41 @@ fn a_failing_query_exits_1_with_a_counterexample_on_both_engines() {
     }
 }
 
+/// Every reachability strategy gives the same count and verdicts, with
+/// and without the active-clock reduction.
+#[test]
+fn reachability_strategies_agree() {
+    let path = model("fischer_weak.xml");
+    for reduced in [false, true] {
+        let mut seen = Vec::new();
+        for strategy in ["bfs", "chaining", "delay-closed"] {
+            let mut args = vec![
+                "check",
+                path.to_str().unwrap(),
+                "--json",
+                "--reachability",
+                strategy,
+            ];
+            if reduced {
+                args.push("--active-clocks");
+            }
+            let out = clocksmith(&args);
+            assert_eq!(out.status.code(), Some(1), "{strategy}");
+            let report = json(&out);
+            let verdicts: Vec<Value> = report["queries"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|q| q["holds"].clone())
+                .collect();
+            seen.push((report["reachable_states"].clone(), verdicts));
+        }
+        assert!(seen.windows(2).all(|w| w[0] == w[1]), "{seen:?}");
+    }
+    let out = clocksmith(&["check", path.to_str().unwrap(), "--reachability", "dfs"]);
+    assert_eq!(out.status.code(), Some(2));
+}
+
 #[test]
 fn active_clocks_count_a_smaller_space_with_the_same_verdicts() {
     let path = model("fischer_weak.xml");

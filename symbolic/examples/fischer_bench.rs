@@ -6,7 +6,7 @@
 //! budget (first argument, seconds; default 60).
 //!
 //! ```text
-//! cargo run -p clocksmith-symbolic --release --example fischer_bench [budget] [max_n] [auto|substitution|relational] [bfs|chaining]
+//! cargo run -p clocksmith-symbolic --release --example fischer_bench [budget] [max_n] [auto|substitution|relational] [bfs|chaining|delays]
 //! ```
 //!
 //! Environment: `FISCHER_ORDER` passes an order hint (see [`order_hint`]),
@@ -29,7 +29,14 @@ use std::time::{Duration, Instant};
 /// The options of both engines: the active-clock reduction with
 /// `FISCHER_ACTIVE` set.
 fn base_options() -> Options {
-    Options::new().active_clocks(std::env::var_os("FISCHER_ACTIVE").is_some())
+    let o = Options::new().active_clocks(std::env::var_os("FISCHER_ACTIVE").is_some());
+    match std::env::var("FISCHER_NODES_LOG2")
+        .ok()
+        .and_then(|v| v.parse::<u32>().ok())
+    {
+        Some(n) => o.max_nodes(1 << n.min(32)),
+        None => o,
+    }
 }
 
 fn fischer(n: i64, k: i64) -> Network {
@@ -129,8 +136,9 @@ fn main() {
     let strategy = match args.get(4).map(String::as_str) {
         None | Some("bfs") => Reachability::Bfs,
         Some("chaining") => Reachability::Chaining,
+        Some("delays") => Reachability::DelayClosed,
         Some(other) => {
-            eprintln!("fischer_bench: reachability `{other}`: bfs or chaining");
+            eprintln!("fischer_bench: reachability `{other}`: bfs, chaining or delays");
             std::process::exit(2);
         }
     };

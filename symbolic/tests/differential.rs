@@ -47,17 +47,17 @@ const CASES: u64 = 500;
 /// (the oracle) and the symbolic one with [`symbolic_options`]`(alternative)`
 /// — and, when it is compiled in (`--features biodivine`), the symbolic one
 /// on the second BDD backend too. The oracle is [`FreshPerQuery`] with the
-/// default symbolic options (`alternative` false), so that no answer of
+/// default symbolic options (`alternative` `None`), so that no answer of
 /// any engine may depend on the questions asked before it, and one
 /// explicit checker for all the questions with the alternative ones, so
 /// that its own answers are checked too. (The explicit answers do not
 /// depend on the symbolic options; both oracles in every campaign would
 /// add a third to its time for nothing more.) Another engine is one more
 /// line here.
-fn engines(options: &Options, alternative: bool) -> Vec<Engine> {
+fn engines(options: &Options, alternative: Option<Reachability>) -> Vec<Engine> {
     let symbolic = symbolic_options(alternative);
     let explicit = options.clone();
-    let mut list = vec![if alternative {
+    let mut list = vec![if alternative.is_some() {
         Engine::new("explicit", move |net| {
             Ok(Box::new(ExplicitChecker::with_options(
                 net,
@@ -94,18 +94,16 @@ fn engines(options: &Options, alternative: bool) -> Vec<Engine> {
 }
 
 /// The symbolic configurations compared: the defaults (per-partition
-/// pre-images), and relational pre-images everywhere with chained
-/// reachability (`symbolic_vs_explicit.rs` runs substitution everywhere).
+/// pre-images, breadth-first reachability), and relational pre-images
+/// everywhere with another reachability strategy, chaining or delay-closed
+/// layers (`symbolic_vs_explicit.rs` runs substitution everywhere).
 /// Both with a small apply cache: the default (2^20 entries) costs more to
 /// allocate than these models take to check, and no answer may depend on it.
-fn symbolic_options(alternative: bool) -> SymbolicOptions {
+fn symbolic_options(alternative: Option<Reachability>) -> SymbolicOptions {
     let small = SymbolicOptions::new().cache_capacity(1 << 10);
-    if alternative {
-        small
-            .pre_image(PreImage::Relational)
-            .reachability(Reachability::Chaining)
-    } else {
-        small
+    match alternative {
+        Some(strategy) => small.pre_image(PreImage::Relational).reachability(strategy),
+        None => small,
     }
 }
 
@@ -163,7 +161,7 @@ impl Checker for FreshPerQuery<'_> {
 }
 
 /// A campaign with `options` and [`engines`]`(options, alternative)`.
-fn campaign(options: Options, alternative: bool) {
+fn campaign(options: Options, alternative: Option<Reachability>) {
     let engines = engines(&options, alternative);
     let (first, cases) = (first_seed_from_env(), cases_from_env(CASES));
     match run_campaign(first, cases, &GenConfig::default(), &engines) {
@@ -174,22 +172,25 @@ fn campaign(options: Options, alternative: bool) {
 
 #[test]
 fn engines_agree() {
-    campaign(Options::new(), false);
+    campaign(Options::new(), None);
 }
 
 #[test]
 fn engines_agree_under_time_divergence() {
-    campaign(Options::new().time_divergence(true), false);
+    campaign(Options::new().time_divergence(true), None);
 }
 
 #[test]
 fn engines_agree_relational_chaining() {
-    campaign(Options::new(), true);
+    campaign(Options::new(), Some(Reachability::Chaining));
 }
 
 #[test]
-fn engines_agree_relational_chaining_under_time_divergence() {
-    campaign(Options::new().time_divergence(true), true);
+fn engines_agree_relational_delay_closed_under_time_divergence() {
+    campaign(
+        Options::new().time_divergence(true),
+        Some(Reachability::DelayClosed),
+    );
 }
 
 /// The active-clock reduction: every engine explores the reduced space, so
@@ -198,14 +199,14 @@ fn engines_agree_relational_chaining_under_time_divergence() {
 /// the full space is `tests/active_clocks.rs`).
 #[test]
 fn engines_agree_with_active_clocks() {
-    campaign(Options::new().active_clocks(true), false);
+    campaign(Options::new().active_clocks(true), None);
 }
 
 #[test]
 fn engines_agree_with_active_clocks_under_time_divergence() {
     campaign(
         Options::new().active_clocks(true).time_divergence(true),
-        true,
+        Some(Reachability::DelayClosed),
     );
 }
 
@@ -259,7 +260,7 @@ fn counts_do_not_depend_on_earlier_queries() {
     };
     for time_divergence in [false, true] {
         let options = Options::new().time_divergence(time_divergence);
-        let engines = engines(&options, false);
+        let engines = engines(&options, None);
         match run_case(&case, &engines) {
             Ok(agreement) => {
                 assert_eq!(agreement.reachable_states, Some(2u32.into()));
@@ -294,7 +295,11 @@ fn check_regression(net: &Network, queries: &[&str]) -> Result<(), Box<dyn std::
         .map(|q| Ok((q.to_string(), Formula::parse(net, q)?)))
         .collect::<Result<Vec<_>, QueryError>>()?;
     for time_divergence in [false, true] {
-        for alternative in [false, true] {
+        for alternative in [
+            None,
+            Some(Reachability::Chaining),
+            Some(Reachability::DelayClosed),
+        ] {
             let options = Options::new().time_divergence(time_divergence);
             let engines = engines(&options, alternative);
             compare_engines(net, &formulas, &engines)?;

@@ -46,7 +46,9 @@ fn all_options() -> Vec<SymbolicOptions> {
         SymbolicOptions::new()
             .pre_image(PreImage::Substitution)
             .reachability(Reachability::Chaining),
-        SymbolicOptions::new().pre_image(PreImage::Relational),
+        SymbolicOptions::new()
+            .pre_image(PreImage::Relational)
+            .reachability(Reachability::DelayClosed),
     ];
     if Backend::Biodivine.is_compiled_in() {
         v.push(SymbolicOptions::new().backend(Backend::Biodivine));

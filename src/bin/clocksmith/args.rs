@@ -58,6 +58,9 @@ pub struct CheckArgs {
     /// (same verdicts; the state counts are of the reduced space).
     #[arg(long)]
     pub active_clocks: bool,
+    /// How the symbolic engine computes the reachable set (same sets).
+    #[arg(long, value_enum, default_value_t = ReachabilityArg::Bfs)]
+    pub reachability: ReachabilityArg,
     /// Give up on a query after this many seconds.
     #[arg(long, value_name = "SECONDS")]
     pub timeout: Option<f64>,
@@ -97,6 +100,28 @@ pub enum Engine {
     Symbolic,
     /// State by state: the reference oracle, for small models.
     Explicit,
+}
+
+/// `--reachability`: [`clocksmith::ctl::Reachability`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum ReachabilityArg {
+    /// Breadth-first, one layer per transition (the default).
+    Bfs,
+    /// Partitions applied one after the other within an iteration.
+    Chaining,
+    /// One layer per action, each closed under time passing: fewer layers
+    /// where clocks run long between actions (Fischer's protocol).
+    DelayClosed,
+}
+
+impl From<ReachabilityArg> for clocksmith::ctl::Reachability {
+    fn from(r: ReachabilityArg) -> Self {
+        match r {
+            ReachabilityArg::Bfs => Self::Bfs,
+            ReachabilityArg::Chaining => Self::Chaining,
+            ReachabilityArg::DelayClosed => Self::DelayClosed,
+        }
+    }
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum)]

@@ -136,7 +136,7 @@ fn make_checker<'n>(
         Engine::Symbolic => Box::new(SymbolicChecker::with_options(
             net,
             options,
-            SymbolicOptions::default(),
+            SymbolicOptions::default().reachability(args.reachability.into()),
         )?),
     })
 }

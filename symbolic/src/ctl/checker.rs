@@ -10,7 +10,7 @@ use crate::check::{
 use crate::encode::expr::{Env, Evaluator};
 use crate::encode::{Encoding, Layout, OrderHint};
 use crate::model::{Network, Valuation};
-use crate::relation::{build_relation, PreImage, Relation, StateSet};
+use crate::relation::{build_relation, PreImage, Relation, StateSet, TickPowers};
 use crate::semantics::{Semantics, StepError};
 use crate::space::{SpaceCache, SpaceKey};
 use crate::trace::extract::Extractor;
@@ -38,13 +38,16 @@ pub struct SymbolicOptions {
     pub reachability: Reachability,
 }
 
-/// How the reachable set is computed; both give the same set.
+/// How the reachable set is computed; all give the same set.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+#[non_exhaustive]
 pub enum Reachability {
     /// Breadth-first, one image of the whole frontier per layer: the layers
-    /// are exact distances, and the first faulting layer gives the fault
-    /// closest to the initial state directly. The default: on Fischer it
-    /// beats chaining (see `examples/fischer_bench.rs`).
+    /// are exact distances, kept for the witnesses of later queries, and
+    /// the first faulting layer gives the fault closest to the initial
+    /// state directly. The default: on Fischer it beats chaining (see
+    /// `examples/fischer_bench.rs`); on the line tracer it is as fast as
+    /// [`Reachability::DelayClosed`], and witnesses need no search of their own.
     #[default]
     Bfs,
     /// Chaining: within an iteration the partitions are applied one after
@@ -52,6 +55,15 @@ pub enum Reachability {
     /// usually needs far fewer and cheaper iterations. If the result holds a
     /// fault, the breadth-first search is run to find the closest one.
     Chaining,
+    /// Breadth-first over action steps, each layer closed under time
+    /// passing in a few images by the tick's powers of two
+    /// ([`TickPowers`]): as many layers as actions on the longest shortest
+    /// path, instead of one per tick. If the result holds a fault, the
+    /// breadth-first search is run to find the closest one; a witness is
+    /// found by a breadth-first search of its own. On Fischer's protocol,
+    /// 1.4× faster than [`Reachability::Bfs`] at N = 6, and 2.5× with the
+    /// active-clock reduction at N = 7 (docs/performance.md).
+    DelayClosed,
 }
 
 impl Default for SymbolicOptions {
@@ -130,7 +142,7 @@ struct Model {
 struct Reach {
     all: StateSet,
     /// The breadth-first layers: `layers[k]` holds the states first reached
-    /// after `k` transitions; empty when chaining computed the set.
+    /// after `k` transitions; empty when another strategy computed the set.
     layers: Vec<StateSet>,
     dead: StateSet,
     fair: Option<StateSet>,
@@ -451,6 +463,37 @@ fn chained(
     Ok(all)
 }
 
+/// The reachable set by [`Reachability::DelayClosed`], or `None` when the
+/// tick has no finite powers ([`TickPowers::new`]).
+fn delay_closed(
+    enc: &Encoding,
+    rel: &Relation,
+    init: &StateSet,
+    work: &mut Work,
+) -> Result<Option<StateSet>, Fail> {
+    let m = &enc.manager;
+    let Some(delays) = TickPowers::new(m, rel.tick())? else {
+        return Ok(None);
+    };
+    let mut all = delays.close(m, init)?;
+    let mut frontier = all.clone();
+    let mut k = 0usize;
+    loop {
+        k += 1;
+        work.step(m, || format!("delay-closed reachability layer {k}"))?;
+        let moved = rel.post_of(m, rel.actions(), &frontier)?;
+        // Closing only what is new: the states found so far are closed.
+        let grown = all.union(m, &moved)?;
+        if grown == all {
+            return Ok(Some(all));
+        }
+        let new = delays.close(m, &grown.minus(m, &all)?)?;
+        let grown = all.union(m, &new)?;
+        frontier = grown.minus(m, &all)?;
+        all = grown;
+    }
+}
+
 /// Forward reachability with frontiers, stopping at the first
 /// breadth-first layer holding a fault.
 #[allow(clippy::too_many_arguments)]
@@ -471,15 +514,19 @@ fn reachability(
     let mut frontier = init.clone();
     let mut layers = vec![init.clone()];
     let mut done = false;
-    if strategy == Reachability::Chaining {
-        let r = chained(enc, rel, &init, work)?;
+    let found = match strategy {
+        Reachability::Bfs => None,
+        Reachability::Chaining => Some(chained(enc, rel, &init, work)?),
+        Reachability::DelayClosed => delay_closed(enc, rel, &init, work)?,
+    };
+    if let Some(r) = found {
         if r.intersect(m, &fault)?.is_empty() {
             all = r;
             layers.clear();
             done = true;
         }
     }
-    // `done`: chaining found the whole reachable set, free of faults.
+    // `done`: another strategy found the whole reachable set, free of faults.
     if !done {
         loop {
             // `done` is set only before the loop; it ends by `break` or `return`.
@@ -1038,7 +1085,7 @@ impl SymbolicChecker<'_> {
 
     /// The number of breadth-first layers of the reachable set with the
     /// model's own caps (its diameter from the initial state, plus one); 0
-    /// when it was computed by chaining.
+    /// when another [`Reachability`] strategy computed it.
     pub fn reachability_layers(&mut self) -> Result<usize, CheckError> {
         let mut work = Work::new(&self.options);
         let key = SpaceKey::model(self.net, &self.options);

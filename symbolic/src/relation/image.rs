@@ -342,4 +342,40 @@ mod tests {
             "{arithmetic} arithmetic, {constant} constant partitions"
         );
     }
+
+    /// On random networks, closing a set under time by the tick's powers
+    /// gives what iterating the tick to a fixpoint gives.
+    #[test]
+    fn tick_powers_close_like_iterated_ticks() {
+        let mut grown = 0usize;
+        for seed in 0..80 {
+            let Some((net, enc)) = encoded(seed) else {
+                continue;
+            };
+            let Ok(rel) = crate::relation::build_relation(&net, &enc) else {
+                continue;
+            };
+            let m = &enc.manager;
+            let powers = crate::relation::TickPowers::new(m, rel.tick())
+                .unwrap()
+                .expect("capped clocks: the advance becomes constant");
+            let (_, sets) = sets(&enc, &rel, m);
+            for s in &sets {
+                let mut iterated = s.clone();
+                loop {
+                    let next = iterated
+                        .union(m, &rel.tick().post(m, &iterated).unwrap())
+                        .unwrap();
+                    if next == iterated {
+                        break;
+                    }
+                    iterated = next;
+                }
+                let closed = powers.close(m, s).unwrap();
+                assert_eq!(closed, iterated, "seed {seed}");
+                grown += usize::from(closed != *s);
+            }
+        }
+        assert!(grown > 200, "only {grown} sets grew by passing time");
+    }
 }

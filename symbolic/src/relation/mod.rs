@@ -49,11 +49,16 @@
 //! - `pre(S) = ∃ x'_W. R(x, x'_W) ∧ S[x_W ↦ x'_W]` (relational product), or
 //!   equivalently `pre(S) = en(x) ∧ S[x_w ↦ f_w(x)]` (substitution); which
 //!   one is used is [`PreImage`].
+//!
+//! Time passing alone, any number of ticks, takes one image per power of
+//! two of the tick ([`TickPowers`]).
 
 mod build;
+mod delay;
 mod image;
 
 pub use build::build_relation;
+pub use delay::TickPowers;
 pub use image::{PreImage, CLUSTER_NODES, RANGE_REACH_NODES, SMALL_SET_NODES};
 
 use crate::bdd::{Bdd, BddError, Manager, Substitution, VarSet};

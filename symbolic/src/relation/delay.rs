@@ -1,0 +1,110 @@
+//! Time passing in a few images: the tick's powers by iterated squaring.
+//!
+//! The tick is a deterministic update (every partition is, see [the
+//! module docs](super)): `T(x, x'_W) = en(x) ∧ ⋀_w x'_w ↔ f_w(x)`, with `W`
+//! the clocks. Its `d`-th power is deterministic too, `adv_d = f ∘ … ∘ f`
+//! enabled where every tick on the way is, `allow_d(x) = ⋀_{k<d}
+//! en(adv_k(x))`, and squaring needs no third copy of the variables: it
+//! substitutes the current copies only,
+//!
+//! - `adv_{2d} = adv_d ∘ adv_d`,
+//! - `allow_{2d} = allow_d ∧ allow_d ∘ adv_d`.
+//!
+//! The states reachable from `S` by ticks alone are then found in one image
+//! per power: after `acc ← acc ∪ post_{T^(2^j)}(acc)` for `j = 0 … J`, `acc`
+//! holds every state `d < 2^(J+1)` ticks from `S`. Clocks are capped, so
+//! `adv` becomes constant once `d` passes the largest cap; from there a
+//! longer delay reaches nothing new (its `allow` only shrinks), which
+//! bounds `J` by about `log₂` of the largest cap: 4 images for Fischer's
+//! caps of 11 instead of one per tick.
+
+use super::{Partition, StateSet};
+use crate::bdd::{Bdd, BddError, Manager, Substitution, VarSet};
+
+/// The tick's powers `T^(2^j)`, `j = 0 …`, up to the first whose advance is
+/// a fixed point of the tick.
+pub struct TickPowers {
+    /// `allow_{2^j} ∧ ⋀_w x'_w ↔ adv_{2^j, w}(x)`, by `j`.
+    powers: Vec<Bdd>,
+    /// The current copies of the written bits, quantified by each image.
+    written: VarSet,
+    /// `x'_w ↦ x_w`.
+    to_cur: Vec<(u32, u32)>,
+}
+
+/// More doublings than any clock cap needs (caps are `i64`s).
+const MAX_DOUBLINGS: usize = 64;
+
+impl TickPowers {
+    /// The powers of `tick`, or `None` when its advance never becomes
+    /// constant within [`MAX_DOUBLINGS`] squarings (not a tick of capped
+    /// clocks: the caller then iterates the tick itself).
+    pub fn new(m: &Manager, tick: &Partition) -> Result<Option<TickPowers>, BddError> {
+        // A written bit the substitution leaves alone keeps its value.
+        let vars: Vec<u32> = tick.to_next.iter().map(|&(cur, _)| cur).collect();
+        let next: Vec<u32> = tick.to_next.iter().map(|&(_, next)| next).collect();
+        let f: Vec<Bdd> = vars
+            .iter()
+            .map(|&v| match tick.subst.replacement(v) {
+                Some(fw) => Ok(fw.clone()),
+                None => m.var(v),
+            })
+            .collect::<Result<_, _>>()?;
+        let compose = |adv: &[Bdd]| -> Result<Substitution, BddError> {
+            m.substitution(
+                &vars
+                    .iter()
+                    .copied()
+                    .zip(adv.iter().cloned())
+                    .collect::<Vec<_>>(),
+            )
+        };
+        let mut adv = f.clone();
+        let mut allow = tick.enabled.clone();
+        let mut powers = Vec::new();
+        for _ in 0..MAX_DOUBLINGS {
+            let mut rel = allow.clone();
+            for (&v, a) in next.iter().zip(&adv) {
+                rel = m.and(&rel, &m.iff(&m.var(v)?, a)?)?;
+            }
+            powers.push(rel);
+            let by_adv = compose(&adv)?;
+            // `f ∘ adv == adv`: every longer advance equals this one, and
+            // the powers so far cover every delay that reaches anything new.
+            let once_more: Vec<Bdd> = f
+                .iter()
+                .map(|fw| m.substitute(fw, &by_adv))
+                .collect::<Result<_, _>>()?;
+            if once_more == adv || allow.is_false() {
+                return Ok(Some(TickPowers {
+                    powers,
+                    written: m.var_set(&vars)?,
+                    to_cur: tick.to_cur.clone(),
+                }));
+            }
+            let squared: Vec<Bdd> = adv
+                .iter()
+                .map(|a| m.substitute(a, &by_adv))
+                .collect::<Result<_, _>>()?;
+            allow = m.and(&allow, &m.substitute(&allow, &by_adv)?)?;
+            adv = squared;
+        }
+        Ok(None)
+    }
+
+    /// The states reachable from `s` by any number of ticks, `s` included.
+    pub fn close(&self, m: &Manager, s: &StateSet) -> Result<StateSet, BddError> {
+        let mut acc = s.0.clone();
+        for power in &self.powers {
+            let img = m.and_exists(&acc, power, &self.written)?;
+            let grown = m.or(&acc, &m.rename(&img, &self.to_cur)?)?;
+            // Closed under `T^(2^j)` and holding every delay below `2^j`:
+            // closed under every delay.
+            if grown == acc {
+                break;
+            }
+            acc = grown;
+        }
+        Ok(StateSet(acc))
+    }
+}
