@@ -159,6 +159,11 @@ fn main() {
             .and_then(|v| v.parse::<u32>().ok())
             .unwrap_or(22)
             .min(30);
+    // `FISCHER_THREADS` sets OxiDD's worker threads (default 1).
+    let threads = std::env::var("FISCHER_THREADS")
+        .ok()
+        .and_then(|v| v.parse::<u32>().ok())
+        .unwrap_or(1);
     for n in 2..=max_n {
         let net = fischer(n, 10);
         let t = Instant::now();
@@ -167,6 +172,7 @@ fn main() {
             .reachability(strategy)
             .cache_capacity(cache_entries)
             .order(order_hint(n));
+        let so = SymbolicOptions { threads, ..so };
         let mut c = SymbolicChecker::with_options(&net, base_options(), so).expect("encodes");
         let states = c.reachable_states().expect("reachable set");
         let reach_s = t.elapsed().as_secs_f64();

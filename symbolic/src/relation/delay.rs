@@ -61,6 +61,9 @@ impl TickPowers {
         };
         let mut adv = f.clone();
         let mut allow = tick.enabled.clone();
+        // `adv_c` for the longest delay `c = 2^(j+1) − 1` the powers so far
+        // cover (none yet: the identity).
+        let mut covered: Vec<Bdd> = vars.iter().map(|&v| m.var(v)).collect::<Result<_, _>>()?;
         let mut powers = Vec::new();
         for _ in 0..MAX_DOUBLINGS {
             let mut rel = allow.clone();
@@ -69,13 +72,19 @@ impl TickPowers {
             }
             powers.push(rel);
             let by_adv = compose(&adv)?;
-            // `f ∘ adv == adv`: every longer advance equals this one, and
-            // the powers so far cover every delay that reaches anything new.
+            covered = covered
+                .iter()
+                .map(|c| m.substitute(c, &by_adv))
+                .collect::<Result<_, _>>()?;
+            // `f ∘ adv_c == adv_c`: every longer advance is `adv_c`, and
+            // enabled in fewer states, so the powers so far reach every
+            // state a delay reaches.
+            let by_covered = compose(&covered)?;
             let once_more: Vec<Bdd> = f
                 .iter()
-                .map(|fw| m.substitute(fw, &by_adv))
+                .map(|fw| m.substitute(fw, &by_covered))
                 .collect::<Result<_, _>>()?;
-            if once_more == adv || allow.is_false() {
+            if once_more == covered || allow.is_false() {
                 return Ok(Some(TickPowers {
                     powers,
                     written: m.var_set(&vars)?,
