@@ -125,9 +125,33 @@ fn reachability_strategies_agree() {
             seen.push((report["reachable_states"].clone(), verdicts));
         }
         assert!(seen.windows(2).all(|w| w[0] == w[1]), "{seen:?}");
+        let explicit = ExplicitChecker::with_options(
+            &fischer(3, 2, true).unwrap(),
+            clocksmith::check::Options::new().active_clocks(reduced),
+        )
+        .unwrap()
+        .reachable_states()
+        .unwrap();
+        assert_eq!(seen[0].0, u64::try_from(&explicit).unwrap());
     }
-    let out = clocksmith(&["check", path.to_str().unwrap(), "--reachability", "dfs"]);
-    assert_eq!(out.status.code(), Some(2));
+    for bad in [
+        ["--reachability", "dfs"],
+        ["--threads", "0"],
+        ["--threads", "65"],
+    ] {
+        let mut args = vec!["check", path.to_str().unwrap()];
+        args.extend(bad);
+        assert_eq!(clocksmith(&args).status.code(), Some(2), "{bad:?}");
+    }
+    let two = json(&clocksmith(&[
+        "check",
+        path.to_str().unwrap(),
+        "--json",
+        "--threads",
+        "2",
+    ]));
+    let full = explicit_count(&fischer(3, 2, true).unwrap());
+    assert_eq!(two["reachable_states"], full);
 }
 
 #[test]

@@ -14,7 +14,15 @@
 //! `FISCHER_CACHE_LOG2=n` sets the apply cache to 2^n entries (default 22),
 //! `FISCHER_ACTIVE` turns on the active-clock reduction
 //! ([`Options::active_clocks`]; the state counts are then of the reduced
-//! space).
+//! space), `FISCHER_THREADS=n` gives OxiDD `n` worker threads (default 1),
+//! `FISCHER_NODES_LOG2=n` a node budget of 2^n (default 2^24).
+//!
+//! The fastest configuration measured (docs/performance.md, session 6):
+//!
+//! ```text
+//! FISCHER_ACTIVE=1 FISCHER_REACH_ONLY=1 FISCHER_THREADS=2 FISCHER_NODES_LOG2=26 \
+//!   cargo run -p clocksmith-symbolic --release --example fischer_bench -- 60 10 auto delays
+//! ```
 
 use clocksmith_symbolic::check::{Checker, Options};
 use clocksmith_symbolic::ctl::Formula;
@@ -171,8 +179,8 @@ fn main() {
             .pre_image(how)
             .reachability(strategy)
             .cache_capacity(cache_entries)
-            .order(order_hint(n));
-        let so = SymbolicOptions { threads, ..so };
+            .order(order_hint(n))
+            .threads(threads);
         let mut c = SymbolicChecker::with_options(&net, base_options(), so).expect("encodes");
         let states = c.reachable_states().expect("reachable set");
         let reach_s = t.elapsed().as_secs_f64();

@@ -45,19 +45,20 @@ const CASES: u64 = 500;
 
 /// The engines compared, all built with `options`: an explicit checker
 /// (the oracle) and the symbolic one with [`symbolic_options`]`(alternative)`
-/// — and, when it is compiled in (`--features biodivine`), the symbolic one
-/// on the second BDD backend too. The oracle is [`FreshPerQuery`] with the
-/// default symbolic options (`alternative` `None`), so that no answer of
+/// — with the alternative options, also with delay-closed reachability
+/// ([`Reachability::DelayClosed`]) — and, when it is compiled in
+/// (`--features biodivine`), the symbolic one on the second BDD backend too. The oracle is [`FreshPerQuery`] with the
+/// default symbolic options (`alternative` false), so that no answer of
 /// any engine may depend on the questions asked before it, and one
 /// explicit checker for all the questions with the alternative ones, so
 /// that its own answers are checked too. (The explicit answers do not
 /// depend on the symbolic options; both oracles in every campaign would
 /// add a third to its time for nothing more.) Another engine is one more
 /// line here.
-fn engines(options: &Options, alternative: Option<Reachability>) -> Vec<Engine> {
+fn engines(options: &Options, alternative: bool) -> Vec<Engine> {
     let symbolic = symbolic_options(alternative);
     let explicit = options.clone();
-    let mut list = vec![if alternative.is_some() {
+    let mut list = vec![if alternative {
         Engine::new("explicit", move |net| {
             Ok(Box::new(ExplicitChecker::with_options(
                 net,
@@ -74,6 +75,12 @@ fn engines(options: &Options, alternative: Option<Reachability>) -> Vec<Engine> 
         })
     }];
     let mut configs = vec![("symbolic", symbolic.clone())];
+    if alternative {
+        configs.push((
+            "symbolic, delay-closed",
+            symbolic.clone().reachability(Reachability::DelayClosed),
+        ));
+    }
     if Backend::Biodivine.is_compiled_in() {
         configs.push((
             "symbolic (biodivine)",
@@ -94,16 +101,18 @@ fn engines(options: &Options, alternative: Option<Reachability>) -> Vec<Engine> 
 }
 
 /// The symbolic configurations compared: the defaults (per-partition
-/// pre-images, breadth-first reachability), and relational pre-images
-/// everywhere with another reachability strategy, chaining or delay-closed
-/// layers (`symbolic_vs_explicit.rs` runs substitution everywhere).
+/// pre-images), and relational pre-images everywhere with chained
+/// reachability (`symbolic_vs_explicit.rs` runs substitution everywhere).
 /// Both with a small apply cache: the default (2^20 entries) costs more to
 /// allocate than these models take to check, and no answer may depend on it.
-fn symbolic_options(alternative: Option<Reachability>) -> SymbolicOptions {
+fn symbolic_options(alternative: bool) -> SymbolicOptions {
     let small = SymbolicOptions::new().cache_capacity(1 << 10);
-    match alternative {
-        Some(strategy) => small.pre_image(PreImage::Relational).reachability(strategy),
-        None => small,
+    if alternative {
+        small
+            .pre_image(PreImage::Relational)
+            .reachability(Reachability::Chaining)
+    } else {
+        small
     }
 }
 
@@ -161,7 +170,7 @@ impl Checker for FreshPerQuery<'_> {
 }
 
 /// A campaign with `options` and [`engines`]`(options, alternative)`.
-fn campaign(options: Options, alternative: Option<Reachability>) {
+fn campaign(options: Options, alternative: bool) {
     let engines = engines(&options, alternative);
     let (first, cases) = (first_seed_from_env(), cases_from_env(CASES));
     match run_campaign(first, cases, &GenConfig::default(), &engines) {
@@ -172,25 +181,22 @@ fn campaign(options: Options, alternative: Option<Reachability>) {
 
 #[test]
 fn engines_agree() {
-    campaign(Options::new(), None);
+    campaign(Options::new(), false);
 }
 
 #[test]
 fn engines_agree_under_time_divergence() {
-    campaign(Options::new().time_divergence(true), None);
+    campaign(Options::new().time_divergence(true), false);
 }
 
 #[test]
 fn engines_agree_relational_chaining() {
-    campaign(Options::new(), Some(Reachability::Chaining));
+    campaign(Options::new(), true);
 }
 
 #[test]
-fn engines_agree_relational_delay_closed_under_time_divergence() {
-    campaign(
-        Options::new().time_divergence(true),
-        Some(Reachability::DelayClosed),
-    );
+fn engines_agree_relational_chaining_under_time_divergence() {
+    campaign(Options::new().time_divergence(true), true);
 }
 
 /// The active-clock reduction: every engine explores the reduced space, so
@@ -199,14 +205,14 @@ fn engines_agree_relational_delay_closed_under_time_divergence() {
 /// the full space is `tests/active_clocks.rs`).
 #[test]
 fn engines_agree_with_active_clocks() {
-    campaign(Options::new().active_clocks(true), None);
+    campaign(Options::new().active_clocks(true), false);
 }
 
 #[test]
 fn engines_agree_with_active_clocks_under_time_divergence() {
     campaign(
         Options::new().active_clocks(true).time_divergence(true),
-        Some(Reachability::DelayClosed),
+        true,
     );
 }
 
@@ -260,7 +266,7 @@ fn counts_do_not_depend_on_earlier_queries() {
     };
     for time_divergence in [false, true] {
         let options = Options::new().time_divergence(time_divergence);
-        let engines = engines(&options, None);
+        let engines = engines(&options, false);
         match run_case(&case, &engines) {
             Ok(agreement) => {
                 assert_eq!(agreement.reachable_states, Some(2u32.into()));
@@ -295,11 +301,7 @@ fn check_regression(net: &Network, queries: &[&str]) -> Result<(), Box<dyn std::
         .map(|q| Ok((q.to_string(), Formula::parse(net, q)?)))
         .collect::<Result<Vec<_>, QueryError>>()?;
     for time_divergence in [false, true] {
-        for alternative in [
-            None,
-            Some(Reachability::Chaining),
-            Some(Reachability::DelayClosed),
-        ] {
+        for alternative in [false, true] {
             let options = Options::new().time_divergence(time_divergence);
             let engines = engines(&options, alternative);
             compare_engines(net, &formulas, &engines)?;

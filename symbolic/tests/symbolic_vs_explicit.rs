@@ -46,9 +46,8 @@ fn all_options() -> Vec<SymbolicOptions> {
         SymbolicOptions::new()
             .pre_image(PreImage::Substitution)
             .reachability(Reachability::Chaining),
-        SymbolicOptions::new()
-            .pre_image(PreImage::Relational)
-            .reachability(Reachability::DelayClosed),
+        SymbolicOptions::new().pre_image(PreImage::Relational),
+        SymbolicOptions::new().reachability(Reachability::DelayClosed),
     ];
     if Backend::Biodivine.is_compiled_in() {
         v.push(SymbolicOptions::new().backend(Backend::Biodivine));
@@ -231,18 +230,21 @@ fn tables_functions_and_loops() {
     same_count(&net);
 }
 
+/// The depth of the model error `net` meets, the same for every option set.
 fn fault_depth(net: &Network) -> usize {
-    let c = SymbolicChecker::new(net).unwrap();
-    let caps = c.caps().to_vec();
-    let mut c = c;
-    let want = oracle(net, &caps).expect_err("the model should fault");
-    match c.reachable_states() {
-        Err(CheckError::Fault(report)) => {
-            assert_eq!(report.trace.steps.len(), want, "fault depth");
-            want
+    let mut depth = None;
+    for so in all_options() {
+        let mut c = SymbolicChecker::with_options(net, Options::new(), so.clone()).unwrap();
+        let want = oracle(net, c.caps()).expect_err("the model should fault");
+        match c.reachable_states() {
+            Err(CheckError::Fault(report)) => {
+                assert_eq!(report.trace.steps.len(), want, "fault depth, {so:?}");
+            }
+            other => panic!("expected a fault, got {other:?}"),
         }
-        other => panic!("expected a fault, got {other:?}"),
+        depth = Some(want);
     }
+    depth.unwrap_or(0)
 }
 
 #[test]
@@ -270,6 +272,15 @@ fn faults_are_found_at_the_shallowest_layer() {
     p.location("A").initial();
     p.edge("A", "A").guard("i < 4").update("i = i + 1");
     p.edge("A", "A").guard("i != 3 && T[i % 3] > 0");
+    fault_depth(&b.build().unwrap());
+    // Division by zero in an invariant after ticks, behind a committed step.
+    let mut b = NetworkBuilder::new();
+    b.clock("x").int("v", 0, 2, 2);
+    let p = b.automaton("P");
+    p.location("A").initial().invariant("x <= 6 / v");
+    p.location("C").committed();
+    p.edge("A", "C").guard("x == 2");
+    p.edge("C", "A").update("v = v - 1");
     fault_depth(&b.build().unwrap());
 }
 

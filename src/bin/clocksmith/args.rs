@@ -61,6 +61,10 @@ pub struct CheckArgs {
     /// How the symbolic engine computes the reachable set (same sets).
     #[arg(long, value_enum, default_value_t = ReachabilityArg::Bfs)]
     pub reachability: ReachabilityArg,
+    /// Worker threads of the symbolic engine's BDD package.
+    #[arg(long, value_name = "N", default_value_t = 1,
+          value_parser = clap::value_parser!(u32).range(1..=64))]
+    pub threads: u32,
     /// Give up on a query after this many seconds.
     #[arg(long, value_name = "SECONDS")]
     pub timeout: Option<f64>,

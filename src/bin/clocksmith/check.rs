@@ -136,7 +136,9 @@ fn make_checker<'n>(
         Engine::Symbolic => Box::new(SymbolicChecker::with_options(
             net,
             options,
-            SymbolicOptions::default().reachability(args.reachability.into()),
+            SymbolicOptions::default()
+                .reachability(args.reachability.into())
+                .threads(args.threads),
         )?),
     })
 }

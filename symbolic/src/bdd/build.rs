@@ -63,6 +63,9 @@ impl BddOptions {
     pub const MAX_NODE_CAPACITY: usize = oxidd_backend::MAX_NODE_CAPACITY;
     /// The largest apply cache accepted (2³⁰ entries).
     pub const MAX_CACHE_CAPACITY: usize = 1 << 30;
+    /// The most worker threads accepted: each of OxiDD's has a 1 GiB stack
+    /// (reserved, not touched), and thousands would not start.
+    pub const MAX_THREADS: u32 = 64;
 
     /// Options for tests and small models: 2²⁰ nodes and 2¹⁶ cache entries,
     /// cheap to create many times over.
@@ -116,7 +119,8 @@ impl Manager {
     /// [`BddError::BackendNotCompiled`] for a backend outside this build,
     /// [`BddError::TooManyVars`] beyond the backend's limit (2²⁰ for OxiDD,
     /// 2¹⁶ − 1 for biodivine), [`BddError::InvalidOption`] for a cache beyond
-    /// [`BddOptions::MAX_CACHE_CAPACITY`], and [`BddError::OutOfNodes`] when
+    /// [`BddOptions::MAX_CACHE_CAPACITY`] or more threads than
+    /// [`BddOptions::MAX_THREADS`], and [`BddError::OutOfNodes`] when
     /// the node budget cannot hold one node per variable.
     pub fn new(num_vars: u32, options: &BddOptions) -> Result<Manager, BddError> {
         if options.cache_capacity > BddOptions::MAX_CACHE_CAPACITY {
@@ -124,6 +128,13 @@ impl Manager {
                 option: "cache_capacity",
                 value: options.cache_capacity,
                 max: BddOptions::MAX_CACHE_CAPACITY,
+            });
+        }
+        if options.threads > BddOptions::MAX_THREADS {
+            return Err(BddError::InvalidOption {
+                option: "threads",
+                value: options.threads as usize,
+                max: BddOptions::MAX_THREADS as usize,
             });
         }
         let node_capacity = options.node_capacity.min(BddOptions::MAX_NODE_CAPACITY);

@@ -32,7 +32,9 @@ pub struct SymbolicOptions {
     pub pre_image: PreImage,
     /// Entries of the BDD apply cache (OxiDD).
     pub cache_capacity: usize,
-    /// BDD worker threads (OxiDD).
+    /// BDD worker threads (OxiDD): on two cores, two made Fischer's
+    /// delay-closed reachability 1.5× faster from N = 8 on (wall clock),
+    /// and breadth-first search on smaller frontiers no faster.
     pub threads: u32,
     /// How the reachable set is computed.
     pub reachability: Reachability,
@@ -58,11 +60,11 @@ pub enum Reachability {
     /// Breadth-first over action steps, each layer closed under time
     /// passing in a few images by the tick's powers of two
     /// ([`TickPowers`]): as many layers as actions on the longest shortest
-    /// path, instead of one per tick. If the result holds a fault, the
-    /// breadth-first search is run to find the closest one; a witness is
-    /// found by a breadth-first search of its own. On Fischer's protocol,
-    /// 1.4× faster than [`Reachability::Bfs`] at N = 6, and 2.5× with the
-    /// active-clock reduction at N = 7 (docs/performance.md).
+    /// path, instead of one per tick. At the first layer holding a fault,
+    /// the breadth-first search is run instead to find the closest one; a
+    /// witness is found by a breadth-first search of its own. On Fischer's
+    /// protocol, 1.6× faster than [`Reachability::Bfs`] at N = 6 and 7, and
+    /// 2.8× with the active-clock reduction (docs/performance.md).
     DelayClosed,
 }
 
@@ -107,6 +109,11 @@ impl SymbolicOptions {
     /// Sets [`SymbolicOptions::cache_capacity`].
     pub fn cache_capacity(mut self, entries: usize) -> Self {
         self.cache_capacity = entries;
+        self
+    }
+    /// Sets [`SymbolicOptions::threads`].
+    pub fn threads(mut self, n: u32) -> Self {
+        self.threads = n;
         self
     }
 }
@@ -464,7 +471,9 @@ fn chained(
 }
 
 /// The reachable set by [`Reachability::DelayClosed`], or `None` when the
-/// tick has no finite powers ([`TickPowers::new`]).
+/// tick has no finite powers ([`TickPowers::new`]) or a layer holds a
+/// fault (the breadth-first search then finds the closest one, without
+/// exploring past faults first).
 fn delay_closed(
     enc: &Encoding,
     rel: &Relation,
@@ -475,12 +484,16 @@ fn delay_closed(
     let Some(delays) = TickPowers::new(m, rel.tick())? else {
         return Ok(None);
     };
+    let fault = StateSet::from_bdd(rel.fault.clone());
     let mut all = delays.close(m, init)?;
     let mut frontier = all.clone();
     let mut k = 0usize;
     loop {
         k += 1;
         work.step(m, || format!("delay-closed reachability layer {k}"))?;
+        if !frontier.intersect(m, &fault)?.is_empty() {
+            return Ok(None);
+        }
         let moved = rel.post_of(m, rel.actions(), &frontier)?;
         // Closing the whole image: on Fischer 7 % faster than closing
         // only its states not found before (`all` is closed already), the

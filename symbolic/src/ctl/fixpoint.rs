@@ -150,7 +150,8 @@ pub(crate) struct Space<'a> {
     /// `Fair`, when time divergence is on.
     pub fair: Option<&'a StateSet>,
     /// The breadth-first layers of `Reach` from the initial state, or
-    /// empty where they are not known (chained reachability).
+    /// empty where they are not known (chained or delay-closed
+    /// reachability).
     pub layers: &'a [StateSet],
     /// `post_i(Reach)` for each partition `i` (see
     /// [`Relation::pre_within`]), computed on the first backward image of a

@@ -21,8 +21,9 @@
 use super::{Partition, StateSet};
 use crate::bdd::{Bdd, BddError, Manager, Substitution, VarSet};
 
-/// The tick's powers `T^(2^j)`, `j = 0 …`, up to the first whose advance is
-/// a fixed point of the tick.
+/// The tick's powers `T^(2^j)`, `j = 0 … J`, with `J` the first for which
+/// the longest delay covered, `adv_{2^(J+1) − 1}`, is a fixed point of the
+/// tick (or no delay of `2^J` ticks is enabled anywhere).
 pub struct TickPowers {
     /// `allow_{2^j} ∧ ⋀_w x'_w ↔ adv_{2^j, w}(x)`, by `j`.
     powers: Vec<Bdd>,
@@ -32,7 +33,10 @@ pub struct TickPowers {
     to_cur: Vec<(u32, u32)>,
 }
 
-/// More doublings than any clock cap needs (caps are `i64`s).
+/// More doublings than any clock cap needs (caps are `i64`s, so the
+/// advance is constant after fewer than 2⁶³ ticks): the `None` of
+/// [`TickPowers::new`] guards a tick that is not an advance of capped
+/// clocks, which the relation never builds.
 const MAX_DOUBLINGS: usize = 64;
 
 impl TickPowers {
@@ -115,5 +119,111 @@ impl TickPowers {
             acc = grown;
         }
         Ok(StateSet(acc))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::TickPowers;
+    use crate::bdd::{BddOptions, Manager};
+    use crate::encode::{Encoding, Layout, OrderHint};
+    use crate::model::{Network, NetworkBuilder};
+    use crate::relation::{build_relation, StateSet};
+    use crate::semantics::Semantics;
+
+    /// Fischer's protocol with `n` processes and delay `k` (clock caps
+    /// `k + 1`), reduced to its active clocks if asked.
+    fn fischer(n: i64, k: i64, reduced: bool) -> Network {
+        let mut b = NetworkBuilder::new();
+        b.constant("K", k).int("id", 0, n, 0);
+        let p = b.template("P");
+        p.param("pid", 1, n);
+        p.clock("x");
+        p.location("A").initial();
+        p.location("req").invariant("x <= K");
+        p.location("wait");
+        p.location("cs");
+        p.edge("A", "req").guard("id == 0").update("x = 0");
+        p.edge("req", "wait")
+            .guard("x <= K")
+            .update("x = 0; id = pid");
+        p.edge("wait", "req").guard("id == 0").update("x = 0");
+        p.edge("wait", "cs").guard("x > K && id == pid");
+        p.edge("cs", "A").update("id = 0");
+        b.instances("P");
+        let net = b.build().unwrap();
+        if reduced {
+            net.reduce_clocks(&Default::default())
+        } else {
+            net
+        }
+    }
+
+    /// The breadth-first reachable set with one tick per layer, the powers,
+    /// and the delay-closed reachable set, in one encoding of `net`.
+    fn both_ways(net: &Network) -> (StateSet, usize, StateSet) {
+        let caps = Semantics::model_caps(net);
+        let layout = Layout::new(net, &caps, &OrderHint::default());
+        let m = Manager::new(2 * layout.bits, &BddOptions::small()).unwrap();
+        let enc = Encoding::new(m, layout).unwrap();
+        let rel = build_relation(net, &enc).unwrap();
+        let m = &enc.manager;
+        let powers = TickPowers::new(m, rel.tick()).unwrap().unwrap();
+        let fixpoint = |step: &dyn Fn(&StateSet) -> StateSet| {
+            let mut all = StateSet(rel.initial.clone());
+            loop {
+                let grown = all.union(m, &step(&all)).unwrap();
+                if grown == all {
+                    return all;
+                }
+                all = grown;
+            }
+        };
+        let bfs = fixpoint(&|s| rel.post_of(m, &rel.partitions, s).unwrap());
+        let closed = fixpoint(&|s| {
+            let moved = rel.post_of(m, rel.actions(), s).unwrap();
+            powers.close(m, &moved.union(m, s).unwrap()).unwrap()
+        });
+        (bfs, powers.powers.len(), closed)
+    }
+
+    /// Caps of 1 to 21: the powers cover the longest delay that reaches a
+    /// new state and no more (`2^J > cap` for `J` powers), and the closed
+    /// search finds the breadth-first set, with held clocks too.
+    #[test]
+    fn powers_cover_the_caps_and_reach_the_same_states() {
+        for (k, powers) in [(0, 1), (1, 2), (2, 2), (6, 3), (7, 4), (20, 5)] {
+            for reduced in [false, true] {
+                let (bfs, len, closed) = both_ways(&fischer(3, k, reduced));
+                assert_eq!(len, powers, "K = {k}, reduced {reduced}");
+                assert_eq!(closed, bfs, "K = {k}, reduced {reduced}");
+            }
+        }
+    }
+
+    /// Where time may pass nowhere (a committed location, a clock compared
+    /// with 5), no delay is enabled: one power, and closing adds nothing.
+    #[test]
+    fn no_delay_anywhere_is_one_power() {
+        let mut b = NetworkBuilder::new();
+        b.clock("x");
+        let p = b.template("P");
+        p.location("A").initial().committed();
+        p.location("B").committed();
+        p.edge("A", "B").guard("x < 5");
+        b.instances("P");
+        let net = b.build().unwrap();
+        let caps = Semantics::model_caps(&net);
+        let layout = Layout::new(&net, &caps, &OrderHint::default());
+        let m = Manager::new(2 * layout.bits, &BddOptions::small()).unwrap();
+        let enc = Encoding::new(m, layout).unwrap();
+        let rel = build_relation(&net, &enc).unwrap();
+        let m = &enc.manager;
+        let powers = TickPowers::new(m, rel.tick()).unwrap().unwrap();
+        assert_eq!(powers.powers.len(), 1);
+        let init = StateSet(rel.initial.clone());
+        assert_eq!(powers.close(m, &init).unwrap(), init);
+        let (bfs, _, closed) = both_ways(&net);
+        assert_eq!(closed, bfs);
     }
 }

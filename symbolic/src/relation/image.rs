@@ -233,12 +233,17 @@ mod tests {
     fn encoded(seed: u64) -> Option<(Network, Encoding)> {
         let case = gen_case(seed, &GenConfig::default());
         let net = case.net.build().ok()?;
-        let caps = Semantics::model_caps(&net);
-        let layout = Layout::new(&net, &caps, &OrderHint::default());
+        let enc = encoding(&net)?;
+        Some((net, enc))
+    }
+
+    /// An encoding of `net`, if it encodes.
+    fn encoding(net: &Network) -> Option<Encoding> {
+        let caps = Semantics::model_caps(net);
+        let layout = Layout::new(net, &caps, &OrderHint::default());
         let opts = crate::bdd::BddOptions::default().with_cache_capacity(1 << 10);
         let m = Manager::new(2 * layout.bits, &opts).ok()?;
-        let enc = Encoding::new(m, layout).ok()?;
-        Some((net, enc))
+        Encoding::new(m, layout).ok()
     }
 
     /// Sets to take images of: the first breadth-first layers (faulting
@@ -343,13 +348,22 @@ mod tests {
         );
     }
 
-    /// On random networks, closing a set under time by the tick's powers
+    /// On random networks, with and without the active-clock reduction
+    /// (clocks held at 0), closing a set under time by the tick's powers
     /// gives what iterating the tick to a fixpoint gives.
     #[test]
     fn tick_powers_close_like_iterated_ticks() {
         let mut grown = 0usize;
-        for seed in 0..80 {
-            let Some((net, enc)) = encoded(seed) else {
+        for seed in 0..120 {
+            let Some(net) = gen_case(seed, &GenConfig::default()).net.build().ok() else {
+                continue;
+            };
+            let net = if seed % 2 == 1 {
+                net.reduce_clocks(&Default::default())
+            } else {
+                net
+            };
+            let Some(enc) = encoding(&net) else {
                 continue;
             };
             let Ok(rel) = crate::relation::build_relation(&net, &enc) else {
@@ -376,6 +390,6 @@ mod tests {
                 grown += usize::from(closed != *s);
             }
         }
-        assert!(grown > 200, "only {grown} sets grew by passing time");
+        assert!(grown > 300, "only {grown} sets grew by passing time");
     }
 }
