@@ -21,7 +21,8 @@
 //!
 //! ```text
 //! FISCHER_ACTIVE=1 FISCHER_REACH_ONLY=1 FISCHER_THREADS=2 FISCHER_NODES_LOG2=26 \
-//!   cargo run -p clocksmith-symbolic --release --example fischer_bench -- 60 10 auto delays
+//!   FISCHER_CACHE_LOG2=24 \
+//!   cargo run -p clocksmith-symbolic --release --example fischer_bench -- 60 11 auto delays
 //! ```
 
 use clocksmith_symbolic::check::{Checker, Options};
