@@ -524,6 +524,14 @@ impl PartitionBuilder<'_> {
         }
         clusters.push((relation, relation_vars));
         let constant_update = subst_pairs.iter().all(|(_, b)| b.is_true() || b.is_false());
+        let constant_post = if constant_update {
+            let lits: Vec<(u32, bool)> =
+                subst_pairs.iter().map(|(v, b)| (*v, b.is_true())).collect();
+            let vars: Vec<u32> = subst_pairs.iter().map(|(v, _)| *v).collect();
+            Some((m.cube(&lits)?, m.var_set(&vars)?))
+        } else {
+            None
+        };
         let cur_vars: Vec<u32> = to_next.iter().map(|p| p.0).collect();
         let mut cv = cur_vars.clone();
         cv.sort_unstable();
@@ -538,6 +546,7 @@ impl PartitionBuilder<'_> {
             to_next,
             subst: m.substitution(&subst_pairs)?,
             constant_update,
+            constant_post,
         })
     }
 }

@@ -88,6 +88,18 @@ impl Partition {
     /// The clusters are conjoined in order, each written slot's current
     /// copy quantified after the last cluster that reads it.
     pub fn post(&self, m: &Manager, s: &StateSet) -> Result<StateSet, BddError> {
+        // A constant update needs no next copies: `(∃ x_W. S ∧ en) ∧ x_W = c`,
+        // without the renaming walk of the whole image (about 4 % of
+        // Fischer's delay-closed reachability).
+        if let Some((cube, written)) = &self.constant_post {
+            let img = m.and_exists(&s.0, &self.enabled, written)?;
+            return Ok(StateSet(m.and(&img, cube)?));
+        }
+        self.post_relational(m, s)
+    }
+
+    /// [`Partition::post`] by the relational product, whatever the update.
+    fn post_relational(&self, m: &Manager, s: &StateSet) -> Result<StateSet, BddError> {
         let mut img = s.0.clone();
         for c in &self.clusters {
             img = m.and_exists(&img, &c.rel, &c.post_quantify)?;
@@ -311,6 +323,34 @@ mod tests {
         }
         assert!(split > 100, "only {split} partitions with several clusters");
         assert!(compared > 10_000, "only {compared} images compared");
+    }
+
+    /// On random networks, the forward images of constant updates without
+    /// next copies equal the relational ones.
+    #[test]
+    fn constant_posts_agree_with_the_relational_ones() {
+        let mut constant = 0usize;
+        for seed in 0..60 {
+            let Some((net, enc)) = encoded(seed) else {
+                continue;
+            };
+            let Ok(rel) = crate::relation::build_relation(&net, &enc) else {
+                continue;
+            };
+            let m = &enc.manager;
+            let (_, sets) = sets(&enc, &rel, m);
+            for p in &rel.partitions {
+                constant += usize::from(p.constant_post.is_some());
+                for s in &sets {
+                    assert_eq!(
+                        p.post(m, s).unwrap(),
+                        p.post_relational(m, s).unwrap(),
+                        "seed {seed}"
+                    );
+                }
+            }
+        }
+        assert!(constant > 50, "{constant} constant partitions");
     }
 
     /// On random networks, the three ways of taking pre-images give the same

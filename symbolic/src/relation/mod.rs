@@ -45,7 +45,9 @@
 //!
 //! For a set `S` over current copies, with `W` the written slots of a partition:
 //!
-//! - `post(S) = (∃ x_W. S(x) ∧ R(x, x'_W))[x'_W ↦ x_W]`
+//! - `post(S) = (∃ x_W. S(x) ∧ R(x, x'_W))[x'_W ↦ x_W]`, or, where every
+//!   written bit gets a constant `c`, `(∃ x_W. S(x) ∧ en(x)) ∧ x_W = c`
+//!   without next copies
 //! - `pre(S) = ∃ x'_W. R(x, x'_W) ∧ S[x_W ↦ x'_W]` (relational product), or
 //!   equivalently `pre(S) = en(x) ∧ S[x_w ↦ f_w(x)]` (substitution); which
 //!   one is used is [`PreImage`].
@@ -127,6 +129,9 @@ pub struct Partition {
     pub(crate) subst: Substitution,
     /// Whether every `f_w` bit is a constant (see [`PreImage::Auto`]).
     pub(crate) constant_update: bool,
+    /// With a constant update (`constant_update`): the written bits'
+    /// values as a cube over the current copies, and those copies.
+    pub(crate) constant_post: Option<(Bdd, VarSet)>,
 }
 
 /// One conjunct of a partition's relation.
