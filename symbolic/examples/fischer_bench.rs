@@ -30,7 +30,7 @@ use clocksmith_symbolic::ctl::Formula;
 use clocksmith_symbolic::ctl::Reachability;
 use clocksmith_symbolic::encode::OrderHint;
 use clocksmith_symbolic::explicit::ExplicitChecker;
-use clocksmith_symbolic::model::{Expr, LocationId, Network, NetworkBuilder, ProcessId};
+use clocksmith_symbolic::model::{Expr, LocationId, Network, ProcessId};
 use clocksmith_symbolic::relation::PreImage;
 use clocksmith_symbolic::{SymbolicChecker, SymbolicOptions};
 use std::time::{Duration, Instant};
@@ -49,24 +49,7 @@ fn base_options() -> Options {
 }
 
 fn fischer(n: i64, k: i64) -> Network {
-    let mut b = NetworkBuilder::new();
-    b.constant("K", k).int("id", 0, n, 0);
-    let p = b.template("P");
-    p.param("pid", 1, n);
-    p.clock("x");
-    p.location("A").initial();
-    p.location("req").invariant("x <= K");
-    p.location("wait");
-    p.location("cs");
-    p.edge("A", "req").guard("id == 0").update("x = 0");
-    p.edge("req", "wait")
-        .guard("x <= K")
-        .update("x = 0; id = pid");
-    p.edge("wait", "req").guard("id == 0").update("x = 0");
-    p.edge("wait", "cs").guard("x > K && id == pid");
-    p.edge("cs", "A").update("id = 0");
-    b.instances("P");
-    b.build().expect("Fischer builds")
+    clocksmith_symbolic::testing::fischer(n, k, false)
 }
 
 fn mutex(net: &Network) -> Formula {

@@ -79,24 +79,7 @@ fn at(net: &Network, proc: &str, loc: &str) -> Formula {
 }
 
 fn fischer(n: i64, k: i64) -> Network {
-    let mut b = NetworkBuilder::new();
-    b.constant("K", k).int("id", 0, n, 0);
-    let p = b.template("P");
-    p.param("pid", 1, n);
-    p.clock("x");
-    p.location("A").initial();
-    p.location("req").invariant("x <= K");
-    p.location("wait");
-    p.location("cs");
-    p.edge("A", "req").guard("id == 0").update("x = 0");
-    p.edge("req", "wait")
-        .guard("x <= K")
-        .update("x = 0; id = pid");
-    p.edge("wait", "req").guard("id == 0").update("x = 0");
-    p.edge("wait", "cs").guard("x > K && id == pid");
-    p.edge("cs", "A").update("id = 0");
-    b.instances("P");
-    b.build().unwrap()
+    clocksmith_symbolic::testing::fischer(n, k, false)
 }
 
 #[test]

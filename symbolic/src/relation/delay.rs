@@ -122,7 +122,7 @@ impl TickPowers {
     }
 }
 
-#[cfg(test)]
+#[cfg(all(test, feature = "testing"))]
 mod tests {
     use super::TickPowers;
     use crate::bdd::{BddOptions, Manager};
@@ -134,24 +134,7 @@ mod tests {
     /// Fischer's protocol with `n` processes and delay `k` (clock caps
     /// `k + 1`), reduced to its active clocks if asked.
     fn fischer(n: i64, k: i64, reduced: bool) -> Network {
-        let mut b = NetworkBuilder::new();
-        b.constant("K", k).int("id", 0, n, 0);
-        let p = b.template("P");
-        p.param("pid", 1, n);
-        p.clock("x");
-        p.location("A").initial();
-        p.location("req").invariant("x <= K");
-        p.location("wait");
-        p.location("cs");
-        p.edge("A", "req").guard("id == 0").update("x = 0");
-        p.edge("req", "wait")
-            .guard("x <= K")
-            .update("x = 0; id = pid");
-        p.edge("wait", "req").guard("id == 0").update("x = 0");
-        p.edge("wait", "cs").guard("x > K && id == pid");
-        p.edge("cs", "A").update("id = 0");
-        b.instances("P");
-        let net = b.build().unwrap();
+        let net = crate::testing::fischer(n, k, false);
         if reduced {
             net.reduce_clocks(&Default::default())
         } else {

@@ -325,38 +325,12 @@ mod tests {
         assert!(compared > 10_000, "only {compared} images compared");
     }
 
-    /// On random networks, the forward images of constant updates without
-    /// next copies equal the relational ones.
-    #[test]
-    fn constant_posts_agree_with_the_relational_ones() {
-        let mut constant = 0usize;
-        for seed in 0..60 {
-            let Some((net, enc)) = encoded(seed) else {
-                continue;
-            };
-            let Ok(rel) = crate::relation::build_relation(&net, &enc) else {
-                continue;
-            };
-            let m = &enc.manager;
-            let (_, sets) = sets(&enc, &rel, m);
-            for p in &rel.partitions {
-                constant += usize::from(p.constant_post.is_some());
-                for s in &sets {
-                    assert_eq!(
-                        p.post(m, s).unwrap(),
-                        p.post_relational(m, s).unwrap(),
-                        "seed {seed}"
-                    );
-                }
-            }
-        }
-        assert!(constant > 50, "{constant} constant partitions");
-    }
-
     /// On random networks, the three ways of taking pre-images give the same
-    /// sets, and the per-partition way takes both of the others somewhere.
+    /// sets, and the per-partition way takes both of the others somewhere;
+    /// the forward images of constant updates, without next copies, equal
+    /// the relational ones.
     #[test]
-    fn pre_images_agree_whichever_way() {
+    fn images_agree_whichever_way() {
         let mut by_kind = [0usize; 2];
         for seed in 0..60 {
             let Some((net, enc)) = encoded(seed) else {
@@ -370,6 +344,11 @@ mod tests {
             for p in &rel.partitions {
                 by_kind[usize::from(p.constant_update)] += 1;
                 for s in &sets {
+                    assert_eq!(
+                        p.post(m, s).unwrap(),
+                        p.post_relational(m, s).unwrap(),
+                        "seed {seed}"
+                    );
                     let r = p.pre(m, s, PreImage::Relational).unwrap();
                     assert_eq!(
                         p.pre(m, s, PreImage::Substitution).unwrap(),
