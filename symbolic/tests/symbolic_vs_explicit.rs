@@ -79,7 +79,7 @@ fn at(net: &Network, proc: &str, loc: &str) -> Formula {
 }
 
 fn fischer(n: i64, k: i64) -> Network {
-    clocksmith_symbolic::testing::fischer(n, k, false)
+    clocksmith_symbolic::testing::fischer(n, k, false).expect("Fischer builds")
 }
 
 #[test]

@@ -1,6 +1,6 @@
 //! Ready-made networks for tests and benchmarks.
 
-use crate::model::{Network, NetworkBuilder};
+use crate::model::{ModelError, Network, NetworkBuilder};
 
 /// Fischer's mutual exclusion protocol for `n` processes and delay `k`, in
 /// its standard form: a shared `id`, and per process
@@ -16,7 +16,12 @@ use crate::model::{Network, NetworkBuilder};
 /// With `weak`, the guard into `cs` is `x > K - 1`: a process may then
 /// enter while another, still in `req`, is about to overwrite `id`, and
 /// mutual exclusion fails.
-pub fn fischer(n: i64, k: i64, weak: bool) -> Network {
+///
+/// # Errors
+///
+/// The builder's ([`NetworkBuilder::build`]), for an `n` or `k` that
+/// makes no valid network.
+pub fn fischer(n: i64, k: i64, weak: bool) -> Result<Network, ModelError> {
     let mut b = NetworkBuilder::new();
     b.constant("N", n).constant("K", k);
     b.int("id", 0, "N", 0);
@@ -39,5 +44,5 @@ pub fn fischer(n: i64, k: i64, weak: bool) -> Network {
     });
     p.edge("cs", "A").update("id = 0");
     b.instances("P");
-    b.build().expect("Fischer builds")
+    b.build()
 }
