@@ -532,9 +532,6 @@ impl PartitionBuilder<'_> {
         } else {
             None
         };
-        let cur_vars: Vec<u32> = to_next.iter().map(|p| p.0).collect();
-        let mut cv = cur_vars.clone();
-        cv.sort_unstable();
         Ok(Partition {
             label,
             enabled,

@@ -128,7 +128,7 @@ mod tests {
     use crate::bdd::{BddOptions, Manager};
     use crate::encode::{Encoding, Layout, OrderHint};
     use crate::model::{Network, NetworkBuilder};
-    use crate::relation::{build_relation, StateSet};
+    use crate::relation::{build_relation, Relation, StateSet};
     use crate::semantics::Semantics;
 
     /// Fischer's protocol with `n` processes and delay `k` (clock caps
@@ -142,14 +142,20 @@ mod tests {
         }
     }
 
-    /// The breadth-first reachable set with one tick per layer, the powers,
-    /// and the delay-closed reachable set, in one encoding of `net`.
-    fn both_ways(net: &Network) -> (StateSet, usize, StateSet) {
+    /// An encoding of `net` and its relation.
+    fn encoded(net: &Network) -> (Encoding, Relation) {
         let caps = Semantics::model_caps(net);
         let layout = Layout::new(net, &caps, &OrderHint::default());
         let m = Manager::new(2 * layout.bits, &BddOptions::small()).unwrap();
         let enc = Encoding::new(m, layout).unwrap();
         let rel = build_relation(net, &enc).unwrap();
+        (enc, rel)
+    }
+
+    /// The breadth-first reachable set with one tick per layer, the powers,
+    /// and the delay-closed reachable set, in one encoding of `net`.
+    fn both_ways(net: &Network) -> (StateSet, usize, StateSet) {
+        let (enc, rel) = encoded(net);
         let m = &enc.manager;
         let powers = TickPowers::new(m, rel.tick()).unwrap().unwrap();
         let fixpoint = |step: &dyn Fn(&StateSet) -> StateSet| {
@@ -196,11 +202,7 @@ mod tests {
         p.edge("A", "B").guard("x < 5");
         b.instances("P");
         let net = b.build().unwrap();
-        let caps = Semantics::model_caps(&net);
-        let layout = Layout::new(&net, &caps, &OrderHint::default());
-        let m = Manager::new(2 * layout.bits, &BddOptions::small()).unwrap();
-        let enc = Encoding::new(m, layout).unwrap();
-        let rel = build_relation(&net, &enc).unwrap();
+        let (enc, rel) = encoded(&net);
         let m = &enc.manager;
         let powers = TickPowers::new(m, rel.tick()).unwrap().unwrap();
         assert_eq!(powers.powers.len(), 1);

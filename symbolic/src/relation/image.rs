@@ -84,9 +84,6 @@ pub enum PreImage {
 
 impl Partition {
     /// `post(S) = { t | ∃ s ∈ S. s → t }` through this partition.
-    ///
-    /// The clusters are conjoined in order, each written slot's current
-    /// copy quantified after the last cluster that reads it.
     pub fn post(&self, m: &Manager, s: &StateSet) -> Result<StateSet, BddError> {
         // A constant update needs no next copies: `(∃ x_W. S ∧ en) ∧ x_W = c`,
         // without the renaming walk of the whole image (about 4 % of
@@ -98,7 +95,9 @@ impl Partition {
         self.post_relational(m, s)
     }
 
-    /// [`Partition::post`] by the relational product, whatever the update.
+    /// [`Partition::post`] by the relational product, whatever the update:
+    /// the clusters are conjoined in order, each written slot's current
+    /// copy quantified after the last cluster that reads it.
     fn post_relational(&self, m: &Manager, s: &StateSet) -> Result<StateSet, BddError> {
         let mut img = s.0.clone();
         for c in &self.clusters {
