@@ -46,7 +46,9 @@ const CASES: u64 = 500;
 /// The engines compared, all built with `options`: an explicit checker
 /// (the oracle) and the symbolic one with [`symbolic_options`]`(alternative)`
 /// — with the alternative options, also with delay-closed reachability
-/// ([`Reachability::DelayClosed`]) — and, when it is compiled in
+/// ([`Reachability::DelayClosed`]) and the default options' breadth-first
+/// search, both with the blind writers' projections on every frontier
+/// ([`SymbolicOptions::blind_frontier_nodes`]) — and, when it is compiled in
 /// (`--features biodivine`), the symbolic one on the second BDD backend too. The oracle is [`FreshPerQuery`] with the
 /// default symbolic options (`alternative` false), so that no answer of
 /// any engine may depend on the questions asked before it, and one
@@ -76,9 +78,17 @@ fn engines(options: &Options, alternative: bool) -> Vec<Engine> {
     }];
     let mut configs = vec![("symbolic", symbolic.clone())];
     if alternative {
+        // Both with projections for the blind writers on every frontier.
         configs.push((
             "symbolic, delay-closed",
-            symbolic.clone().reachability(Reachability::DelayClosed),
+            symbolic
+                .clone()
+                .reachability(Reachability::DelayClosed)
+                .blind_frontier_nodes(0),
+        ));
+        configs.push((
+            "symbolic, breadth-first, blind writers' projections",
+            symbolic_options(false).blind_frontier_nodes(0),
         ));
     }
     if Backend::Biodivine.is_compiled_in() {

@@ -46,8 +46,13 @@ fn all_options() -> Vec<SymbolicOptions> {
         SymbolicOptions::new()
             .pre_image(PreImage::Substitution)
             .reachability(Reachability::Chaining),
-        SymbolicOptions::new().pre_image(PreImage::Relational),
-        SymbolicOptions::new().reachability(Reachability::DelayClosed),
+        // Projections for the blind writers on every frontier, however small.
+        SymbolicOptions::new()
+            .pre_image(PreImage::Relational)
+            .blind_frontier_nodes(0),
+        SymbolicOptions::new()
+            .reachability(Reachability::DelayClosed)
+            .blind_frontier_nodes(0),
     ];
     if Backend::Biodivine.is_compiled_in() {
         v.push(SymbolicOptions::new().backend(Backend::Biodivine));

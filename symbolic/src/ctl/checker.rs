@@ -10,7 +10,9 @@ use crate::check::{
 use crate::encode::expr::{Env, Evaluator};
 use crate::encode::{Encoding, Layout, OrderHint};
 use crate::model::{Network, Valuation};
-use crate::relation::{build_relation, PreImage, Relation, StateSet, TickPowers};
+use crate::relation::{
+    build_relation, BlindWrites, PreImage, Relation, StateSet, TickPowers, BLIND_FRONTIER_NODES,
+};
 use crate::semantics::{Semantics, StepError};
 use crate::space::{SpaceCache, SpaceKey};
 use crate::trace::extract::Extractor;
@@ -38,6 +40,13 @@ pub struct SymbolicOptions {
     pub threads: u32,
     /// How the reachable set is computed.
     pub reachability: Reachability,
+    /// Breadth-first frontiers (of [`Reachability::Bfs`] and
+    /// [`Reachability::DelayClosed`]) of more than this many BDD nodes give
+    /// the partitions that overwrite bits they never read their images from
+    /// projections ([`BlindWrites`]): the same layers, found 2× faster on
+    /// Fischer's protocol at N = 10; on small frontiers the projections
+    /// cost more than they save. 0 uses them always, `usize::MAX` never.
+    pub blind_frontier_nodes: usize,
 }
 
 /// How the reachable set is computed; all give the same set.
@@ -77,6 +86,7 @@ impl Default for SymbolicOptions {
             cache_capacity: 1 << 20,
             threads: 1,
             reachability: Reachability::default(),
+            blind_frontier_nodes: BLIND_FRONTIER_NODES,
         }
     }
 }
@@ -104,6 +114,11 @@ impl SymbolicOptions {
     /// Sets [`SymbolicOptions::reachability`].
     pub fn reachability(mut self, r: Reachability) -> Self {
         self.reachability = r;
+        self
+    }
+    /// Sets [`SymbolicOptions::blind_frontier_nodes`].
+    pub fn blind_frontier_nodes(mut self, nodes: usize) -> Self {
+        self.blind_frontier_nodes = nodes;
         self
     }
     /// Sets [`SymbolicOptions::cache_capacity`].
@@ -327,8 +342,7 @@ impl<'n> SymbolicChecker<'n> {
     /// (if needed).
     fn ensure_reach(&mut self, key: &SpaceKey, work: &mut Work) -> Result<(), CheckError> {
         let time_div = self.options.time_divergence;
-        let how = self.symbolic.pre_image;
-        let strategy = self.symbolic.reachability;
+        let symbolic = self.symbolic.clone();
         let model = self.ensure_model(key)?;
         if model.reach.is_some() {
             return Ok(());
@@ -338,7 +352,7 @@ impl<'n> SymbolicChecker<'n> {
         let m = &model.enc.manager;
         let init = StateSet::from_bdd(model.rel.initial.clone());
         let r = reachability(
-            net, &key.caps, &model.enc, &model.rel, init, work, time_div, how, strategy,
+            net, &key.caps, &model.enc, &model.rel, init, work, time_div, &symbolic,
         );
         match r {
             Ok(reach) => {
@@ -479,14 +493,17 @@ fn delay_closed(
     rel: &Relation,
     init: &StateSet,
     work: &mut Work,
+    blind_frontier_nodes: usize,
 ) -> Result<Option<StateSet>, Fail> {
     let m = &enc.manager;
     let Some(delays) = TickPowers::new(m, rel.tick())? else {
         return Ok(None);
     };
     let fault = StateSet::from_bdd(rel.fault.clone());
+    let blind = BlindWrites::new(m, rel, blind_frontier_nodes)?;
     let mut all = delays.close(m, init)?;
     let mut frontier = all.clone();
+    let mut projections = None;
     let mut k = 0usize;
     loop {
         k += 1;
@@ -494,7 +511,11 @@ fn delay_closed(
         if !frontier.intersect(m, &fault)?.is_empty() {
             return Ok(None);
         }
-        let moved = rel.post_of(m, rel.actions(), &frontier)?;
+        let (moved, used) = blind.post_actions(m, rel, &frontier, projections.take())?;
+        projections = match used {
+            Some(u) => Some(u.next.map(|p| delays.close(m, p))?),
+            None => None,
+        };
         // Closing the whole image: on Fischer 7 % faster than closing
         // only its states not found before (`all` is closed already), the
         // subtraction costing more than the closure saves.
@@ -518,19 +539,23 @@ fn reachability(
     init: StateSet,
     work: &mut Work,
     time_divergence: bool,
-    how: PreImage,
-    strategy: Reachability,
+    options: &SymbolicOptions,
 ) -> Result<Reach, Fail> {
+    let how = options.pre_image;
     let m = &enc.manager;
     let fault = StateSet::from_bdd(rel.fault.clone());
     let mut all = init.clone();
     let mut frontier = init.clone();
     let mut layers = vec![init.clone()];
+    let blind = BlindWrites::new(m, rel, options.blind_frontier_nodes)?;
+    let mut projections = None;
     let mut done = false;
-    let found = match strategy {
+    let found = match options.reachability {
         Reachability::Bfs => None,
         Reachability::Chaining => Some(chained(enc, rel, &init, work)?),
-        Reachability::DelayClosed => delay_closed(enc, rel, &init, work)?,
+        Reachability::DelayClosed => {
+            delay_closed(enc, rel, &init, work, options.blind_frontier_nodes)?
+        }
     };
     if let Some(r) = found {
         if r.intersect(m, &fault)?.is_empty() {
@@ -558,7 +583,14 @@ fn reachability(
                     count: OnceCell::new(),
                 });
             }
-            let img = rel.post_of(m, &rel.partitions, &frontier)?;
+            let tick = std::slice::from_ref(rel.tick());
+            let (moved, used) = blind.post_actions(m, rel, &frontier, projections.take())?;
+            if let Some(u) = used {
+                // The tick commutes with the projections (see `BlindWrites`).
+                let ticked = u.proj.map(|p| rel.post_of(m, tick, p))?;
+                projections = Some(u.next.union(m, &ticked)?);
+            }
+            let img = moved.union(m, &rel.post_of(m, tick, &frontier)?)?;
             // United first, subtracted after: `grown` and `all` share every
             // node off the new states' paths, and `grown ∖ all` stops at
             // each shared node, where `img ∖ all` walks two unrelated
@@ -948,7 +980,7 @@ impl SymbolicChecker<'_> {
     ) -> Result<(StateSet, bool, BigUint, Option<Evidence>), CheckError> {
         let caps = &key.caps;
         let (time_div, how) = (self.options.time_divergence, self.symbolic.pre_image);
-        let strategy = self.symbolic.reachability;
+        let symbolic = self.symbolic.clone();
         let model: &Model = self.ensure_model(key)?;
         let net: &Network = &model.net;
         let (m, enc) = (&model.enc.manager, &model.enc);
@@ -967,8 +999,7 @@ impl SymbolicChecker<'_> {
                 init.clone(),
                 work,
                 time_div,
-                how,
-                strategy,
+                &symbolic,
             )?;
             if let Some(fault) = reach.fault {
                 return Err(Fail::Check(CheckError::Fault(fault)));

@@ -95,6 +95,24 @@ impl Partition {
         self.post_relational(m, s)
     }
 
+    /// [`Partition::post`]; if `small` (`s` has at most [`SMALL_SET_NODES`]
+    /// nodes), `None` where `s` misses `en`, tested first.
+    pub(super) fn post_tested(
+        &self,
+        m: &Manager,
+        s: &StateSet,
+        small: bool,
+    ) -> Result<Option<StateSet>, BddError> {
+        if !small {
+            return self.post(m, s).map(Some);
+        }
+        let from = StateSet(m.and(&s.0, &self.enabled)?);
+        if from.is_empty() {
+            return Ok(None);
+        }
+        self.post(m, &from).map(Some)
+    }
+
     /// [`Partition::post`] by the relational product, whatever the update:
     /// the clusters are conjoined in order, each written slot's current
     /// copy quantified after the last cluster that reads it.
@@ -144,17 +162,9 @@ impl Relation {
         let small = s.0.has_at_most_nodes(SMALL_SET_NODES);
         let mut acc = m.ff();
         for p in parts {
-            let from = if small {
-                let from = StateSet(m.and(&s.0, &p.enabled)?);
-                if from.is_empty() {
-                    continue;
-                }
-                from
-            } else {
-                s.clone()
-            };
-            let img = p.post(m, &from)?;
-            acc = m.or(&acc, &img.0)?;
+            if let Some(img) = p.post_tested(m, s, small)? {
+                acc = m.or(&acc, &img.0)?;
+            }
         }
         Ok(StateSet(acc))
     }

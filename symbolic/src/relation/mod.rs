@@ -53,12 +53,16 @@
 //!   one is used is [`PreImage`].
 //!
 //! Time passing alone, any number of ticks, takes one image per power of
-//! two of the tick ([`TickPowers`]).
+//! two of the tick ([`TickPowers`]). A partition that overwrites bits it
+//! never reads takes its image from the frontier with those bits
+//! quantified, which breadth-first searches carry along ([`BlindWrites`]).
 
+mod blind;
 mod build;
 mod delay;
 mod image;
 
+pub use blind::{BlindWrites, Projections, Used, BLIND_FRONTIER_NODES};
 pub use build::build_relation;
 pub use delay::TickPowers;
 pub use image::{PreImage, CLUSTER_NODES, RANGE_REACH_NODES, SMALL_SET_NODES};
