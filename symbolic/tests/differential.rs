@@ -47,8 +47,8 @@ const CASES: u64 = 500;
 /// (the oracle) and the symbolic one with [`symbolic_options`]`(alternative)`
 /// — with the alternative options, also with delay-closed reachability
 /// ([`Reachability::DelayClosed`]) and the default options' breadth-first
-/// search, both with the blind writers' projections on every frontier
-/// ([`SymbolicOptions::blind_frontier_nodes`]) — and, when it is compiled in
+/// search, both with the blind writers' projections on small frontiers
+/// too ([`SymbolicOptions::blind_frontier_nodes`]) — and, when it is compiled in
 /// (`--features biodivine`), the symbolic one on the second BDD backend too. The oracle is [`FreshPerQuery`] with the
 /// default symbolic options (`alternative` false), so that no answer of
 /// any engine may depend on the questions asked before it, and one
@@ -78,7 +78,8 @@ fn engines(options: &Options, alternative: bool) -> Vec<Engine> {
     }];
     let mut configs = vec![("symbolic", symbolic.clone())];
     if alternative {
-        // Both with projections for the blind writers on every frontier.
+        // Projections for the blind writers on every frontier, and on
+        // frontiers of more than 64 nodes (now on, now off).
         configs.push((
             "symbolic, delay-closed",
             symbolic
@@ -88,7 +89,7 @@ fn engines(options: &Options, alternative: bool) -> Vec<Engine> {
         ));
         configs.push((
             "symbolic, breadth-first, blind writers' projections",
-            symbolic_options(false).blind_frontier_nodes(0),
+            symbolic_options(false).blind_frontier_nodes(64),
         ));
     }
     if Backend::Biodivine.is_compiled_in() {

@@ -46,13 +46,14 @@ fn all_options() -> Vec<SymbolicOptions> {
         SymbolicOptions::new()
             .pre_image(PreImage::Substitution)
             .reachability(Reachability::Chaining),
-        // Projections for the blind writers on every frontier, however small.
+        // Projections for the blind writers on every frontier, and on
+        // frontiers of more than 64 nodes (now on, now off).
         SymbolicOptions::new()
             .pre_image(PreImage::Relational)
             .blind_frontier_nodes(0),
         SymbolicOptions::new()
             .reachability(Reachability::DelayClosed)
-            .blind_frontier_nodes(0),
+            .blind_frontier_nodes(64),
     ];
     if Backend::Biodivine.is_compiled_in() {
         v.push(SymbolicOptions::new().backend(Backend::Biodivine));

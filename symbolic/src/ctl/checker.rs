@@ -42,8 +42,9 @@ pub struct SymbolicOptions {
     pub reachability: Reachability,
     /// Breadth-first frontiers (of [`Reachability::Bfs`] and
     /// [`Reachability::DelayClosed`]) of more than this many BDD nodes give
-    /// the partitions that overwrite bits they never read their images from
-    /// projections ([`BlindWrites`]): the same layers, found 2× faster on
+    /// the partitions that overwrite bits they never read (Fischer's `id`
+    /// writes) their images from projections of the frontier without those
+    /// bits (see [`crate::relation`]): the same layers, found 2× faster on
     /// Fischer's protocol at N = 10; on small frontiers the projections
     /// cost more than they save. 0 uses them always, `usize::MAX` never.
     pub blind_frontier_nodes: usize,
@@ -53,7 +54,9 @@ pub struct SymbolicOptions {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 #[non_exhaustive]
 pub enum Reachability {
-    /// Breadth-first, one image of the whole frontier per layer: the layers
+    /// Breadth-first, one image of the whole frontier per layer (the blind
+    /// writers' from its projections, see
+    /// [`SymbolicOptions::blind_frontier_nodes`]): the layers
     /// are exact distances, kept for the witnesses of later queries, and
     /// the first faulting layer gives the fault closest to the initial
     /// state directly. The default: on Fischer it beats chaining (see
@@ -511,9 +514,9 @@ fn delay_closed(
         if !frontier.intersect(m, &fault)?.is_empty() {
             return Ok(None);
         }
-        let (moved, used) = blind.post_actions(m, rel, &frontier, projections.take())?;
-        projections = match used {
-            Some(u) => Some(u.next.map(|p| delays.close(m, p))?),
+        let (moved, carried) = blind.post_actions(m, rel, &frontier, projections.take())?;
+        projections = match carried {
+            Some(c) => Some(c.next.map(|p| delays.close(m, p))?),
             None => None,
         };
         // Closing the whole image: on Fischer 7 % faster than closing
@@ -547,8 +550,6 @@ fn reachability(
     let mut all = init.clone();
     let mut frontier = init.clone();
     let mut layers = vec![init.clone()];
-    let blind = BlindWrites::new(m, rel, options.blind_frontier_nodes)?;
-    let mut projections = None;
     let mut done = false;
     let found = match options.reachability {
         Reachability::Bfs => None,
@@ -566,6 +567,8 @@ fn reachability(
     }
     // `done`: another strategy found the whole reachable set, free of faults.
     if !done {
+        let blind = BlindWrites::new(m, rel, options.blind_frontier_nodes)?;
+        let mut projections = None;
         loop {
             // `done` is set only before the loop; it ends by `break` or `return`.
             let k = layers.len() - 1;
@@ -584,11 +587,11 @@ fn reachability(
                 });
             }
             let tick = std::slice::from_ref(rel.tick());
-            let (moved, used) = blind.post_actions(m, rel, &frontier, projections.take())?;
-            if let Some(u) = used {
+            let (moved, carried) = blind.post_actions(m, rel, &frontier, projections.take())?;
+            if let Some(c) = carried {
                 // The tick commutes with the projections (see `BlindWrites`).
-                let ticked = u.proj.map(|p| rel.post_of(m, tick, p))?;
-                projections = Some(u.next.union(m, &ticked)?);
+                let ticked = c.proj.map(|p| rel.post_of(m, tick, p))?;
+                projections = Some(c.next.union(m, &ticked)?);
             }
             let img = moved.union(m, &rel.post_of(m, tick, &frontier)?)?;
             // United first, subtracted after: `grown` and `all` share every

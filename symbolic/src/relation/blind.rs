@@ -18,12 +18,17 @@
 //! and the blind writers take their images from `P_B`. Every state of `P_B`
 //! agrees off `B` with a reached state, whose image it shares, so the images
 //! gain only reached states and the layers are unchanged: the search finds
-//! exactly the sets it finds without projections. The next projection
-//! comes from the images rather than from the next frontier: `∃B` of each
-//! action image, which is small (a blind writer's image has `B` constant),
-//! united, and then time passing applied to it, which commutes with `∃B`
-//! because the tick neither reads nor writes `B` (bits the tick touches are
-//! never in a `B`).
+//! exactly the sets it finds without projections.
+//!
+//! The next projection comes from the images, not from the next frontier
+//! (quantifying the frontier is the very union of cofactors to avoid; done
+//! once per layer for all blind writers it was 10 % slower than not at
+//! all): `∃B` of each action image, which is small for a blind writer (its
+//! image has `B` constant), united; then time passing. A delay-closed layer
+//! closes that projection under time passing; a one-tick layer adds the
+//! tick's image of the previous projection. Both commute with `∃B`, because
+//! the tick neither reads nor writes `B` (bits the tick touches are never in
+//! a `B`).
 
 use super::{Relation, StateSet, SMALL_SET_NODES};
 use crate::bdd::{Bdd, BddError, Manager, VarSet};
@@ -34,6 +39,11 @@ use crate::bdd::{Bdd, BddError, Manager, VarSet};
 /// interleaving variant, thousands of thin layers, took 40 % longer to
 /// reach with them), and pay from Fischer's N = 7 on.
 pub const BLIND_FRONTIER_NODES: usize = 10_000;
+
+/// At most this many distinct `B`s get projections: each costs one `∃B` of
+/// every action image per layer. A partition with another `B` takes the
+/// plain image.
+const MAX_GROUPS: usize = 4;
 
 /// The blind writers of a relation's action partitions, grouped by the bits
 /// `B` they overwrite unread.
@@ -56,6 +66,14 @@ impl BlindWrites {
     /// condition nor the tick (its condition, relation and clocks) reads;
     /// used on frontiers of more than `threshold` nodes.
     pub fn new(m: &Manager, rel: &Relation, threshold: usize) -> Result<BlindWrites, BddError> {
+        let mut none = BlindWrites {
+            groups: Vec::new(),
+            group_of: Vec::new(),
+            threshold,
+        };
+        if threshold == usize::MAX {
+            return Ok(none);
+        }
         let tick = rel.tick();
         let mut touched_by_tick = m.support(&tick.enabled)?;
         for c in &tick.clusters {
@@ -81,19 +99,18 @@ impl BlindWrites {
                 continue;
             }
             let g = match groups.iter().position(|b| b.vars() == blind.as_slice()) {
-                Some(g) => g,
-                None => {
+                Some(g) => Some(g),
+                None if groups.len() < MAX_GROUPS => {
                     groups.push(m.var_set(&blind)?);
-                    groups.len() - 1
+                    Some(groups.len() - 1)
                 }
+                None => None,
             };
-            group_of.push(Some(g));
+            group_of.push(g);
         }
-        Ok(BlindWrites {
-            groups,
-            group_of,
-            threshold,
-        })
+        none.groups = groups;
+        none.group_of = group_of;
+        Ok(none)
     }
 
     /// Whether no action partition is a blind writer.
@@ -124,7 +141,7 @@ impl BlindWrites {
         rel: &Relation,
         frontier: &StateSet,
         proj: Option<Projections>,
-    ) -> Result<(StateSet, Option<Used>), BddError> {
+    ) -> Result<(StateSet, Option<Carried>), BddError> {
         if self.is_empty() || frontier.0.has_at_most_nodes(self.threshold) {
             return Ok((rel.post_of(m, rel.actions(), frontier)?, None));
         }
@@ -133,7 +150,7 @@ impl BlindWrites {
             None => self.project(m, frontier)?,
         };
         let (image, next) = self.projected_images(m, rel, frontier, &proj)?;
-        Ok((image, Some(Used { proj, next })))
+        Ok((image, Some(Carried { proj, next })))
     }
 
     /// The image of `frontier` through every action partition, the blind
@@ -166,8 +183,9 @@ impl BlindWrites {
     }
 }
 
-/// The projections an image used, and those of the image.
-pub struct Used {
+/// The projections a layer's images used, and those of its action image:
+/// what the next layer's projections are made of.
+pub struct Carried {
     /// The frontier's projections the blind writers took their images from.
     pub proj: Projections,
     /// `∃B` of the action image, for each group.
@@ -205,7 +223,7 @@ mod tests {
     use crate::bdd::{BddOptions, Manager};
     use crate::encode::{Encoding, Layout, OrderHint, SlotId};
     use crate::model::Network;
-    use crate::relation::{build_relation, Relation, StateSet};
+    use crate::relation::{build_relation, Relation, StateSet, TickPowers};
     use crate::semantics::Semantics;
     use crate::testing::{gen_case, GenConfig};
 
@@ -236,27 +254,52 @@ mod tests {
         }
     }
 
-    /// Breadth-first layers (one tick a step) with the blind writers'
-    /// images taken from the projections, against the plain layers; the
-    /// projections checked against their bounds at every layer. Every
-    /// frontier counts as large here. Returns whether `rel` has blind
-    /// writers.
-    fn same_layers(m: &Manager, rel: &Relation, what: &str) -> bool {
+    /// Breadth-first layers, one tick a step or (`closed`) delay-closed,
+    /// with the blind writers' images from the projections
+    /// ([`BlindWrites::post_actions`], every frontier counting as large),
+    /// against the plain layers; the projections checked against their
+    /// bounds at every layer. Returns whether `rel` has blind writers.
+    fn same_layers(m: &Manager, rel: &Relation, closed: bool, what: &str) -> bool {
         let blind = BlindWrites::new(m, rel, 0).unwrap();
         let tick = std::slice::from_ref(rel.tick());
-        let mut all = StateSet(rel.initial.clone());
+        let powers = TickPowers::new(m, rel.tick()).unwrap();
+        if closed && powers.is_none() {
+            return false;
+        }
+        let pass = |s: &StateSet| match (&powers, closed) {
+            (Some(p), true) => p.close(m, s).unwrap(),
+            _ => s.clone(),
+        };
+        let mut all = pass(&StateSet(rel.initial.clone()));
         let mut frontier = all.clone();
-        let mut proj = blind.project(m, &frontier).unwrap();
+        let mut proj = None;
         for layer in 0..60 {
             let what = format!("{what}, layer {layer}");
-            assert_between(m, &blind, &proj, &frontier, &all, &what);
-            let plain = rel.post_of(m, &rel.partitions, &frontier).unwrap();
-            let (moved, next) = blind.projected_images(m, rel, &frontier, &proj).unwrap();
-            let ticked = proj.map(|p| rel.post_of(m, tick, p)).unwrap();
-            proj = next.union(m, &ticked).unwrap();
-            let img = moved
-                .union(m, &rel.post_of(m, tick, &frontier).unwrap())
-                .unwrap();
+            if let Some(p) = &proj {
+                assert_between(m, &blind, p, &frontier, &all, &what);
+            }
+            let plain = if closed {
+                pass(&rel.post_of(m, rel.actions(), &frontier).unwrap())
+            } else {
+                rel.post_of(m, &rel.partitions, &frontier).unwrap()
+            };
+            let (moved, carried) = blind.post_actions(m, rel, &frontier, proj.take()).unwrap();
+            assert_eq!(carried.is_some(), !blind.is_empty(), "{what}");
+            let img = if closed {
+                pass(&moved)
+            } else {
+                moved
+                    .union(m, &rel.post_of(m, tick, &frontier).unwrap())
+                    .unwrap()
+            };
+            if let Some(c) = carried {
+                proj = Some(if closed {
+                    c.next.map(|p| Ok(pass(p))).unwrap()
+                } else {
+                    let ticked = c.proj.map(|p| rel.post_of(m, tick, p)).unwrap();
+                    c.next.union(m, &ticked).unwrap()
+                });
+            }
             // The blind images may add reached states, never others.
             assert!(
                 plain.is_subset(m, &img).unwrap(),
@@ -285,10 +328,16 @@ mod tests {
                 continue;
             };
             compared += 1;
-            if same_layers(&enc.manager, &rel, &format!("seed {seed}")) {
+            let mut blind = false;
+            for closed in [false, true] {
+                let what = format!("seed {seed}, delay-closed {closed}");
+                blind |= same_layers(&enc.manager, &rel, closed, &what);
+            }
+            if blind {
                 with_blind += 1;
             }
         }
+        eprintln!("{with_blind} of {compared} networks with blind writers");
         assert!(compared >= 200, "only {compared} networks built");
         assert!(
             with_blind >= 30,
@@ -319,7 +368,10 @@ mod tests {
                 .unwrap();
             let id = enc.layout.current_vars_of(&[SlotId(id as u32)]);
             assert_eq!(blind.groups[0].vars(), id.as_slice());
-            assert!(same_layers(m, &rel, &format!("reduced {reduced}")));
+            for closed in [false, true] {
+                let what = format!("reduced {reduced}, delay-closed {closed}");
+                assert!(same_layers(m, &rel, closed, &what));
+            }
         }
     }
 }

@@ -53,16 +53,24 @@
 //!   one is used is [`PreImage`].
 //!
 //! Time passing alone, any number of ticks, takes one image per power of
-//! two of the tick ([`TickPowers`]). A partition that overwrites bits it
-//! never reads takes its image from the frontier with those bits
-//! quantified, which breadth-first searches carry along ([`BlindWrites`]).
+//! two of the tick ([`TickPowers`]).
+//!
+//! A partition with a constant update that overwrites bits `B` it never
+//! reads (Fischer's `id = pid`) has the same image from `S` as from `∃B. S`.
+//! Breadth-first searches carry, beside each large frontier `F`, a
+//! *projection* `P_B` with `∃B. F ⊆ P_B ⊆ ∃B. reached`, made from the
+//! previous layer's images rather than by quantifying `F` (which unites
+//! `F`'s cofactors by `B`, the bulk of such an image), and take those
+//! partitions' images from it. The layers are exactly those found without
+//! (see `SymbolicOptions::blind_frontier_nodes`).
 
 mod blind;
 mod build;
 mod delay;
 mod image;
 
-pub use blind::{BlindWrites, Projections, Used, BLIND_FRONTIER_NODES};
+pub(crate) use blind::BlindWrites;
+pub use blind::BLIND_FRONTIER_NODES;
 pub use build::build_relation;
 pub use delay::TickPowers;
 pub use image::{PreImage, CLUSTER_NODES, RANGE_REACH_NODES, SMALL_SET_NODES};
