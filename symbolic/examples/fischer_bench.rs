@@ -17,12 +17,13 @@
 //! space), `FISCHER_THREADS=n` gives OxiDD `n` worker threads (default 1),
 //! `FISCHER_NODES_LOG2=n` a node budget of 2^n (default 2^24).
 //!
-//! The fastest configuration measured (docs/performance.md, session 6):
+//! The fastest configuration measured (docs/performance.md, session 7:
+//! N = 10 in 7.7 s, N = 14 in 39 s):
 //!
 //! ```text
-//! FISCHER_ACTIVE=1 FISCHER_REACH_ONLY=1 FISCHER_THREADS=2 FISCHER_NODES_LOG2=26 \
+//! FISCHER_ACTIVE=1 FISCHER_REACH_ONLY=1 FISCHER_THREADS=2 FISCHER_NODES_LOG2=27 \
 //!   FISCHER_CACHE_LOG2=24 \
-//!   cargo run -p clocksmith-symbolic --release --example fischer_bench -- 60 11 auto delays
+//!   cargo run -p clocksmith-symbolic --release --example fischer_bench -- 60 14 auto delays
 //! ```
 
 use clocksmith_symbolic::check::{Checker, Options};

@@ -503,7 +503,7 @@ fn delay_closed(
         return Ok(None);
     };
     let fault = StateSet::from_bdd(rel.fault.clone());
-    let blind = BlindWrites::new(m, rel, blind_frontier_nodes)?;
+    let mut blind = BlindWrites::new(blind_frontier_nodes);
     let mut all = delays.close(m, init)?;
     let mut frontier = all.clone();
     let mut projections = None;
@@ -514,10 +514,12 @@ fn delay_closed(
         if !frontier.intersect(m, &fault)?.is_empty() {
             return Ok(None);
         }
-        let (moved, carried) = blind.post_actions(m, rel, &frontier, projections.take())?;
-        projections = match carried {
-            Some(c) => Some(c.next.map(|p| delays.close(m, p))?),
-            None => None,
+        let moved = match blind.post_actions(m, rel, &frontier, projections.take())? {
+            Some((moved, carried)) => {
+                projections = Some(carried.next.map(|p| delays.close(m, p))?);
+                moved
+            }
+            None => rel.post_of(m, rel.actions(), &frontier)?,
         };
         // Closing the whole image: on Fischer 7 % faster than closing
         // only its states not found before (`all` is closed already), the
@@ -567,7 +569,7 @@ fn reachability(
     }
     // `done`: another strategy found the whole reachable set, free of faults.
     if !done {
-        let blind = BlindWrites::new(m, rel, options.blind_frontier_nodes)?;
+        let mut blind = BlindWrites::new(options.blind_frontier_nodes);
         let mut projections = None;
         loop {
             // `done` is set only before the loop; it ends by `break` or `return`.
@@ -586,14 +588,16 @@ fn reachability(
                     count: OnceCell::new(),
                 });
             }
-            let tick = std::slice::from_ref(rel.tick());
-            let (moved, carried) = blind.post_actions(m, rel, &frontier, projections.take())?;
-            if let Some(c) = carried {
-                // The tick commutes with the projections (see `BlindWrites`).
-                let ticked = c.proj.map(|p| rel.post_of(m, tick, p))?;
-                projections = Some(c.next.union(m, &ticked)?);
-            }
-            let img = moved.union(m, &rel.post_of(m, tick, &frontier)?)?;
+            let img = match blind.post_actions(m, rel, &frontier, projections.take())? {
+                Some((moved, carried)) => {
+                    // The tick commutes with the projections (see `BlindWrites`).
+                    let tick = std::slice::from_ref(rel.tick());
+                    let ticked = carried.proj.map(|p| rel.post_of(m, tick, p))?;
+                    projections = Some(carried.next.union(m, &ticked)?);
+                    moved.union(m, &rel.post_of(m, tick, &frontier)?)?
+                }
+                None => rel.post_of(m, &rel.partitions, &frontier)?,
+            };
             // United first, subtracted after: `grown` and `all` share every
             // node off the new states' paths, and `grown ∖ all` stops at
             // each shared node, where `img ∖ all` walks two unrelated

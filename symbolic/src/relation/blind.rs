@@ -45,35 +45,78 @@ pub const BLIND_FRONTIER_NODES: usize = 10_000;
 /// plain image.
 const MAX_GROUPS: usize = 4;
 
+/// The projections of a breadth-first search: its blind writers, found at
+/// its first large frontier, and the threshold of "large".
+pub struct BlindWrites {
+    /// Frontiers up to this many nodes take the plain images.
+    threshold: usize,
+    /// The blind writers, once a frontier was large (finding them walks
+    /// every partition's condition, which thin searches on many
+    /// partitions, the line tracer's, notice).
+    writers: Option<Writers>,
+}
+
 /// The blind writers of a relation's action partitions, grouped by the bits
 /// `B` they overwrite unread.
-pub struct BlindWrites {
+struct Writers {
     /// The distinct `B`s, as current copies.
     groups: Vec<VarSet>,
     /// For each action partition, the index of its `B` in `groups`.
     group_of: Vec<Option<usize>>,
-    /// Frontiers up to this many nodes take the plain images.
-    threshold: usize,
 }
 
-/// A frontier's projections, one per group of a [`BlindWrites`], each
-/// between `∃B` of the frontier and `∃B` of the states reached.
+/// A frontier's projections, one per group of blind writers, each between
+/// `∃B` of the frontier and `∃B` of the states reached.
 pub struct Projections(Vec<StateSet>);
 
 impl BlindWrites {
+    /// Projections for frontiers of more than `threshold` nodes.
+    pub fn new(threshold: usize) -> BlindWrites {
+        BlindWrites {
+            threshold,
+            writers: None,
+        }
+    }
+
+    /// If the frontier is large (more nodes than the threshold) and `rel`
+    /// has blind writers: the image of `frontier` through every action
+    /// partition, the blind writers taking theirs from `proj` (made from
+    /// the frontier if `None`), with the projections used and `∃B` of the
+    /// image, the next layer's projections before time passes. `None`
+    /// otherwise: the plain images are the caller's. `rel` must be the same
+    /// relation at every call.
+    pub fn post_actions(
+        &mut self,
+        m: &Manager,
+        rel: &Relation,
+        frontier: &StateSet,
+        proj: Option<Projections>,
+    ) -> Result<Option<(StateSet, Carried)>, BddError> {
+        if frontier.0.has_at_most_nodes(self.threshold) {
+            return Ok(None);
+        }
+        let writers = match self.writers.take() {
+            Some(w) => w,
+            None => Writers::find(m, rel)?,
+        };
+        let writers = self.writers.insert(writers);
+        if writers.groups.is_empty() {
+            return Ok(None);
+        }
+        let proj = match proj {
+            Some(p) if p.0.len() == writers.groups.len() => p,
+            _ => writers.project(m, frontier)?,
+        };
+        let (image, next) = writers.projected_images(m, rel, frontier, &proj)?;
+        Ok(Some((image, Carried { proj, next })))
+    }
+}
+
+impl Writers {
     /// The blind writers among `rel`'s action partitions: those with a
     /// constant update, for the written bits that neither their enabling
-    /// condition nor the tick (its condition, relation and clocks) reads;
-    /// used on frontiers of more than `threshold` nodes.
-    pub fn new(m: &Manager, rel: &Relation, threshold: usize) -> Result<BlindWrites, BddError> {
-        let mut none = BlindWrites {
-            groups: Vec::new(),
-            group_of: Vec::new(),
-            threshold,
-        };
-        if threshold == usize::MAX {
-            return Ok(none);
-        }
+    /// condition nor the tick (its condition, relation and clocks) reads.
+    fn find(m: &Manager, rel: &Relation) -> Result<Writers, BddError> {
         let tick = rel.tick();
         let mut touched_by_tick = m.support(&tick.enabled)?;
         for c in &tick.clusters {
@@ -108,49 +151,17 @@ impl BlindWrites {
             };
             group_of.push(g);
         }
-        none.groups = groups;
-        none.group_of = group_of;
-        Ok(none)
-    }
-
-    /// Whether no action partition is a blind writer.
-    pub fn is_empty(&self) -> bool {
-        self.groups.is_empty()
+        Ok(Writers { groups, group_of })
     }
 
     /// The projections of `s` itself, `∃B. s` for each group.
-    pub fn project(&self, m: &Manager, s: &StateSet) -> Result<Projections, BddError> {
+    fn project(&self, m: &Manager, s: &StateSet) -> Result<Projections, BddError> {
         let sets = self
             .groups
             .iter()
             .map(|b| m.exists(&s.0, b).map(StateSet))
             .collect::<Result<_, _>>()?;
         Ok(Projections(sets))
-    }
-
-    /// The image of `frontier` through every action partition. If the
-    /// frontier is large (more nodes than the threshold) and
-    /// there are blind writers, they take their images from `proj` (made
-    /// from the frontier if `None`), and the projections used come back
-    /// with `∃B` of the image: the next layer's projections before time
-    /// passes. Otherwise the images are the plain ones and no projections
-    /// come back.
-    pub fn post_actions(
-        &self,
-        m: &Manager,
-        rel: &Relation,
-        frontier: &StateSet,
-        proj: Option<Projections>,
-    ) -> Result<(StateSet, Option<Carried>), BddError> {
-        if self.is_empty() || frontier.0.has_at_most_nodes(self.threshold) {
-            return Ok((rel.post_of(m, rel.actions(), frontier)?, None));
-        }
-        let proj = match proj {
-            Some(p) => p,
-            None => self.project(m, frontier)?,
-        };
-        let (image, next) = self.projected_images(m, rel, frontier, &proj)?;
-        Ok((image, Some(Carried { proj, next })))
     }
 
     /// The image of `frontier` through every action partition, the blind
@@ -165,10 +176,8 @@ impl BlindWrites {
         let mut image = m.ff();
         let mut next: Vec<Bdd> = vec![m.ff(); self.groups.len()];
         for (p, group) in rel.actions().iter().zip(&self.group_of) {
-            let from = match group {
-                Some(g) => &proj.0[*g],
-                None => frontier,
-            };
+            // (The frontier itself would do too, only slower.)
+            let from = group.and_then(|g| proj.0.get(g)).unwrap_or(frontier);
             let small = from.0.has_at_most_nodes(SMALL_SET_NODES);
             let Some(img) = p.post_tested(m, from, small)? else {
                 continue;
@@ -219,7 +228,7 @@ impl Projections {
 
 #[cfg(all(test, feature = "testing"))]
 mod tests {
-    use super::{BlindWrites, Projections};
+    use super::{BlindWrites, Projections, Writers};
     use crate::bdd::{BddOptions, Manager};
     use crate::encode::{Encoding, Layout, OrderHint, SlotId};
     use crate::model::Network;
@@ -240,7 +249,7 @@ mod tests {
     /// Asserts `∃B. frontier ⊆ P_B ⊆ ∃B. reached` for every group.
     fn assert_between(
         m: &Manager,
-        blind: &BlindWrites,
+        blind: &Writers,
         proj: &Projections,
         frontier: &StateSet,
         reached: &StateSet,
@@ -260,7 +269,8 @@ mod tests {
     /// against the plain layers; the projections checked against their
     /// bounds at every layer. Returns whether `rel` has blind writers.
     fn same_layers(m: &Manager, rel: &Relation, closed: bool, what: &str) -> bool {
-        let blind = BlindWrites::new(m, rel, 0).unwrap();
+        let writers = Writers::find(m, rel).unwrap();
+        let mut blind = BlindWrites::new(0);
         let tick = std::slice::from_ref(rel.tick());
         let powers = TickPowers::new(m, rel.tick()).unwrap();
         if closed && powers.is_none() {
@@ -276,15 +286,19 @@ mod tests {
         for layer in 0..60 {
             let what = format!("{what}, layer {layer}");
             if let Some(p) = &proj {
-                assert_between(m, &blind, p, &frontier, &all, &what);
+                assert_between(m, &writers, p, &frontier, &all, &what);
             }
             let plain = if closed {
                 pass(&rel.post_of(m, rel.actions(), &frontier).unwrap())
             } else {
                 rel.post_of(m, &rel.partitions, &frontier).unwrap()
             };
-            let (moved, carried) = blind.post_actions(m, rel, &frontier, proj.take()).unwrap();
-            assert_eq!(carried.is_some(), !blind.is_empty(), "{what}");
+            let used = blind.post_actions(m, rel, &frontier, proj.take()).unwrap();
+            assert_eq!(used.is_some(), !writers.groups.is_empty(), "{what}");
+            let (moved, carried) = match used {
+                Some((moved, carried)) => (moved, Some(carried)),
+                None => (rel.post_of(m, rel.actions(), &frontier).unwrap(), None),
+            };
             let img = if closed {
                 pass(&moved)
             } else {
@@ -313,7 +327,7 @@ mod tests {
             frontier = grown.minus(m, &all).unwrap();
             all = grown;
         }
-        !blind.is_empty()
+        !writers.groups.is_empty()
     }
 
     /// On random networks, the searches with and without projections find
@@ -357,7 +371,7 @@ mod tests {
             }
             let (enc, rel) = encoded(&net).unwrap();
             let m = &enc.manager;
-            let blind = BlindWrites::new(m, &rel, 0).unwrap();
+            let blind = Writers::find(m, &rel).unwrap();
             assert_eq!(blind.groups.len(), 1);
             assert_eq!(blind.group_of.iter().flatten().count(), 6);
             let id = enc
