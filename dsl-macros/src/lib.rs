@@ -4,13 +4,16 @@
 //! The crate is a pipeline: `parse` reads the tokens into a
 //! span-carrying tree (`ast`), `validate` checks all it can and collects
 //! every error, and `lower` emits calls of the public builder API
-//! (`clocksmith::__private` re-exports what they need). On errors the macro
+//! (`clocksmith::__private` re-exports what they need). When parsing fails
+//! at an UPPAAL spelling (`:=`, `x++`, `int[lo,hi]`), `habits` says how
+//! `network!` writes it. On errors the macro
 //! emits the errors and a stub of the right type, so that only the root
 //! errors are shown.
 //!
 //! The crate has no features.
 
 mod ast;
+mod habits;
 mod lower;
 mod parse;
 mod validate;
@@ -28,9 +31,10 @@ pub fn network(input: TokenStream) -> TokenStream {
 
 /// The whole pipeline: parse, validate, lower (or the errors and a stub).
 fn expand(input: proc_macro2::TokenStream) -> proc_macro2::TokenStream {
-    let net = match syn::parse2::<ast::Network>(input) {
+    let net = match syn::parse2::<ast::Network>(input.clone()) {
         Ok(net) => net,
-        Err(e) => return lower::stub(e),
+        // A parse error at an UPPAAL spelling is reported as that habit.
+        Err(e) => return lower::stub(habits::combine(habits::scan(&input)).unwrap_or(e)),
     };
     match validate::network(&net) {
         Ok(checked) => lower::network(&net, &checked),

@@ -91,6 +91,31 @@ fn mistakes_become_compile_errors() {
     }
 }
 
+#[test]
+fn uppaal_habits_get_the_network_spelling() {
+    let edge = |update: &str| {
+        format!("var n: 0..=3 = 0; automaton A {{ init location L; edge L -> L {{ update: {{ {update} }} }} }}")
+    };
+    let cases = [
+        (edge("n := 1;"), "`:=` is UPPAAL's assignment"),
+        (edge("n++;"), "write `x += 1` as a statement"),
+        (edge("n--;"), "write `x -= 1` as a statement"),
+        (
+            "var n: int[0,3] = 0;".to_string(),
+            "writes the range itself",
+        ),
+    ];
+    for (src, message) in cases {
+        let out = expand_str(&src).unwrap();
+        assert!(out.contains(message), "{src}: {out}");
+        assert!(out.contains("__private :: stub ()"), "{src}: {out}");
+    }
+    // Valid Rust with the same characters is left alone.
+    let fine = edge("n = 2 - -1;");
+    let out = expand_str(&fine).unwrap();
+    assert!(!out.contains("compile_error"), "{out}");
+}
+
 /// A small deterministic generator (xorshift), to avoid a dependency.
 struct Rng(u64);
 
