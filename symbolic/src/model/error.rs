@@ -214,9 +214,11 @@ pub enum ModelError {
         /// What is wrong.
         message: String,
     },
-    /// A clock compared with a bound whose largest value cannot be determined.
+    /// A clock compared with a bound whose largest value is not known to be
+    /// below 2^31 (clocks count integer ticks up to their largest constant).
     #[error(
-        "{at}: the bound of `{constraint}` is unbounded; clocks need a known largest constant"
+        "{at}: clock `{constraint}` is compared with a bound that may reach 2^31 or more; \
+         clocks count integer ticks up to their largest constant, which must be below 2^31"
     )]
     UnboundedClockBound {
         /// Where.

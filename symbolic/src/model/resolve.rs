@@ -396,7 +396,8 @@ impl<'a> Resolver<'a> {
 
     /// Expands `forall`, `exists` or `sum` over its constant range: `body`
     /// with `var` replaced by each value, combined by `&&`, `||` or `+` in a
-    /// balanced tree (so that a long range makes a shallow expression).
+    /// balanced tree (so that a long range makes a shallow expression). The
+    /// terms of a `sum` may be booleans, which count as 1 and 0.
     fn quantified(
         &mut self,
         e: &ast::Expr,
@@ -450,9 +451,16 @@ impl<'a> Resolver<'a> {
             for v in lo..=hi {
                 let instance = substitute(body, var, v);
                 let (r, t) = self.expr(&instance)?;
-                if t != ty {
-                    return Err(self.mismatch(ty, t, body));
-                }
+                let r = match (quantifier, t) {
+                    // UPPAAL counts with `sum`: a boolean term adds 1 where it holds.
+                    (ast::Quantifier::Sum, Type::Bool) => Expr::Cond(
+                        Box::new(r),
+                        Box::new(Expr::Const(1)),
+                        Box::new(Expr::Const(0)),
+                    ),
+                    _ if t != ty => return Err(self.mismatch(ty, t, body)),
+                    _ => r,
+                };
                 terms.push(r);
             }
         }

@@ -179,11 +179,13 @@ fn quantifiers_import_and_check_as_their_expansions() {
 #[test]
 fn quantified_mutual_exclusion_matches_the_pairwise_query() {
     let query = "A[] forall (i : int[1, 3]) forall (j : int[1, 3]) P(i).cs && P(j).cs imply i == j";
+    // UPPAAL's symmetry demo counts the processes in `cs`: booleans sum as 0 and 1.
+    let count = "A[] sum (i : int[1, 3]) P(i).cs <= 1";
     for weak in [false, true] {
         let net = clocksmith_symbolic::models::fischer(3, 2, weak).unwrap();
         let pairwise = clocksmith_symbolic::models::fischer_mutex_query(3);
-        let (_, verdicts) = answers(&net, &[query, &pairwise]);
-        assert_eq!(verdicts, [!weak, !weak], "weak: {weak}");
+        let (_, verdicts) = answers(&net, &[query, count, &pairwise]);
+        assert_eq!(verdicts, [!weak, !weak, !weak], "weak: {weak}");
     }
     // The demo's query, over a typedef, in an imported model.
     let m = model("fischer.xml");
