@@ -180,7 +180,7 @@ fn quantifiers_import_and_check_as_their_expansions() {
 fn quantified_mutual_exclusion_matches_the_pairwise_query() {
     let query = "A[] forall (i : int[1, 3]) forall (j : int[1, 3]) P(i).cs && P(j).cs imply i == j";
     // UPPAAL's symmetry demo counts the processes in `cs`: booleans sum as 0 and 1.
-    let count = "A[] sum (i : int[1, 3]) P(i).cs <= 1";
+    let count = "A[] (sum (i : int[1, 3]) P(i).cs) <= 1";
     for weak in [false, true] {
         let net = clocksmith_symbolic::models::fischer(3, 2, weak).unwrap();
         let pairwise = clocksmith_symbolic::models::fischer_mutex_query(3);
