@@ -7,7 +7,7 @@ use crate::common;
 use clocksmith_symbolic::check::Checker;
 use clocksmith_symbolic::explicit::ExplicitChecker;
 use clocksmith_symbolic::format::{uppaal, ImportError, Model};
-use clocksmith_symbolic::model::Network;
+use clocksmith_symbolic::model::{Expr, Network};
 use clocksmith_symbolic::symbolic::SymbolicChecker;
 
 fn model(file: &str) -> Model {
@@ -747,14 +747,22 @@ fn fischer_round_trips() {
             "A[] not deadlock",
         ],
     );
+    // `P(1)`, `P(2)`, `P(3)` are the template `P` again, under their names:
+    // the queries are written unchanged, and read back they name the same
+    // processes.
+    assert!(xml.contains("<system>system P;</system>"), "{xml}");
     assert!(
-        xml.contains("<system>system P_1, P_2, P_3;</system>"),
+        xml.contains("<parameter>const int[1,3] p1</parameter>"),
         "{xml}"
     );
     assert!(
-        xml.contains("<formula>A[] not (P_1.cs and P_2.cs)</formula>"),
+        xml.contains("<formula>A[] not (P(1).cs and P(2).cs)</formula>"),
         "{xml}"
     );
+    let back = uppaal::import(&xml).unwrap();
+    let names =
+        |n: &Network| -> Vec<String> { n.processes().iter().map(|p| p.name.clone()).collect() };
+    assert_eq!(names(&back.network), names(&net));
     let weak = common::fischer(2, 2, true);
     round_trip(
         &weak,
@@ -777,6 +785,52 @@ fn fischer_round_trips() {
         &net,
         &["E<> P.b", "A[] (P.a imply P.x <= 3)", "E<> P.b && P.x == 1"],
     );
+}
+
+#[test]
+fn templates_with_parameters_keep_their_processes_names_through_export() {
+    // Two parameters, a local variable and an edge that depends on them.
+    let xml = r#"<nta>
+<declaration>int[0,10] total = 0;</declaration>
+<template><name>T</name><parameter>const int[0,1] a, const int[0,2] b</parameter>
+<declaration>int[0,5] k = 0;</declaration>
+<location id="s"><name>S</name></location><location id="d"><name>D</name></location>
+<init ref="s"/>
+<transition><source ref="s"/><target ref="d"/>
+<label kind="guard">k &lt; 1</label><label kind="assignment">k = a + b, total = total + 1</label></transition>
+</template>
+<system>system T;</system>
+<queries><query><formula>E&lt;&gt; T(1, 2).k == 3 &amp;&amp; T(0, 1).D</formula></query>
+<query><formula>A[] total &lt;= 6</formula></query>
+<query><formula>E&lt;&gt; T(0, 0).k == 1</formula></query></queries>
+</nta>"#;
+    let m = uppaal::import(xml).unwrap();
+    let queries: Vec<&str> = m.queries.iter().map(|q| q.text.as_str()).collect();
+    let out = round_trip(&m.network, &queries);
+    assert!(out.contains("<system>system T;</system>"), "{out}");
+    assert!(
+        out.contains("<parameter>const int[0,1] p1, const int[0,2] p2</parameter>"),
+        "{out}"
+    );
+    let back = uppaal::import(&out).unwrap();
+    let names =
+        |n: &Network| -> Vec<String> { n.processes().iter().map(|p| p.name.clone()).collect() };
+    assert_eq!(names(&back.network), names(&m.network));
+    // The queries written for the model run unchanged on the file.
+    assert_eq!(
+        answers(&back.network, &queries),
+        answers(&m.network, &queries)
+    );
+    // Processes named otherwise stay parameterless templates of their own.
+    let xml = xml.replace("system T;", "Lo = T(0, 1); Hi = T(1, 2); system Lo, Hi;");
+    let xml = xml
+        .replace("T(1, 2).k", "Hi.k")
+        .replace("T(0, 1).D", "Lo.D")
+        .replace("T(0, 0).k == 1", "Lo.k == 1");
+    let m = uppaal::import(&xml).unwrap();
+    let queries: Vec<&str> = m.queries.iter().map(|q| q.text.as_str()).collect();
+    let out = round_trip(&m.network, &queries);
+    assert!(out.contains("<system>system Lo, Hi;</system>"), "{out}");
 }
 
 #[test]
@@ -902,7 +956,12 @@ fn random_networks_round_trip() {
             let locations: Vec<_> = n
                 .processes()
                 .iter()
-                .map(|p| (p.locations.len(), p.initial, p.edges.len()))
+                // A template's edge written once per process exists, read
+                // back, in every process, with a guard that is false but in one.
+                .map(|p| {
+                    let live = p.edges.iter().filter(|e| e.guard != Expr::Const(0));
+                    (p.locations.len(), p.initial, live.count())
+                })
                 .collect();
             (vars, clocks, locations)
         };
@@ -992,10 +1051,8 @@ fn exported_files_have_uppaal_structure() {
         .filter(|n| n.is_element())
         .map(|n| n.tag_name().name())
         .collect();
-    assert_eq!(
-        top,
-        ["declaration", "template", "template", "system", "queries"]
-    );
+    // `P(1)` and `P(2)` are the one template `P`.
+    assert_eq!(top, ["declaration", "template", "system", "queries"]);
     for t in nta.children().filter(|n| n.has_tag_name("template")) {
         let order: Vec<&str> = t
             .children()
@@ -1003,17 +1060,21 @@ fn exported_files_have_uppaal_structure() {
             .map(|n| n.tag_name().name())
             .collect();
         // UPPAAL's DTD: name, parameter?, declaration?, location*, init, transition*.
-        let mut expected = vec!["name", "declaration"];
+        let mut expected = vec!["name", "parameter", "declaration"];
         expected.extend(["location"; 4]);
         expected.push("init");
-        expected.extend(["transition"; 5]);
+        // Of Fischer's 5 edges, the 2 that name the process's own id are
+        // written once for each process.
+        expected.extend(["transition"; 7]);
         assert_eq!(order, expected);
         for l in t.children().filter(|n| n.has_tag_name("location")) {
             assert!(l.attribute("id").is_some());
         }
     }
     assert!(
-        xml.contains("<label kind=\"guard\">x &gt; 2 &amp;&amp; id == 1</label>"),
+        xml.contains(
+            "<label kind=\"guard\">p1 == 1 &amp;&amp; (x &gt; 2 &amp;&amp; id == 1)</label>"
+        ),
         "{xml}"
     );
 }

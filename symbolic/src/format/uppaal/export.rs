@@ -1,7 +1,13 @@
 //! A [`Network`] as UPPAAL XML.
 //!
-//! The IR is instantiated per process, so each process becomes a
-//! parameterless template named after it (`P(1)` → `P_1`) and the system
+//! The IR is instantiated per process. Processes that UPPAAL's `system P;`
+//! would make of a template with parameters (`P(1)`, `P(2)`, … for every
+//! argument in a range, see [`Group`]) become that template again, with
+//! `const int[lo,hi]` parameters: what all of them do alike is written once,
+//! an edge in which they differ once per process, guarded by the parameter
+//! values that select it. They keep their names, so queries written for the
+//! network run unchanged on the file. Every other process becomes a
+//! parameterless template named after it (`Q(1)` → `Q_1`), and the system
 //! line lists them all. Names that are not UPPAAL identifiers, or are
 //! UPPAAL keywords, are renamed (a `_` and a number appended where needed),
 //! and queries are translated with the same map. Updates UPPAAL's
@@ -171,19 +177,41 @@ struct Names {
 /// parameters (see [`crate::format::export`]).
 pub fn export(net: &Network, queries: &[&str]) -> Result<String> {
     crate::format::single_initial_state(net, crate::format::Format::Uppaal)?;
-    let names = Names::new(net);
-    let w = Writer { net, names: &names };
+    let mut groups = groups(net);
+    let names = Names::new(net, &mut groups);
+    let mut w = Writer {
+        net,
+        names: &names,
+        grouped: HashMap::new(),
+    };
     let mut out = String::new();
     out.push_str("<?xml version=\"1.0\" encoding=\"utf-8\"?>\n");
     out.push_str("<!DOCTYPE nta PUBLIC '-//Uppaal Team//DTD Flat System 1.1//EN' 'http://www.it.uu.se/research/group/darts/uppaal/flat-1_2.dtd'>\n");
     out.push_str("<nta>\n");
     let globals = w.declarations(None)?;
     writeln!(out, "\t<declaration>{}</declaration>", escape(&globals)).ok();
-    for pid in net.process_ids() {
+    let mut system: Vec<&str> = Vec::new();
+    let mut grouped = HashMap::new();
+    let mut pids = net.process_ids().peekable();
+    while let Some(pid) = pids.next() {
+        let group = groups.iter().find(|g| g.members[0] == pid);
+        if let Some(g) = group {
+            if let Some(text) = w.group_template(g)? {
+                out.push_str(&text);
+                system.push(&g.template);
+                for m in &g.members {
+                    grouped.insert(*m, g.template.clone());
+                }
+                // The other members are written with the first.
+                while pids.next_if(|p| g.members.contains(p)).is_some() {}
+                continue;
+            }
+        }
         out.push_str(&w.template(pid)?);
+        system.push(&names.processes[pid.index()]);
     }
-    let list: Vec<&str> = names.processes.iter().map(String::as_str).collect();
-    writeln!(out, "\t<system>system {};</system>", list.join(", ")).ok();
+    w.grouped = grouped;
+    writeln!(out, "\t<system>system {};</system>", system.join(", ")).ok();
     out.push_str("\t<queries>\n");
     for q in queries {
         let text = w.query(q)?;
@@ -215,7 +243,9 @@ fn escape(s: &str) -> String {
 }
 
 impl Names {
-    fn new(net: &Network) -> Names {
+    /// The names of `net`'s items; a group whose template's name is taken
+    /// (a keyword, say) is dropped, and the others get their parameters' names.
+    fn new(net: &Network, groups: &mut Vec<Group>) -> Names {
         let owner_by_prefix = |name: &str| {
             net.process_ids().find(|p| {
                 name.strip_prefix(net.process(*p).name.as_str())
@@ -268,7 +298,9 @@ impl Names {
             global_map: HashMap::new(),
             local_maps: vec![HashMap::new(); n],
         };
-        // Process (template) names first: they are global identifiers.
+        // Process (template) names first: they are global identifiers; a
+        // group's template keeps its own name, or the group is dropped.
+        groups.retain(|g| global.name(&g.template) == g.template);
         for p in net.processes() {
             names.processes.push(global.name(&p.name));
         }
@@ -361,6 +393,24 @@ impl Names {
                 namer.taken = global.taken.clone();
             }
         }
+        // A group's parameters share its template's scope, in every member.
+        for g in groups.iter_mut() {
+            for k in 0..g.ranges.len() {
+                let mut namer = names.local_namers[g.members[0].index()].clone();
+                let mut name = namer.name(&format!("p{}", k + 1));
+                while g
+                    .members
+                    .iter()
+                    .any(|m| names.local_namers[m.index()].taken.contains(&name))
+                {
+                    name = namer.name(&name);
+                }
+                for m in &g.members {
+                    names.local_namers[m.index()].taken.insert(name.clone());
+                }
+                g.params.push(name);
+            }
+        }
         for (i, p) in net.processes().iter().enumerate() {
             // Locations share the template's scope with its declarations.
             let mut loc = names.local_namers[i].clone();
@@ -387,6 +437,8 @@ enum Slot {
 struct Writer<'a> {
     net: &'a Network,
     names: &'a Names,
+    /// The processes written as members of a group, with its template's name.
+    grouped: HashMap<ProcessId, String>,
 }
 
 impl Writer<'_> {
@@ -925,53 +977,32 @@ impl Writer<'_> {
 
     // -------------------------------------------------------------- templates
 
-    fn template(&self, pid: ProcessId) -> Result<String> {
+    /// The template of one process, as UPPAAL text: its declarations,
+    /// locations and edges. Update functions are left unnamed
+    /// ([`Assign::Function`]), so that two processes' templates compare
+    /// equal when they do the same.
+    fn template_text(&self, pid: ProcessId) -> Result<TemplateText> {
         let net = self.net;
         let p = net.process(pid);
         let n = self.names;
-        let pname = &n.processes[pid.index()];
-        let mut namer = n.local_namers[pid.index()].clone();
-        let mut decls = self.declarations(Some(pid))?;
-        let mut out = String::new();
-        writeln!(out, "\t<template>\n\t\t<name>{}</name>", escape(pname)).ok();
-        let mut body = String::new();
+        let decls = self.declarations(Some(pid))?;
         let empty = Frame::default();
+        let mut locations = Vec::new();
         for (k, l) in p.locations.iter().enumerate() {
-            let (x, y) = (150 * (k as i64 % 6), 150 * (k as i64 / 6));
-            writeln!(
-                body,
-                "\t\t<location id=\"id{}_{k}\" x=\"{x}\" y=\"{y}\">",
-                pid.0
-            )
-            .ok();
-            writeln!(
-                body,
-                "\t\t\t<name x=\"{}\" y=\"{}\">{}</name>",
-                x - 10,
-                y - 34,
-                escape(&n.locations[pid.index()][k])
-            )
-            .ok();
-            if let Some(inv) = &l.invariant {
-                let what = format!("the invariant of {}.{}", p.name, l.name);
-                let text = self.constraint(inv, &empty, &what, true)?;
-                writeln!(
-                    body,
-                    "\t\t\t<label kind=\"invariant\" x=\"{}\" y=\"{}\">{}</label>",
-                    x - 10,
-                    y + 17,
-                    escape(&text)
-                )
-                .ok();
-            }
-            match l.kind {
-                LocationKind::Normal => {}
-                LocationKind::Urgent => body.push_str("\t\t\t<urgent/>\n"),
-                LocationKind::Committed => body.push_str("\t\t\t<committed/>\n"),
-            }
-            body.push_str("\t\t</location>\n");
+            let invariant = match &l.invariant {
+                Some(inv) => {
+                    let what = format!("the invariant of {}.{}", p.name, l.name);
+                    Some(self.constraint(inv, &empty, &what, true)?)
+                }
+                None => None,
+            };
+            locations.push(LocationText {
+                name: n.locations[pid.index()][k].clone(),
+                invariant,
+                kind: l.kind,
+            });
         }
-        writeln!(body, "\t\t<init ref=\"id{}_{}\"/>", pid.0, p.initial.0).ok();
+        let mut edges = Vec::new();
         for (k, e) in p.edges.iter().enumerate() {
             let what = format!(
                 "edge {k} of {} ({} -> {})",
@@ -979,105 +1010,182 @@ impl Writer<'_> {
                 p.location(e.source).name,
                 p.location(e.target).name
             );
-            let mut edge_namer = namer.clone();
+            let mut edge_namer = n.local_namers[pid.index()].clone();
             let sel_names: Vec<(String, bool)> = e
                 .selects
                 .iter()
                 .map(|s| (edge_namer.name(&s.name), false))
                 .collect();
             let (frame, _) = self.frame(&sel_names, e.frame, &e.update, &mut edge_namer);
-            writeln!(body, "\t\t<transition>\n\t\t\t<source ref=\"id{}_{}\"/>\n\t\t\t<target ref=\"id{}_{}\"/>", pid.0, e.source.0, pid.0, e.target.0).ok();
-            if !e.selects.is_empty() {
+            let select = (!e.selects.is_empty()).then(|| {
                 let s: Vec<String> = e
                     .selects
                     .iter()
                     .zip(&sel_names)
                     .map(|(s, (n, _))| format!("{n} : int[{},{}]", s.lo, s.hi))
                     .collect();
-                writeln!(
-                    body,
-                    "\t\t\t<label kind=\"select\">{}</label>",
-                    escape(&s.join(", "))
-                )
-                .ok();
-            }
+                s.join(", ")
+            });
             let has_clock_guard = Self::has_clock(&e.guard);
-            if !e.guard.is_true() {
-                let g =
-                    self.constraint(&e.guard, &frame, &format!("the guard of {what}"), false)?;
-                writeln!(body, "\t\t\t<label kind=\"guard\">{}</label>", escape(&g)).ok();
-            }
-            if let Some(sync) = &e.sync {
-                let (text, kind) = match &sync.channel {
-                    ChannelRef::Fixed(c) => (self.channel_name(*c), net.channel(*c).kind),
-                    ChannelRef::Indexed { array, index } => (
-                        format!(
-                            "{}[{}]",
-                            n.channel_arrays[array.index()],
-                            self.expr(index, &frame, false)?
+            let guard = if e.guard.is_true() {
+                None
+            } else {
+                Some(self.constraint(&e.guard, &frame, &format!("the guard of {what}"), false)?)
+            };
+            let sync = match &e.sync {
+                None => None,
+                Some(sync) => {
+                    let (text, kind) = match &sync.channel {
+                        ChannelRef::Fixed(c) => (self.channel_name(*c), net.channel(*c).kind),
+                        ChannelRef::Indexed { array, index } => (
+                            format!(
+                                "{}[{}]",
+                                n.channel_arrays[array.index()],
+                                self.expr(index, &frame, false)?
+                            ),
+                            net.channel(net.channel_array(*array).first).kind,
                         ),
-                        net.channel(net.channel_array(*array).first).kind,
-                    ),
-                };
-                if kind.urgent && has_clock_guard {
-                    return Err(unsupported(format!(
-                        "the clock guard of {what}, which synchronises on an urgent channel"
-                    )));
+                    };
+                    if kind.urgent && has_clock_guard {
+                        return Err(unsupported(format!(
+                            "the clock guard of {what}, which synchronises on an urgent channel"
+                        )));
+                    }
+                    let d = match sync.direction {
+                        Direction::Send => "!",
+                        Direction::Receive => "?",
+                    };
+                    Some(format!("{text}{d}"))
                 }
-                let d = match sync.direction {
-                    Direction::Send => "!",
-                    Direction::Receive => "?",
-                };
-                writeln!(
-                    body,
-                    "\t\t\t<label kind=\"synchronisation\">{}{d}</label>",
-                    escape(&text)
-                )
-                .ok();
-            }
-            if !e.update.is_empty() {
+            };
+            let assign = if e.update.is_empty() {
+                None
+            } else {
                 self.no_clock_tests(&e.update, &format!("the update of {what}"))?;
-                let text = if is_simple(&e.update) {
+                Some(if is_simple(&e.update) {
                     let mut parts = String::new();
                     self.stmts(&e.update, &frame, 0, &mut parts)?;
-                    parts
-                        .lines()
-                        .map(|l| l.trim_end_matches(';'))
-                        .collect::<Vec<_>>()
-                        .join(", ")
+                    Assign::Label(
+                        parts
+                            .lines()
+                            .map(|l| l.trim_end_matches(';'))
+                            .collect::<Vec<_>>()
+                            .join(", "),
+                    )
                 } else {
-                    let fname = namer.name(&format!("update_{k}"));
                     let params: Vec<(String, Type)> = e
                         .selects
                         .iter()
                         .map(|s| (s.name.clone(), Type::Int))
                         .collect();
-                    decls.push_str(&self.function_text(
-                        &fname,
+                    let body = self.function_text(
+                        FUNCTION_NAME,
                         None,
                         &params,
                         e.frame,
                         &e.update,
                         &n.local_namers[pid.index()],
-                    )?);
+                    )?;
                     let args: Vec<&str> = sel_names.iter().map(|(s, _)| s.as_str()).collect();
-                    format!("{fname}({})", args.join(", "))
-                };
-                writeln!(
-                    body,
-                    "\t\t\t<label kind=\"assignment\">{}</label>",
-                    escape(&text)
-                )
-                .ok();
+                    Assign::Function {
+                        body,
+                        args: args.join(", "),
+                    }
+                })
+            };
+            edges.push(EdgeText {
+                source: e.source.0,
+                target: e.target.0,
+                select,
+                guard,
+                sync,
+                assign,
+            });
+        }
+        Ok(TemplateText {
+            decls,
+            locations,
+            initial: p.initial.0,
+            edges,
+        })
+    }
+
+    /// The `<template>` element of one process.
+    fn template(&self, pid: ProcessId) -> Result<String> {
+        let t = self.template_text(pid)?;
+        let edges: Vec<(&EdgeText, Option<&str>)> = t.edges.iter().map(|e| (e, None)).collect();
+        let namer = self.names.local_namers[pid.index()].clone();
+        Ok(write_template(
+            &self.names.processes[pid.index()],
+            "",
+            &t,
+            &edges,
+            pid.0,
+            namer,
+        ))
+    }
+
+    /// The one `<template>` element of a group (see [`Group`]), or `None`
+    /// when its processes differ where a template parameter cannot say how
+    /// (declarations, locations, invariants, the number of edges).
+    fn group_template(&self, group: &Group) -> Result<Option<String>> {
+        let texts = group
+            .members
+            .iter()
+            .map(|&pid| self.template_text(pid))
+            .collect::<Result<Vec<_>>>()?;
+        let first = &texts[0];
+        let same_shape = texts.iter().all(|t| {
+            t.decls == first.decls
+                && t.locations == first.locations
+                && t.initial == first.initial
+                && t.edges.len() == first.edges.len()
+        });
+        if !same_shape {
+            return Ok(None);
+        }
+        // An edge all processes write alike is written once; the others once
+        // per process, under the condition that selects it by its arguments.
+        let conditions: Vec<String> = group
+            .members
+            .iter()
+            .map(|&pid| {
+                let args = &self.net.process(pid).args;
+                let c: Vec<String> = group
+                    .params
+                    .iter()
+                    .zip(args)
+                    .map(|(name, v)| format!("{name} == {v}"))
+                    .collect();
+                c.join(" && ")
+            })
+            .collect();
+        let mut edges: Vec<(&EdgeText, Option<&str>)> = Vec::new();
+        for k in 0..first.edges.len() {
+            if texts.iter().all(|t| t.edges[k] == first.edges[k]) {
+                edges.push((&first.edges[k], None));
+            } else {
+                for (t, c) in texts.iter().zip(&conditions) {
+                    edges.push((&t.edges[k], Some(c)));
+                }
             }
-            body.push_str("\t\t</transition>\n");
         }
-        if !decls.is_empty() {
-            writeln!(out, "\t\t<declaration>{}</declaration>", escape(&decls)).ok();
-        }
-        out.push_str(&body);
-        out.push_str("\t</template>\n");
-        Ok(out)
+        let params: Vec<String> = group
+            .params
+            .iter()
+            .zip(&group.ranges)
+            .map(|(name, (lo, hi))| format!("const int[{lo},{hi}] {name}"))
+            .collect();
+        let pid = group.members[0];
+        let namer = self.names.local_namers[pid.index()].clone();
+        Ok(Some(write_template(
+            &group.template,
+            &params.join(", "),
+            first,
+            &edges,
+            pid.0,
+            namer,
+        )))
     }
 
     fn channel_name(&self, c: crate::model::ChannelId) -> String {
@@ -1218,16 +1326,239 @@ impl Writer<'_> {
                         .cloned()
                         .unwrap_or_else(|| path.name.clone()),
                 };
-                Ok(ast::Path {
-                    process: Some(ast::ProcRef {
+                let process = match self.grouped.get(&pid) {
+                    Some(template) => ast::ProcRef {
+                        name: template.clone(),
+                        args: proc_.args.iter().map(|v| ast::Expr::Int(*v)).collect(),
+                    },
+                    None => ast::ProcRef {
                         name: self.names.processes[pid.index()].clone(),
                         args: Vec::new(),
-                    }),
+                    },
+                };
+                Ok(ast::Path {
+                    process: Some(process),
                     name: member,
                 })
             }
         }
     }
+}
+
+/// Stands for the name of an update function until the template is written.
+const FUNCTION_NAME: &str = "\u{1}update";
+
+/// A template as UPPAAL text, before it is written out.
+struct TemplateText {
+    decls: String,
+    locations: Vec<LocationText>,
+    initial: u32,
+    edges: Vec<EdgeText>,
+}
+
+#[derive(PartialEq)]
+struct LocationText {
+    name: String,
+    invariant: Option<String>,
+    kind: LocationKind,
+}
+
+#[derive(PartialEq)]
+struct EdgeText {
+    source: u32,
+    target: u32,
+    select: Option<String>,
+    guard: Option<String>,
+    sync: Option<String>,
+    assign: Option<Assign>,
+}
+
+/// An edge's update: the assignment label itself, or a call of a function
+/// of the template (its text names it [`FUNCTION_NAME`]).
+#[derive(PartialEq)]
+enum Assign {
+    Label(String),
+    Function { body: String, args: String },
+}
+
+/// Writes a `<template>` element: `edges` are the template's edges, each
+/// with the condition on the parameters under which it exists, if any.
+/// Update functions are named with `namer`.
+fn write_template(
+    name: &str,
+    params: &str,
+    t: &TemplateText,
+    edges: &[(&EdgeText, Option<&str>)],
+    id: u32,
+    mut namer: Namer,
+) -> String {
+    let mut decls = t.decls.clone();
+    let mut body = String::new();
+    for (k, l) in t.locations.iter().enumerate() {
+        let (x, y) = (150 * (k as i64 % 6), 150 * (k as i64 / 6));
+        writeln!(body, "\t\t<location id=\"id{id}_{k}\" x=\"{x}\" y=\"{y}\">").ok();
+        writeln!(
+            body,
+            "\t\t\t<name x=\"{}\" y=\"{}\">{}</name>",
+            x - 10,
+            y - 34,
+            escape(&l.name)
+        )
+        .ok();
+        if let Some(inv) = &l.invariant {
+            writeln!(
+                body,
+                "\t\t\t<label kind=\"invariant\" x=\"{}\" y=\"{}\">{}</label>",
+                x - 10,
+                y + 17,
+                escape(inv)
+            )
+            .ok();
+        }
+        match l.kind {
+            LocationKind::Normal => {}
+            LocationKind::Urgent => body.push_str("\t\t\t<urgent/>\n"),
+            LocationKind::Committed => body.push_str("\t\t\t<committed/>\n"),
+        }
+        body.push_str("\t\t</location>\n");
+    }
+    writeln!(body, "\t\t<init ref=\"id{id}_{}\"/>", t.initial).ok();
+    for (k, (e, condition)) in edges.iter().enumerate() {
+        writeln!(
+            body,
+            "\t\t<transition>\n\t\t\t<source ref=\"id{id}_{}\"/>\n\t\t\t<target ref=\"id{id}_{}\"/>",
+            e.source, e.target
+        )
+        .ok();
+        let label = |body: &mut String, kind: &str, text: &str| {
+            writeln!(
+                body,
+                "\t\t\t<label kind=\"{kind}\">{}</label>",
+                escape(text)
+            )
+            .ok();
+        };
+        if let Some(s) = &e.select {
+            label(&mut body, "select", s);
+        }
+        let guard = match (condition, &e.guard) {
+            (Some(c), Some(g)) => Some(format!("{c} && ({g})")),
+            (Some(c), None) => Some(c.to_string()),
+            (None, g) => g.clone(),
+        };
+        if let Some(g) = &guard {
+            label(&mut body, "guard", g);
+        }
+        if let Some(s) = &e.sync {
+            label(&mut body, "synchronisation", s);
+        }
+        match &e.assign {
+            None => {}
+            Some(Assign::Label(text)) => label(&mut body, "assignment", text),
+            Some(Assign::Function { body: f, args }) => {
+                let fname = namer.name(&format!("update_{k}"));
+                decls.push_str(&f.replacen(FUNCTION_NAME, &fname, 1));
+                label(&mut body, "assignment", &format!("{fname}({args})"));
+            }
+        }
+        body.push_str("\t\t</transition>\n");
+    }
+    let mut out = String::new();
+    writeln!(out, "\t<template>\n\t\t<name>{}</name>", escape(name)).ok();
+    if !params.is_empty() {
+        writeln!(out, "\t\t<parameter>{}</parameter>", escape(params)).ok();
+    }
+    if !decls.is_empty() {
+        writeln!(out, "\t\t<declaration>{}</declaration>", escape(&decls)).ok();
+    }
+    out.push_str(&body);
+    out.push_str("\t</template>\n");
+    out
+}
+
+/// Processes that UPPAAL's `system T;` would make of a template `T` with
+/// parameters: named `T(a, b)`, one for every combination of arguments in
+/// their ranges, consecutive in the network in UPPAAL's order (the last
+/// argument varying fastest). Written as one template with parameters
+/// (`const int[lo,hi] p1`), they keep their names, so queries written for
+/// the network run unchanged on the file.
+struct Group {
+    template: String,
+    members: Vec<ProcessId>,
+    ranges: Vec<(i64, i64)>,
+    /// The parameters' names, set when names are given out.
+    params: Vec<String>,
+}
+
+/// The groups of `net` (see [`Group`]).
+fn groups(net: &Network) -> Vec<Group> {
+    let procs = net.processes();
+    let auto_named = |p: &crate::model::Process| {
+        let args: Vec<String> = p.args.iter().map(i64::to_string).collect();
+        !p.args.is_empty() && p.name == format!("{}({})", p.template, args.join(", "))
+    };
+    let mut out = Vec::new();
+    let mut i = 0;
+    while i < procs.len() {
+        let p = &procs[i];
+        let mut j = i + 1;
+        if auto_named(p) {
+            while j < procs.len()
+                && procs[j].template == p.template
+                && procs[j].args.len() == p.args.len()
+                && auto_named(&procs[j])
+            {
+                j += 1;
+            }
+            let members = &procs[i..j];
+            let ranges: Vec<(i64, i64)> = (0..p.args.len())
+                .map(|k| {
+                    let values = members.iter().map(|m| m.args[k]);
+                    (values.clone().min().unwrap_or(0), values.max().unwrap_or(0))
+                })
+                .collect();
+            if members
+                .iter()
+                .map(|m| &m.args)
+                .eq(combinations(&ranges).iter())
+            {
+                out.push(Group {
+                    template: p.template.clone(),
+                    members: (i..j).map(|k| ProcessId(k as u32)).collect(),
+                    ranges,
+                    params: Vec::new(),
+                });
+            }
+        }
+        i = j;
+    }
+    out
+}
+
+/// Every combination of values in `ranges`, the last varying fastest; empty
+/// when there are more than a process list could hold.
+fn combinations(ranges: &[(i64, i64)]) -> Vec<Vec<i64>> {
+    let count = ranges.iter().try_fold(1u64, |n, (lo, hi)| {
+        let width = u64::try_from(i128::from(*hi) - i128::from(*lo) + 1).ok()?;
+        n.checked_mul(width).filter(|n| *n <= 1 << 16)
+    });
+    if count.is_none() {
+        return Vec::new();
+    }
+    let mut out = vec![Vec::new()];
+    for (lo, hi) in ranges {
+        out = out
+            .into_iter()
+            .flat_map(|prefix| {
+                (*lo..=*hi).map(move |v| {
+                    let mut c = prefix.clone();
+                    c.push(v);
+                    c
+                })
+            })
+            .collect();
+    }
+    out
 }
 
 /// Whether a query has a temporal operator or `-->`.
