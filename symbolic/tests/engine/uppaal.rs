@@ -678,6 +678,27 @@ fn the_separate_instantiation_section_is_read() {
 }
 
 #[test]
+fn progress_measures_and_gantt_charts_are_skipped() {
+    let plain = skeleton(
+        "int[0,9] n;",
+        "",
+        "<label kind=\"assignment\">n = n + 1</label>",
+        "system P;",
+        "E&lt;&gt; n == 2",
+    );
+    let with = plain.replace(
+        "system P;",
+        "system P;\nprogress { n; }\ngantt {\n  G: P.A -&gt; 1, P.B -&gt; 2;\n}",
+    );
+    assert_ne!(with, plain);
+    let (a, b) = (
+        uppaal::import(&plain).unwrap(),
+        uppaal::import(&with).unwrap(),
+    );
+    assert_eq!(file_answers(&a), file_answers(&b));
+}
+
+#[test]
 fn arrays_sized_by_a_typedef_from_zero_have_one_element_per_value() {
     let xml = skeleton(
         "typedef int[0,2] id_t;\nbool picked[id_t];\nconst int W[id_t] = {3, 1, 2};\nint[0,9] total;",

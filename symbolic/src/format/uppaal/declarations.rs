@@ -314,7 +314,7 @@ fn section(main: P<'_>) -> SystemSection {
                     }
                 }
             }
-            Rule::EOI => {}
+            Rule::EOI | Rule::progress_block | Rule::gantt_block => {}
             _ => out.decls.push(decl(p)),
         }
     }
