@@ -457,7 +457,20 @@ fn unsupported_constructs_are_named_with_their_lines() {
             "system P &lt;",
             "process priorities",
         ),
-        (plain("struct { int a; } s;", "", ""), "struct", "struct"),
+        (
+            plain(
+                "struct { int a; } s;\nstruct { bool a; } u;",
+                "",
+                "<label kind=\"assignment\">s = u</label>",
+            ),
+            "s = u",
+            "struct or array assignment between different types",
+        ),
+        (
+            plain("struct { int a; } s, t;", "", &guard("s == t")),
+            "s == t",
+            "whole struct",
+        ),
         (plain("double d;", "", ""), "double", "double"),
         (
             plain("const bool T[2] = {true, false};", "", ""),
@@ -483,11 +496,10 @@ fn unsupported_constructs_are_named_with_their_lines() {
             "while",
             "while",
         ),
-        (plain("clock c[2];", "", ""), "clock c[2]", "clock arrays"),
         (
-            plain("int a[2][2];", "", ""),
-            "int a[2][2]",
-            "multi-dimensional",
+            plain("clock c[2];\nint[0,1] i;", "", &guard("c[i] &lt;= 2")),
+            "c[i]",
+            "clock array",
         ),
         (
             plain("", "", "<label kind=\"probability\">2</label>"),
@@ -1078,5 +1090,112 @@ fn queries_are_read_one_by_one() {
             .check(&q.text)
             .unwrap_or_else(|e| panic!("{}: {e}", q.text));
         assert!(v.holds(), "{}", q.text);
+    }
+}
+
+// ------------------------------------------- structs and flattened arrays
+
+/// A model whose template `P` walks `L0 → L1 → …`, one edge per step
+/// (`(guard, assignment)`), and has one more edge per `(from, to, guard,
+/// assignment)` of `extra`; `params` is its parameter label.
+fn walk(
+    global: &str,
+    params: &str,
+    steps: &[(&str, &str)],
+    extra: &[(&str, &str, &str, &str)],
+    system: &str,
+) -> String {
+    let mut locations = String::new();
+    let mut names: Vec<String> = (0..=steps.len()).map(|i| format!("L{i}")).collect();
+    for (_, to, _, _) in extra {
+        if !names.iter().any(|n| n == to) {
+            names.push(to.to_string());
+        }
+    }
+    for n in &names {
+        locations.push_str(&format!(
+            "<location id=\"{n}\"><name>{n}</name></location>\n"
+        ));
+    }
+    let edge = |from: &str, to: &str, g: &str, a: &str| {
+        format!(
+            "<transition>\n<source ref=\"{from}\"/><target ref=\"{to}\"/>\n\
+             <label kind=\"guard\">{g}</label>\n<label kind=\"assignment\">{a}</label>\n</transition>\n"
+        )
+    };
+    let mut edges = String::new();
+    for (i, (g, a)) in steps.iter().enumerate() {
+        edges.push_str(&edge(&format!("L{i}"), &format!("L{}", i + 1), g, a));
+    }
+    for (from, to, g, a) in extra {
+        edges.push_str(&edge(from, to, g, a));
+    }
+    format!(
+        "<?xml version=\"1.0\"?>\n<nta>\n<declaration>\n{global}\n</declaration>\n<template>\n<name>P</name>\n\
+         <parameter>{params}</parameter>\n{locations}<init ref=\"L0\"/>\n{edges}</template>\n\
+         <system>\n{system}\n</system>\n</nta>\n"
+    )
+}
+
+/// Whether `query` holds, the same on both engines, or the model error
+/// both report.
+fn verdict(net: &Network, query: &str) -> Result<bool, String> {
+    use clocksmith_symbolic::check::CheckError;
+    let mut explicit = ExplicitChecker::new(net).expect("explicit checker");
+    let mut symbolic = SymbolicChecker::new(net).expect("symbolic checker");
+    let outcome = |r: Result<clocksmith_symbolic::check::Verdict, CheckError>| match r {
+        Ok(v) => Ok(v.holds()),
+        Err(CheckError::Fault(f)) => Err(f.fault.kind.to_string()),
+        Err(e) => panic!("{query}: {e}"),
+    };
+    let e = outcome(explicit.check(query));
+    let s = outcome(symbolic.check(query));
+    assert_eq!(e, s, "engines disagree on `{query}`");
+    e
+}
+
+const STRUCTS: &str = "typedef struct { int[0,3] a; bool b; } pair_t;\n\
+    pair_t p = {2, true};\n\
+    pair_t q;\n\
+    pair_t arr[2] = {{1, false}, {3, true}};\n\
+    struct { pair_t inner; int[0,9] n[2]; } nest = {{1, true}, {4, 5}};\n\
+    int[0,1] k = 1;\n\
+    int[0,9] m[2][3] = {{0, 1, 2}, {3, 4, 5}};\n\
+    int[-1,3] j = 0;";
+
+#[test]
+fn structs_and_multi_dimensional_arrays_are_flattened() {
+    let steps = [
+        // The initialisers, read through fields and computed indices.
+        (
+            "p.a == 2 &amp;&amp; p.b &amp;&amp; !q.b &amp;&amp; q.a == 0 &amp;&amp; arr[k].a == 3 \
+             &amp;&amp; arr[k].b &amp;&amp; !arr[0].b &amp;&amp; nest.inner.a == 1 &amp;&amp; nest.inner.b \
+             &amp;&amp; nest.n[k] == 5 &amp;&amp; nest.n[0] == 4",
+            // Whole structs are copied field by field.
+            "q = p, arr[0] = arr[k], nest.n[0] = arr[k].a + m[1][2]",
+        ),
+        (
+            "q.a == 2 &amp;&amp; q.b &amp;&amp; arr[0].a == 3 &amp;&amp; arr[0].b &amp;&amp; nest.n[0] == 8 \
+             &amp;&amp; m[k][0] == 3 &amp;&amp; m[0][k + 1] == 2",
+            "m[k][j] = 9, j = 2",
+        ),
+        ("m[1][0] == 9 &amp;&amp; m[0][0] == 0", "m[0][j] = 7"),
+        ("m[0][2] == 7 &amp;&amp; m[1][2] == 5", ""),
+    ];
+    // Never enabled: `arr[0].a` is 1 until the first step.
+    let never = [("L0", "Bad", "arr[0].a == 3", "")];
+    let m = uppaal::import(&walk(STRUCTS, "", &steps, &never, "system P;"))
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(verdict(&m.network, "E<> P.L4"), Ok(true));
+    assert_eq!(verdict(&m.network, "E<> P.Bad"), Ok(false));
+    assert_eq!(answers(&m.network, &["A[] !P.Bad"]).1, [true]);
+
+    // An inner index out of its row is a model error, not the next row's
+    // element: `m[0][3]` written, and read, with `m[1][0] == 3`.
+    for (guard, assign) in [("", "m[0][j + 3] = 1"), ("m[0][k + 2] == 3", "")] {
+        let xml = walk(STRUCTS, "", &[(guard, assign)], &[], "system P;");
+        let m = uppaal::import(&xml).unwrap_or_else(|e| panic!("{e}"));
+        let fault = verdict(&m.network, "E<> P.L1").unwrap_err();
+        assert!(fault.contains("out of bounds for `m`"), "{fault}");
     }
 }

@@ -29,12 +29,23 @@ pub(super) enum Base {
     Named(String),
     /// `scalar[n]`, with the text of `n`.
     Scalar(Text),
-    /// `double`, `string`, `struct {..}`: named in the error.
+    /// `struct { .. }`: its fields, in order.
+    Struct(Vec<Field>),
+    /// `double`, `string`: named in the error.
     Unsupported(&'static str),
 }
 
+/// A field of a `struct`: `int[0,3] a[2];` gives one field `a`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub(super) struct Field {
+    pub ty: TypeSpec,
+    pub name: String,
+    pub dims: Vec<Text>,
+    pub at: usize,
+}
+
 /// A type: prefixes (`const`, `urgent`, `broadcast`, `meta`, `hybrid`), base, range.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq, Eq)]
 pub(super) struct TypeSpec {
     pub prefixes: Vec<String>,
     pub base: Base,
@@ -357,7 +368,14 @@ fn type_spec(p: P<'_>) -> TypeSpec {
                     None => Base::Unsupported("`scalar` without a size"),
                 };
             }
-            Rule::struct_type => ty.base = Base::Unsupported("`struct`"),
+            Rule::struct_type => {
+                ty.base = Base::Struct(
+                    q.into_inner()
+                        .filter(|f| f.as_rule() == Rule::field_decl)
+                        .flat_map(fields)
+                        .collect(),
+                )
+            }
             Rule::range => {
                 let mut it = q.into_inner().map(text_of);
                 let lo = it.next().expect("lo");
@@ -368,6 +386,33 @@ fn type_spec(p: P<'_>) -> TypeSpec {
         }
     }
     ty
+}
+
+/// The fields one `field_decl` declares, each with the declaration's type.
+fn fields(p: P<'_>) -> Vec<Field> {
+    let mut it = p.into_inner();
+    let Some(first) = it.next() else {
+        return Vec::new();
+    };
+    let ty = type_spec(first);
+    it.map(|q| {
+        let at = q.as_span().start();
+        let mut parts = q.into_inner();
+        let name = parts
+            .next()
+            .map(|n| n.as_str().to_string())
+            .unwrap_or_default();
+        let dims = parts
+            .filter_map(|d| d.into_inner().next().map(text_of))
+            .collect();
+        Field {
+            ty: ty.clone(),
+            name,
+            dims,
+            at,
+        }
+    })
+    .collect()
 }
 
 fn param(p: P<'_>) -> Param {

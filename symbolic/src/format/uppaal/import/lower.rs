@@ -2,6 +2,7 @@
 //! tables, channels), expressions, statements and functions, to
 //! clocksmith's syntax trees and builder declarations.
 
+use super::shape::fields_as_indices;
 use super::{Action, Entry, Importer, Label, Result, Scalar, Scopes};
 use crate::format::uppaal::declarations::{
     Base, CStmt, Decl, Declarator, Init, Param, Text, TypeSpec,
@@ -23,6 +24,7 @@ impl<'d, 'i> Importer<'d, 'i> {
     pub(super) fn expr(&self, label: Label<'_>, t: &Text) -> Result<ast::Expr> {
         self.precheck(label, t)?;
         let e = self.parse_expanded(label, t)?;
+        let e = self.flatten(label, t, &e)?;
         self.check_expr(label, t, &e)?;
         Ok(e)
     }
@@ -121,7 +123,8 @@ impl<'d, 'i> Importer<'d, 'i> {
 
     /// Parses `t` and expands the typedefs its quantifiers range over.
     fn parse_expanded(&self, label: Label<'_>, t: &Text) -> Result<ast::Expr> {
-        let mut e = syntax::parse_expr(&t.text).map_err(|e| label.syntax_error(t.at, &e))?;
+        let mut e = syntax::parse_expr(&fields_as_indices(&t.text))
+            .map_err(|e| label.syntax_error(t.at, &e))?;
         self.expand_types(&mut e)
             .map_err(|name| self.unknown_type(label, t, &name))?;
         Ok(e)
@@ -246,7 +249,8 @@ impl<'d, 'i> Importer<'d, 'i> {
                 });
             }
         }
-        let mut stmts = syntax::parse_stmts(&t.text).map_err(|e| label.syntax_error(t.at, &e))?;
+        let mut stmts = syntax::parse_stmts(&fields_as_indices(&t.text))
+            .map_err(|e| label.syntax_error(t.at, &e))?;
         let [s] = stmts.as_mut_slice() else {
             return Err(label.syntax(t.at + lead, "expected one assignment or call"));
         };
@@ -258,17 +262,36 @@ impl<'d, 'i> Importer<'d, 'i> {
             _ => Ok(()),
         };
         expanded.map_err(|name| self.unknown_type(label, t, &name))?;
+        if !matches!(s, ast::Stmt::Assign { .. } | ast::Stmt::Call(..)) {
+            return Err(label.syntax(t.at + lead, "expected an assignment or a call"));
+        }
+        let s = self.flatten_stmt(label, t, s)?;
+        self.check_stmt(label, t, &s)?;
+        Ok(s)
+    }
+
+    /// [`check_expr`](Self::check_expr) over the expressions of `s`.
+    fn check_stmt(&self, label: Label<'_>, t: &Text, s: &ast::Stmt) -> Result<()> {
         match s {
             ast::Stmt::Assign { target, value, .. } => {
                 self.check_expr(label, t, target)?;
-                self.check_expr(label, t, value)?;
+                self.check_expr(label, t, value)
             }
             ast::Stmt::Call(f, args) => {
-                self.check_expr(label, t, &ast::Expr::Call(f.clone(), args.clone()))?;
+                self.check_expr(label, t, &ast::Expr::Call(f.clone(), args.clone()))
             }
-            _ => return Err(label.syntax(t.at + lead, "expected an assignment or a call")),
+            ast::Stmt::If {
+                cond,
+                then,
+                otherwise,
+            } => {
+                self.check_expr(label, t, cond)?;
+                then.iter()
+                    .chain(otherwise)
+                    .try_for_each(|s| self.check_stmt(label, t, s))
+            }
+            _ => Ok(()),
         }
-        Ok(s.clone())
     }
 
     // ------------------------------------------------------------------ types
@@ -310,8 +333,10 @@ impl<'d, 'i> Importer<'d, 'i> {
                     broadcast: ty.has("broadcast"),
                     urgent: ty.has("urgent"),
                 }),
+                Base::Struct(_) => return Err(self.struct_here(label, ty.at)),
                 Base::Named(n) => match self.scopes.get(n) {
                     Some(Entry::Type(s)) => s.clone(),
+                    Some(Entry::Layout(_)) => return Err(self.struct_here(label, ty.at)),
                     _ => {
                         return Err(label.model(
                             ty.at,
@@ -331,6 +356,16 @@ impl<'d, 'i> Importer<'d, 'i> {
             return Err(label.syntax(ty.at, "`urgent` and `broadcast` apply to channels only"));
         }
         Ok(scalar)
+    }
+
+    /// A struct or array type where clocksmith needs a scalar one.
+    fn struct_here(&self, label: Label<'_>, at: usize) -> ImportError {
+        label.unsupported(
+            at,
+            "struct and array types as function parameters (by value), results, \
+             locals, template parameters, `select` or loop ranges",
+            "declare struct variables globally or in the template, and pass them by reference (`T &q`)",
+        )
     }
 
     // ----------------------------------------------------------- declarations
@@ -354,12 +389,11 @@ impl<'d, 'i> Importer<'d, 'i> {
                     ))
                 }
                 Decl::Typedef { ty, name, dims, at } => {
-                    if !dims.is_empty() {
-                        return Err(label.unsupported(
-                            *at,
-                            "array typedefs",
-                            "declare the array directly",
-                        ));
+                    lines.insert(name.clone(), label.line(*at));
+                    if self.needs_flattening(ty, dims) || !dims.is_empty() {
+                        let shape = self.shape(label, ty, dims)?;
+                        self.scopes.insert(name, Entry::Layout(shape));
+                        continue;
                     }
                     let s = self.scalar(label, ty)?;
                     if !matches!(s, Scalar::Int(..)) {
@@ -375,7 +409,11 @@ impl<'d, 'i> Importer<'d, 'i> {
                 Decl::Vars { ty, items } => {
                     for item in items {
                         lines.insert(item.name.clone(), label.line(item.at));
-                        out.extend(self.variable(label, ty, item)?);
+                        if self.needs_flattening(ty, &item.dims) {
+                            out.extend(self.compound(label, ty, item, lines)?);
+                        } else {
+                            out.extend(self.variable(label, ty, item)?);
+                        }
                     }
                 }
                 Decl::Function {
@@ -405,13 +443,6 @@ impl<'d, 'i> Importer<'d, 'i> {
     ) -> Result<Option<Action>> {
         let s = self.scalar(label, ty)?;
         let name = d.name.clone();
-        if d.dims.len() > 1 {
-            return Err(label.unsupported(
-                d.at,
-                "multi-dimensional arrays",
-                "use a one-dimensional array",
-            ));
-        }
         let dim = match d.dims.first() {
             Some(t) => Some(self.dim(label, t)?),
             None => None,
@@ -426,11 +457,8 @@ impl<'d, 'i> Importer<'d, 'i> {
                     .iter()
                     .map(|i| match i {
                         Init::Expr(t) => Ok(t.clone()),
-                        Init::List(_, at) => Err(label.unsupported(
-                            *at,
-                            "multi-dimensional arrays",
-                            "use a one-dimensional array",
-                        )),
+                        Init::List(_, at) => Err(label
+                            .syntax(*at, "a list initialises an array or a struct, not a scalar")),
                     })
                     .collect::<Result<Vec<_>>>()
                     .map(Some),
@@ -564,7 +592,7 @@ impl<'d, 'i> Importer<'d, 'i> {
     /// An array's size: a constant expression, or a typedef of a bounded
     /// integer whose lower bound is 0 (`bool picked[id_t]`), whose values
     /// are then the indices: `hi + 1` elements.
-    fn dim(&self, label: Label<'_>, t: &Text) -> Result<ast::Expr> {
+    pub(super) fn dim(&self, label: Label<'_>, t: &Text) -> Result<ast::Expr> {
         let name = t.text.trim();
         let Some(Entry::Type(s)) = self.scopes.get(name) else {
             return self.expr(label, t);
@@ -592,7 +620,7 @@ impl<'d, 'i> Importer<'d, 'i> {
         )
     }
 
-    fn bool_value(&self, label: Label<'_>, t: &Text) -> Result<bool> {
+    pub(super) fn bool_value(&self, label: Label<'_>, t: &Text) -> Result<bool> {
         let e = self.expr(label, t)?;
         match self.eval(&e) {
             Some(v) => Ok(v != 0),
@@ -994,7 +1022,7 @@ pub(super) fn find_word(text: &str, word: &str) -> Option<usize> {
 
 /// `text` with the characters of its comments replaced by blanks, so that
 /// offsets stay the same.
-fn without_comments(text: &str) -> String {
+pub(super) fn without_comments(text: &str) -> String {
     let mut out = String::with_capacity(text.len());
     let mut rest = text;
     while !rest.is_empty() {

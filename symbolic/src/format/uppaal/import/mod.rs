@@ -13,11 +13,14 @@
 //!   locations and transitions, the system line, queries.
 //! - `lower`: UPPAAL's C declarations, expressions, statements and functions,
 //!   lowered to clocksmith's syntax trees and builder declarations.
+//! - `shape`: structs, multi-dimensional arrays and clock arrays, flattened
+//!   into the model's scalars and one-dimensional arrays.
 //! - `position`: where a label's text stands in the file, and the errors
 //!   that point there, builder errors mapped back to lines included.
 
 mod lower;
 mod position;
+mod shape;
 mod xml;
 
 pub use xml::import;
@@ -59,6 +62,11 @@ enum Entry {
     Type(Scalar),
     /// A function's parameter or local.
     Local,
+    /// A variable the importer flattens: a struct, a multi-dimensional
+    /// array, an array of structs, a clock array (see `shape`).
+    Compound(shape::Shape),
+    /// A typedef of a struct or array type.
+    Layout(shape::Shape),
 }
 
 /// Nested scopes of names: global, template, function, block.

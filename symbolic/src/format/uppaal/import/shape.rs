@@ -1,0 +1,727 @@
+//! Structs, multi-dimensional arrays and clock arrays, flattened into what
+//! the model has: scalars and one-dimensional arrays of integers, booleans
+//! and channels, and single clocks. Both engines then read them unchanged.
+//!
+//! A variable of such a type becomes one model variable per *leaf* (a
+//! path of fields down to a scalar type), named by the path (`s.f`,
+//! `a.pos` for an array `a` of structs), and an array of all the leaf's
+//! elements in row-major order when arrays lie on the path (`int m[3][4]`
+//! is one array `m` of 12 elements; `S a[3]` with a field `int y[2]` gives
+//! an array `a.y` of 6). A clock leaf becomes one clock per element,
+//! `x[0]`, `x[1]`, ….
+//!
+//! Field access is made parseable before expressions are parsed: `.f` after
+//! a name, `]` or `)` becomes the index `[__field__f]` ([`fields_as_indices`]),
+//! so `a[i].f` reads as `a[i][__field__f]`; [`Importer::flatten`] then walks
+//! the variable's [`Shape`] along the indices and fields and yields the
+//! leaf's element. Each dimension's index is checked against its own
+//! length: an inner index out of range gives the flat index `-1`, which
+//! faults like any index out of range, never an element of the next row.
+
+use super::lower::{find_word, without_comments};
+use super::{Action, Entry, Importer, Label, Result, Scalar};
+use crate::format::uppaal::declarations::{Base, Declarator, Init, Text, TypeSpec};
+use crate::format::ImportError;
+use crate::syntax::ast;
+use std::collections::HashMap;
+
+/// The prefix of the index a field access is rewritten to: `s.f` is parsed
+/// as `s[__field__f]`.
+const FIELD: &str = "__field__";
+
+/// The most elements one flattened declaration may have.
+const MAX_ELEMENTS: i64 = 1 << 16;
+
+/// The layout of a flattened variable's type.
+#[derive(Clone, Debug)]
+pub(crate) enum Shape {
+    /// A scalar type.
+    Leaf(Scalar),
+    /// An array of a length known to the importer.
+    Array(i64, Box<Shape>),
+    /// A struct: its fields in order.
+    Struct(Vec<(String, Shape)>),
+}
+
+/// A leaf of a shape: the fields on the path to it, the lengths of the
+/// arrays on that path (outermost first), and its scalar type.
+struct Leaf {
+    fields: Vec<String>,
+    dims: Vec<i64>,
+    scalar: Scalar,
+}
+
+impl Leaf {
+    /// The model name of this leaf of variable `head`.
+    fn name(&self, head: &str) -> String {
+        leaf_name(head, &self.fields)
+    }
+    fn elements(&self) -> i64 {
+        self.dims.iter().product()
+    }
+}
+
+fn leaf_name(head: &str, fields: &[String]) -> String {
+    let mut name = head.to_string();
+    for f in fields {
+        name.push('.');
+        name.push_str(f);
+    }
+    name
+}
+
+impl Shape {
+    fn leaves(&self) -> Vec<Leaf> {
+        match self {
+            Shape::Leaf(s) => vec![Leaf {
+                fields: Vec::new(),
+                dims: Vec::new(),
+                scalar: s.clone(),
+            }],
+            Shape::Array(n, inner) => inner
+                .leaves()
+                .into_iter()
+                .map(|mut l| {
+                    l.dims.insert(0, *n);
+                    l
+                })
+                .collect(),
+            Shape::Struct(fields) => fields
+                .iter()
+                .flat_map(|(f, s)| {
+                    s.leaves().into_iter().map(move |mut l| {
+                        l.fields.insert(0, f.clone());
+                        l
+                    })
+                })
+                .collect(),
+        }
+    }
+
+    fn leaf_count(&self) -> usize {
+        match self {
+            Shape::Leaf(_) => 1,
+            Shape::Array(_, inner) => inner.leaf_count(),
+            Shape::Struct(fields) => fields.iter().map(|(_, s)| s.leaf_count()).sum(),
+        }
+    }
+
+    fn elements(&self) -> i64 {
+        match self {
+            Shape::Leaf(_) => 1,
+            Shape::Array(n, inner) => n.saturating_mul(inner.elements()),
+            Shape::Struct(fields) => fields
+                .iter()
+                .fold(0i64, |acc, (_, s)| acc.saturating_add(s.elements())),
+        }
+    }
+
+    /// Whether a value of `other` may be assigned to one of `self`: the
+    /// same fields and lengths, and scalars of the same kind (integer
+    /// ranges may differ: each element is range-checked when assigned).
+    fn same_layout(&self, other: &Shape) -> bool {
+        match (self, other) {
+            (Shape::Leaf(a), Shape::Leaf(b)) => matches!(
+                (a, b),
+                (Scalar::Int(..), Scalar::Int(..))
+                    | (Scalar::Bool, Scalar::Bool)
+                    | (Scalar::Clock, Scalar::Clock)
+            ),
+            (Shape::Array(n, a), Shape::Array(m, b)) => n == m && a.same_layout(b),
+            (Shape::Struct(a), Shape::Struct(b)) => {
+                a.len() == b.len()
+                    && a.iter()
+                        .zip(b)
+                        .all(|((f, s), (g, t))| f == g && s.same_layout(t))
+            }
+            _ => false,
+        }
+    }
+}
+
+/// One element or part of a flattened variable: `head`, then the fields
+/// and indices written after it, and the shape of what is left.
+struct Access {
+    head: String,
+    fields: Vec<String>,
+    indices: Vec<(ast::Expr, i64)>,
+    rest: Shape,
+}
+
+/// `text` with each field access `.f` (after a name, `]` or `)`) written as
+/// the index `[__field__f]`, which clocksmith's expression parser reads.
+/// Comments are left as they are.
+pub(super) fn fields_as_indices(text: &str) -> String {
+    if !text.contains('.') {
+        return text.to_string();
+    }
+    let code = without_comments(text);
+    let is_word = |c: u8| c.is_ascii_alphanumeric() || c == b'_';
+    let mut out = String::with_capacity(text.len() + 16);
+    let mut last = 0;
+    let mut i = 0;
+    while i < code.len() {
+        if code.as_bytes()[i] == b'.' {
+            let before = code[..i].trim_end().bytes().next_back();
+            let after = &code[i + 1..];
+            let blank = after.len() - after.trim_start().len();
+            let rest = &after[blank..];
+            let len = rest.bytes().take_while(|&c| is_word(c)).count();
+            let starts_name = rest
+                .bytes()
+                .next()
+                .is_some_and(|c| c.is_ascii_alphabetic() || c == b'_');
+            if starts_name && before.is_some_and(|c| is_word(c) || c == b']' || c == b')') {
+                out.push_str(&text[last..i]);
+                out.push('[');
+                out.push_str(FIELD);
+                out.push_str(&rest[..len]);
+                out.push(']');
+                i += 1 + blank + len;
+                last = i;
+                continue;
+            }
+        }
+        i += 1;
+    }
+    out.push_str(&text[last..]);
+    out
+}
+
+/// The field a rewritten index names, if it is one.
+fn field_of(e: &ast::Expr) -> Option<&str> {
+    match e {
+        ast::Expr::Name(p) if p.process.is_none() => p.name.strip_prefix(FIELD),
+        _ => None,
+    }
+}
+
+/// `e` as a name followed by indices: the name and the indices in order.
+fn chain(e: &ast::Expr) -> Option<(&str, Vec<&ast::Expr>)> {
+    match e {
+        ast::Expr::Name(p) if p.process.is_none() => Some((p.name.as_str(), Vec::new())),
+        ast::Expr::Index(a, i) => {
+            let (head, mut steps) = chain(a)?;
+            steps.push(i);
+            Some((head, steps))
+        }
+        _ => None,
+    }
+}
+
+impl<'d, 'i> Importer<'d, 'i> {
+    // ----------------------------------------------------------- declarations
+
+    /// Whether a variable of type `ty` with `dims` is flattened here.
+    pub(super) fn needs_flattening(&self, ty: &TypeSpec, dims: &[Text]) -> bool {
+        let layout = match &ty.base {
+            Base::Struct(_) => true,
+            Base::Named(n) => matches!(self.scopes.get(n), Some(Entry::Layout(_))),
+            Base::Clock => !dims.is_empty(),
+            _ => false,
+        };
+        layout || dims.len() > 1
+    }
+
+    /// The shape of `ty` with the array dimensions `dims` (outermost first).
+    pub(super) fn shape(&self, label: Label<'_>, ty: &TypeSpec, dims: &[Text]) -> Result<Shape> {
+        let mut shape = match &ty.base {
+            Base::Struct(fields) => {
+                let mut out: Vec<(String, Shape)> = Vec::new();
+                for f in fields {
+                    if out.iter().any(|(g, _)| *g == f.name) {
+                        return Err(
+                            label.syntax(f.at, &format!("field `{}` declared twice", f.name))
+                        );
+                    }
+                    out.push((f.name.clone(), self.shape(label, &f.ty, &f.dims)?));
+                }
+                Shape::Struct(out)
+            }
+            Base::Named(n) => match self.scopes.get(n) {
+                Some(Entry::Layout(s)) => s.clone(),
+                _ => Shape::Leaf(self.scalar(label, ty)?),
+            },
+            _ => Shape::Leaf(self.scalar(label, ty)?),
+        };
+        for d in dims.iter().rev() {
+            let len = self.dim(label, d)?;
+            let Some(n) = self.eval(&len).filter(|n| *n >= 0) else {
+                return Err(self.not_constant(label, d));
+            };
+            shape = Shape::Array(n, Box::new(shape));
+        }
+        Ok(shape)
+    }
+
+    /// Declares the variable `d` of type `ty` (which
+    /// [`needs_flattening`](Self::needs_flattening)): one model variable
+    /// per leaf, each noted in `lines`.
+    pub(super) fn compound(
+        &mut self,
+        label: Label<'_>,
+        ty: &TypeSpec,
+        d: &Declarator,
+        lines: &mut HashMap<String, usize>,
+    ) -> Result<Vec<Action>> {
+        let shape = self.shape(label, ty, &d.dims)?;
+        if shape.elements() > MAX_ELEMENTS {
+            return Err(label.unsupported(
+                d.at,
+                &format!("arrays and structs of more than {MAX_ELEMENTS} elements"),
+                "each element is a variable of the model",
+            ));
+        }
+        let leaves = shape.leaves();
+        let mut values = vec![Vec::new(); leaves.len()];
+        self.initial_values(label, &shape, d.init.as_ref(), &mut values)?;
+        let constant = ty.has("const");
+        let line = label.line(d.at);
+        let mut out = Vec::new();
+        for (leaf, vals) in leaves.iter().zip(values) {
+            let name = leaf.name(&d.name);
+            let array = !leaf.dims.is_empty();
+            let len = ast::Expr::Int(leaf.elements());
+            let mut entry = Entry::Name;
+            match (&leaf.scalar, constant) {
+                (Scalar::Int(..), true) => {
+                    let mut table = Vec::new();
+                    for v in &vals {
+                        let Some(t) = v else {
+                            return Err(label.syntax(d.at, "a constant needs a value"));
+                        };
+                        let e = self.expr(label, t)?;
+                        match self.eval(&e) {
+                            Some(k) => table.push(k),
+                            None => return Err(self.not_constant(label, t)),
+                        }
+                    }
+                    match (array, table.first()) {
+                        (false, Some(&k)) => {
+                            entry = Entry::Const(k);
+                            out.push(Action::Constant(name.clone(), ast::Expr::Int(k)));
+                        }
+                        _ => out.push(Action::Table(name.clone(), table)),
+                    }
+                }
+                (_, true) => {
+                    return Err(label.unsupported(
+                        d.at,
+                        "`const` structs and arrays with fields other than `int`",
+                        "clocksmith's constant tables hold integers",
+                    ))
+                }
+                (Scalar::Int(lo, hi), false) => {
+                    let mut init = Vec::new();
+                    for v in &vals {
+                        init.push(match v {
+                            Some(t) => self.expr(label, t)?,
+                            None => ast::Expr::Int(0),
+                        });
+                    }
+                    out.push(match array {
+                        true => Action::IntArray(name.clone(), lo.clone(), hi.clone(), len, init),
+                        false => Action::Int(
+                            name.clone(),
+                            lo.clone(),
+                            hi.clone(),
+                            init.pop().unwrap_or(ast::Expr::Int(0)),
+                        ),
+                    });
+                }
+                (Scalar::Bool, false) => {
+                    let mut init = Vec::new();
+                    for v in &vals {
+                        init.push(match v {
+                            Some(t) => self.bool_value(label, t)?,
+                            None => false,
+                        });
+                    }
+                    out.push(match array {
+                        true => Action::BoolArray(name.clone(), len, init),
+                        false => Action::Bool(name.clone(), init.first().copied().unwrap_or(false)),
+                    });
+                }
+                (Scalar::Clock | Scalar::Chan(_), false) if vals.iter().any(Option::is_some) => {
+                    return Err(label.syntax(d.at, "clocks and channels have no initialiser"))
+                }
+                (Scalar::Clock, false) if array => {
+                    for k in 0..leaf.elements() {
+                        let element = format!("{name}[{k}]");
+                        self.scopes.insert(&element, Entry::Name);
+                        lines.insert(element.clone(), line);
+                        out.push(Action::Clock(element));
+                    }
+                }
+                (Scalar::Clock, false) => out.push(Action::Clock(name.clone())),
+                (Scalar::Chan(k), false) => out.push(match array {
+                    true => Action::ChannelArray(name.clone(), *k, len),
+                    false => Action::Channel(name.clone(), *k),
+                }),
+                (Scalar::Void, _) => return Err(label.syntax(d.at, "a variable cannot be `void`")),
+            }
+            self.scopes.insert(&name, entry);
+            lines.insert(name, line);
+        }
+        self.scopes.insert(&d.name, Entry::Compound(shape));
+        lines.insert(d.name.clone(), line);
+        Ok(out)
+    }
+
+    /// Appends to `out` (one list per leaf of `shape`) the initial value of
+    /// each element, in row-major order; `None` for the default.
+    fn initial_values(
+        &self,
+        label: Label<'_>,
+        shape: &Shape,
+        init: Option<&Init>,
+        out: &mut [Vec<Option<Text>>],
+    ) -> Result<()> {
+        let count = |items: &[Init], n: usize, at: usize, what: &str| match items.len() == n {
+            true => Ok(()),
+            false => Err(label.syntax(
+                at,
+                &format!(
+                    "{what} takes {n} values in its `{{ .. }}`, {} given",
+                    items.len()
+                ),
+            )),
+        };
+        match (shape, init) {
+            (Shape::Leaf(_), None) => out[0].push(None),
+            (Shape::Leaf(_), Some(Init::Expr(t))) => out[0].push(Some(t.clone())),
+            (Shape::Leaf(_), Some(Init::List(_, at))) => {
+                return Err(
+                    label.syntax(*at, "a list initialises an array or a struct, not a scalar")
+                )
+            }
+            (_, Some(Init::Expr(t))) => {
+                return Err(label.syntax(
+                    t.at,
+                    "an array or a struct is initialised with a list `{ .. }`",
+                ))
+            }
+            (Shape::Array(n, inner), None) => {
+                for _ in 0..*n {
+                    self.initial_values(label, inner, None, out)?;
+                }
+            }
+            (Shape::Array(n, inner), Some(Init::List(items, at))) => {
+                count(items, *n as usize, *at, "this array")?;
+                for item in items {
+                    self.initial_values(label, inner, Some(item), out)?;
+                }
+            }
+            (Shape::Struct(fields), init) => {
+                let items = match init {
+                    Some(Init::List(items, at)) => {
+                        count(items, fields.len(), *at, "this struct")?;
+                        items.iter().map(Some).collect()
+                    }
+                    _ => vec![None; fields.len()],
+                };
+                let mut first = 0;
+                for ((_, s), item) in fields.iter().zip(items) {
+                    let n = s.leaf_count();
+                    self.initial_values(label, s, item, &mut out[first..first + n])?;
+                    first += n;
+                }
+            }
+        }
+        Ok(())
+    }
+
+    // ------------------------------------------------------------ expressions
+
+    /// `e` with every access to a flattened variable replaced by the leaf
+    /// element it reads.
+    pub(super) fn flatten(&self, label: Label<'_>, t: &Text, e: &ast::Expr) -> Result<ast::Expr> {
+        use ast::Expr as E;
+        if let Some(access) = self.access(label, t, e)? {
+            return self.leaf(label, t, access);
+        }
+        let f = |e: &ast::Expr| self.flatten(label, t, e).map(Box::new);
+        Ok(match e {
+            E::Int(_) | E::Bool(_) => e.clone(),
+            E::Name(p) => match p.name.strip_prefix(FIELD) {
+                Some(field) => return Err(self.not_a_struct(label, t, field, None)),
+                None => e.clone(),
+            },
+            E::Index(a, i) => E::Index(f(a)?, f(i)?),
+            E::Call(name, args) => E::Call(
+                name.clone(),
+                args.iter()
+                    .map(|a| self.flatten(label, t, a))
+                    .collect::<Result<_>>()?,
+            ),
+            E::Unary(op, a) => E::Unary(*op, f(a)?),
+            E::Binary(op, a, b) => E::Binary(*op, f(a)?, f(b)?),
+            E::Cond(c, a, b) => E::Cond(f(c)?, f(a)?, f(b)?),
+            E::Quantified {
+                quantifier,
+                var,
+                range,
+                body,
+            } => E::Quantified {
+                quantifier: *quantifier,
+                var: var.clone(),
+                range: match range {
+                    ast::QuantRange::Bounds(lo, hi) => ast::QuantRange::Bounds(f(lo)?, f(hi)?),
+                    ast::QuantRange::Type(n) => ast::QuantRange::Type(n.clone()),
+                },
+                body: f(body)?,
+            },
+        })
+    }
+
+    /// `s` with its accesses flattened; an assignment of a whole struct or
+    /// array (`s = t`) becomes one assignment per element.
+    pub(super) fn flatten_stmt(
+        &self,
+        label: Label<'_>,
+        t: &Text,
+        s: &ast::Stmt,
+    ) -> Result<ast::Stmt> {
+        match s {
+            ast::Stmt::Assign { target, op, value } => {
+                if let Some(whole) = self.access(label, t, target)? {
+                    if !matches!(whole.rest, Shape::Leaf(_)) {
+                        return self.whole_assignment(label, t, whole, *op, value);
+                    }
+                }
+                Ok(ast::Stmt::Assign {
+                    target: self.flatten(label, t, target)?,
+                    op: *op,
+                    value: self.flatten(label, t, value)?,
+                })
+            }
+            ast::Stmt::Call(f, args) => Ok(ast::Stmt::Call(
+                f.clone(),
+                args.iter()
+                    .map(|a| self.flatten(label, t, a))
+                    .collect::<Result<_>>()?,
+            )),
+            other => Ok(other.clone()),
+        }
+    }
+
+    fn whole_assignment(
+        &self,
+        label: Label<'_>,
+        t: &Text,
+        target: Access,
+        op: ast::AssignOp,
+        value: &ast::Expr,
+    ) -> Result<ast::Stmt> {
+        let at = self.at_name(t, &target.head);
+        if op != ast::AssignOp::Set {
+            return Err(label.unsupported(
+                at,
+                "compound assignment (`+=`, …) of a whole struct or array",
+                "assign the fields one by one",
+            ));
+        }
+        let Some(source) = self.access(label, t, value)? else {
+            return Err(label.unsupported(
+                at,
+                "assigning a value that is not a struct or array variable to a whole struct or array",
+                "assign a variable of the same type, or the fields one by one",
+            ));
+        };
+        if !target.rest.same_layout(&source.rest) {
+            return Err(label.unsupported(
+                at,
+                "struct or array assignment between different types",
+                "both sides need the same fields and array lengths",
+            ));
+        }
+        let mut stmts = Vec::new();
+        for leaf in target.rest.leaves() {
+            for k in 0..leaf.elements() {
+                // The constant indices of element `k` of the leaf.
+                let mut rest = k;
+                let mut indices = vec![0; leaf.dims.len()];
+                for (slot, n) in indices.iter_mut().zip(&leaf.dims).rev() {
+                    *slot = rest % n;
+                    rest /= n;
+                }
+                let element = |a: &Access| {
+                    let mut fields = a.fields.clone();
+                    fields.extend(leaf.fields.iter().cloned());
+                    let mut ix = a.indices.clone();
+                    ix.extend(
+                        indices
+                            .iter()
+                            .zip(&leaf.dims)
+                            .map(|(i, n)| (ast::Expr::Int(*i), *n)),
+                    );
+                    Access {
+                        head: a.head.clone(),
+                        fields,
+                        indices: ix,
+                        rest: Shape::Leaf(leaf.scalar.clone()),
+                    }
+                };
+                stmts.push(ast::Stmt::Assign {
+                    target: self.leaf(label, t, element(&target))?,
+                    op,
+                    value: self.leaf(label, t, element(&source))?,
+                });
+            }
+        }
+        Ok(ast::Stmt::If {
+            cond: ast::Expr::Bool(true),
+            then: stmts,
+            otherwise: Vec::new(),
+        })
+    }
+
+    /// `e` as an access to a flattened variable, its indices flattened;
+    /// `None` when `e` is no such access.
+    fn access(&self, label: Label<'_>, t: &Text, e: &ast::Expr) -> Result<Option<Access>> {
+        let Some((head, steps)) = chain(e) else {
+            return Ok(None);
+        };
+        let Some(Entry::Compound(shape)) = self.scopes.get(head) else {
+            if let Some(field) = steps.iter().find_map(|s| field_of(s)) {
+                return Err(self.not_a_struct(label, t, field, Some(head)));
+            }
+            return Ok(None);
+        };
+        let mut access = Access {
+            head: head.to_string(),
+            fields: Vec::new(),
+            indices: Vec::new(),
+            rest: shape.clone(),
+        };
+        for step in steps {
+            access.rest = match (access.rest, field_of(step)) {
+                (Shape::Struct(fields), Some(f)) => {
+                    match fields.into_iter().find(|(g, _)| g == f) {
+                        Some((_, s)) => {
+                            access.fields.push(f.to_string());
+                            s
+                        }
+                        None => {
+                            return Err(label.syntax(
+                                t.at + find_word(&t.text, f).unwrap_or(0),
+                                &format!(
+                                    "`{}` has no field `{f}`",
+                                    leaf_name(head, &access.fields)
+                                ),
+                            ))
+                        }
+                    }
+                }
+                (Shape::Array(n, inner), None) => {
+                    access.indices.push((self.flatten(label, t, step)?, n));
+                    *inner
+                }
+                (_, Some(f)) => return Err(self.not_a_struct(label, t, f, Some(head))),
+                (_, None) => {
+                    return Err(label.syntax(
+                        self.at_name(t, head),
+                        &format!(
+                            "`{}` is indexed, but it is not an array",
+                            leaf_name(head, &access.fields)
+                        ),
+                    ))
+                }
+            };
+        }
+        Ok(Some(access))
+    }
+
+    /// The model expression of a leaf element.
+    fn leaf(&self, label: Label<'_>, t: &Text, a: Access) -> Result<ast::Expr> {
+        let at = self.at_name(t, &a.head);
+        let Shape::Leaf(scalar) = &a.rest else {
+            return Err(label.unsupported(
+                at,
+                &format!(
+                    "a whole struct or array (`{}`) used as a value",
+                    leaf_name(&a.head, &a.fields)
+                ),
+                "read it field by field and element by element; whole structs and arrays \
+                 are only assigned (`s = t`)",
+            ));
+        };
+        let name = leaf_name(&a.head, &a.fields);
+        if a.indices.is_empty() {
+            return Ok(ast::Expr::name(name));
+        }
+        if matches!(scalar, Scalar::Clock) {
+            let constant: Option<Vec<i64>> = a.indices.iter().map(|(i, _)| self.eval(i)).collect();
+            let Some(k) = constant.and_then(|ix| flat_constant(&ix, &a.indices)) else {
+                return Err(label.unsupported(
+                    at,
+                    &format!("a clock array (`{name}`) indexed by an expression that is not a constant in range"),
+                    "clocksmith's clocks are single clocks: index clock arrays by constants",
+                ));
+            };
+            return Ok(ast::Expr::name(format!("{name}[{k}]")));
+        }
+        Ok(ast::Expr::name(name).index(flat_index(&a.indices)))
+    }
+
+    fn not_a_struct(
+        &self,
+        label: Label<'_>,
+        t: &Text,
+        field: &str,
+        head: Option<&str>,
+    ) -> ImportError {
+        let what = match head {
+            Some(h) => format!("`.{field}` after `{h}`, which is not a struct"),
+            None => format!("`.{field}` after something that is not a struct variable"),
+        };
+        label.syntax(
+            t.at + find_word(&t.text, field).map_or(0, |i| i.saturating_sub(1)),
+            &what,
+        )
+    }
+
+    fn at_name(&self, t: &Text, name: &str) -> usize {
+        t.at + find_word(&t.text, name).unwrap_or(0)
+    }
+}
+
+/// The flat index of constant indices `ix` into arrays of the lengths in
+/// `dims`, if every index is in range.
+fn flat_constant(ix: &[i64], dims: &[(ast::Expr, i64)]) -> Option<i64> {
+    ix.iter().zip(dims).try_fold(0i64, |acc, (i, (_, n))| {
+        (0..*n).contains(i).then(|| acc * n + i)
+    })
+}
+
+/// The index into a leaf's flat array of the element at `indices` (each
+/// with its array's length): `i * 4 + j` for `m[i][j]` of `int m[3][4]`.
+/// An inner index out of its range gives `-1`, out of the flat array's
+/// range too, so that it faults rather than read the next row; the
+/// outermost index is checked by the flat array itself.
+fn flat_index(indices: &[(ast::Expr, i64)]) -> ast::Expr {
+    use ast::{BinOp, Expr};
+    let Some(((first, _), inner)) = indices.split_first() else {
+        return Expr::Int(0);
+    };
+    let mut flat = first.clone();
+    let mut checks: Vec<Expr> = Vec::new();
+    for (i, n) in inner {
+        flat = flat
+            .binary(BinOp::Mul, Expr::Int(*n))
+            .binary(BinOp::Add, i.clone());
+        match i {
+            Expr::Int(k) if (0..*n).contains(k) => {}
+            Expr::Int(_) => return Expr::Int(-1),
+            _ => checks.push(
+                Expr::Int(0)
+                    .binary(BinOp::Le, i.clone())
+                    .binary(BinOp::And, i.clone().binary(BinOp::Lt, Expr::Int(*n))),
+            ),
+        }
+    }
+    match checks.into_iter().reduce(|a, b| a.binary(BinOp::And, b)) {
+        None => flat,
+        Some(ok) => Expr::Cond(Box::new(ok), Box::new(flat), Box::new(Expr::Int(-1))),
+    }
+}
