@@ -793,7 +793,7 @@ fn error_messages_and_offsets() {
         ("", "expected an expression", 0),
         ("(x + 1", "expected `)`", 6),
         ("x )", "unexpected `)`", 2),
-        ("A[p q]", "expected `U`", 4),
+        ("A[p q]", "expected `]` or `U`", 4),
         ("E[p U q", "expected `]` to close `E[`", 7),
         ("f(a b", "expected `,` or `)`", 4),
         ("f(", "expected an expression or `)`", 2),
