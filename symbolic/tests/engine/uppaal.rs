@@ -1199,3 +1199,43 @@ fn structs_and_multi_dimensional_arrays_are_flattened() {
         assert!(fault.contains("out of bounds for `m`"), "{fault}");
     }
 }
+
+#[test]
+fn clock_arrays_are_single_clocks_with_computed_indices_split() {
+    let global = "clock x[2];";
+    let steps = [
+        ("x[id] &gt;= 2", "x[1 - id] = 0"),
+        (
+            "x[id] &gt;= 2 &amp;&amp; x[1 - id] &lt; 1 &amp;&amp; x[1] == 0",
+            "",
+        ),
+    ];
+    // `x[0]` and `x[1]` advance together until `x[1]` is reset.
+    let never = [("L0", "Bad", "x[id] &gt;= 1 &amp;&amp; x[1 - id] &lt; 1", "")];
+    let xml = walk(
+        global,
+        "const int[0,1] id",
+        &steps,
+        &never,
+        "P0 = P(0);\nsystem P0;",
+    );
+    let m = uppaal::import(&xml).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(m.network.clocks().len(), 2);
+    assert_eq!(verdict(&m.network, "E<> P0.L2"), Ok(true));
+    assert_eq!(verdict(&m.network, "E<> P0.Bad"), Ok(false));
+    // An index out of range faults, in a guard and in an assignment.
+    let global = "clock x[2];\nint[0,2] n;";
+    for (guard, assign) in [("x[n] &gt;= 0", ""), ("", "x[n] = 0")] {
+        let steps = [("", "n = id + 1"), (guard, assign)];
+        let xml = walk(
+            global,
+            "const int[0,1] id",
+            &steps,
+            &[],
+            "P1 = P(1);\nsystem P1;",
+        );
+        let m = uppaal::import(&xml).unwrap_or_else(|e| panic!("{e}"));
+        let fault = verdict(&m.network, "E<> P1.L2").unwrap_err();
+        assert!(fault.contains("out of bounds for `x[]`"), "{fault}");
+    }
+}

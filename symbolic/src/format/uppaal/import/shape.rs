@@ -8,7 +8,9 @@
 //! elements in row-major order when arrays lie on the path (`int m[3][4]`
 //! is one array `m` of 12 elements; `S a[3]` with a field `int y[2]` gives
 //! an array `a.y` of 6). A clock leaf becomes one clock per element,
-//! `x[0]`, `x[1]`, ….
+//! `x[0]`, `x[1]`, …, and a table `x[]` of zeros: a comparison or an
+//! assignment whose index is computed is split over the elements, and reads
+//! `x[][i]` first, so that an index out of range faults.
 //!
 //! Field access is made parseable before expressions are parsed: `.f` after
 //! a name, `]` or `)` becomes the index `[__field__f]` ([`fields_as_indices`]),
@@ -346,6 +348,12 @@ impl<'d, 'i> Importer<'d, 'i> {
                     return Err(label.syntax(d.at, "clocks and channels have no initialiser"))
                 }
                 (Scalar::Clock, false) if array => {
+                    // `x[]`, read where the index is computed, so that an
+                    // index out of range faults (see `clock_cases`).
+                    let zeros = format!("{name}[]");
+                    self.scopes.insert(&zeros, Entry::Name);
+                    lines.insert(zeros.clone(), line);
+                    out.push(Action::Table(zeros, vec![0; leaf.elements() as usize]));
                     for k in 0..leaf.elements() {
                         let element = format!("{name}[{k}]");
                         self.scopes.insert(&element, Entry::Name);
@@ -440,6 +448,11 @@ impl<'d, 'i> Importer<'d, 'i> {
         if let Some(access) = self.access(label, t, e)? {
             return self.leaf(label, t, access);
         }
+        if matches!(e, E::Binary(op, _, _) if op.is_comparison()) {
+            if let Some(found) = self.computed_clock(label, t, e)? {
+                return self.clock_cases(label, t, e, found);
+            }
+        }
         let f = |e: &ast::Expr| self.flatten(label, t, e).map(Box::new);
         Ok(match e {
             E::Int(_) | E::Bool(_) => e.clone(),
@@ -474,6 +487,108 @@ impl<'d, 'i> Importer<'d, 'i> {
         })
     }
 
+    /// The first element of a clock array in `e` whose index is not
+    /// constant: the expression as written, and its access.
+    fn computed_clock(
+        &self,
+        label: Label<'_>,
+        t: &Text,
+        e: &ast::Expr,
+    ) -> Result<Option<(ast::Expr, Access)>> {
+        use ast::Expr as E;
+        if let Some(a) = self.access(label, t, e)? {
+            let constant = a.indices.iter().all(|(i, _)| self.eval(i).is_some());
+            return Ok(match (&a.rest, constant) {
+                (Shape::Leaf(Scalar::Clock), false) => Some((e.clone(), a)),
+                _ => None,
+            });
+        }
+        let children: Vec<&ast::Expr> = match e {
+            E::Index(a, b) | E::Binary(_, a, b) => vec![a, b],
+            E::Unary(_, a) => vec![a],
+            E::Cond(c, a, b) => vec![c, a, b],
+            E::Call(_, args) => args.iter().collect(),
+            _ => Vec::new(),
+        };
+        for c in children {
+            if let Some(found) = self.computed_clock(label, t, c)? {
+                return Ok(Some(found));
+            }
+        }
+        Ok(None)
+    }
+
+    /// The comparison `e` on the clock array element `found` (with a
+    /// computed index) as a case split over the elements: `x[i] <= 5` is
+    /// `x[][i] == 0 && (i == 0 && x[0] <= 5 || i == 1 && x[1] <= 5 || ..)`,
+    /// where `x[]` is the table of zeros declared with the clocks,
+    /// so that an index out of range faults as it does in UPPAAL.
+    fn clock_cases(
+        &self,
+        label: Label<'_>,
+        t: &Text,
+        e: &ast::Expr,
+        (written, a): (ast::Expr, Access),
+    ) -> Result<ast::Expr> {
+        use ast::{BinOp, Expr};
+        let name = leaf_name(&a.head, &a.fields);
+        let index = flat_index(&a.indices);
+        let count: i64 = a.indices.iter().map(|(_, n)| *n).product();
+        let mut cases: Option<Expr> = None;
+        for k in 0..count {
+            let case = replace(e, &written, &Expr::name(format!("{name}[{k}]")));
+            let case = index
+                .clone()
+                .binary(BinOp::Eq, Expr::Int(k))
+                .binary(BinOp::And, self.flatten(label, t, &case)?);
+            cases = Some(match cases {
+                None => case,
+                Some(c) => c.binary(BinOp::Or, case),
+            });
+        }
+        let in_range = Expr::name(format!("{name}[]"))
+            .index(index)
+            .binary(BinOp::Eq, Expr::Int(0));
+        Ok(in_range.binary(BinOp::And, cases.unwrap_or(Expr::Bool(false))))
+    }
+
+    /// The assignment of `value` to the clock array element `a` (with a
+    /// computed index): one assignment per element, under the same check
+    /// of the index as [`clock_cases`](Self::clock_cases).
+    fn clock_assignment(
+        &self,
+        label: Label<'_>,
+        t: &Text,
+        a: Access,
+        op: ast::AssignOp,
+        value: &ast::Expr,
+    ) -> Result<ast::Stmt> {
+        use ast::{BinOp, Expr};
+        let name = leaf_name(&a.head, &a.fields);
+        let index = flat_index(&a.indices);
+        let count: i64 = a.indices.iter().map(|(_, n)| *n).product();
+        let value = self.flatten(label, t, value)?;
+        let mut chain = Vec::new();
+        for k in (0..count).rev() {
+            chain = vec![ast::Stmt::If {
+                cond: index.clone().binary(BinOp::Eq, Expr::Int(k)),
+                then: vec![ast::Stmt::Assign {
+                    target: Expr::name(format!("{name}[{k}]")),
+                    op,
+                    value: value.clone(),
+                }],
+                otherwise: chain,
+            }];
+        }
+        Ok(ast::Stmt::If {
+            cond: Expr::name(format!("{name}[]"))
+                .index(index)
+                .binary(BinOp::Eq, Expr::Int(0)),
+            then: chain,
+            otherwise: Vec::new(),
+        })
+    }
+
     /// `s` with its accesses flattened; an assignment of a whole struct or
     /// array (`s = t`) becomes one assignment per element.
     pub(super) fn flatten_stmt(
@@ -485,8 +600,13 @@ impl<'d, 'i> Importer<'d, 'i> {
         match s {
             ast::Stmt::Assign { target, op, value } => {
                 if let Some(whole) = self.access(label, t, target)? {
-                    if !matches!(whole.rest, Shape::Leaf(_)) {
-                        return self.whole_assignment(label, t, whole, *op, value);
+                    let constant = whole.indices.iter().all(|(i, _)| self.eval(i).is_some());
+                    match &whole.rest {
+                        Shape::Leaf(Scalar::Clock) if !constant => {
+                            return self.clock_assignment(label, t, whole, *op, value)
+                        }
+                        Shape::Leaf(_) => {}
+                        _ => return self.whole_assignment(label, t, whole, *op, value),
                     }
                 }
                 Ok(ast::Stmt::Assign {
@@ -652,11 +772,21 @@ impl<'d, 'i> Importer<'d, 'i> {
         }
         if matches!(scalar, Scalar::Clock) {
             let constant: Option<Vec<i64>> = a.indices.iter().map(|(i, _)| self.eval(i)).collect();
-            let Some(k) = constant.and_then(|ix| flat_constant(&ix, &a.indices)) else {
+            let Some(ix) = constant else {
                 return Err(label.unsupported(
                     at,
-                    &format!("a clock array (`{name}`) indexed by an expression that is not a constant in range"),
-                    "clocksmith's clocks are single clocks: index clock arrays by constants",
+                    &format!(
+                        "a clock array element (`{name}[..]`) with a computed index outside \
+                         a comparison or an assignment"
+                    ),
+                    "a computed index is read by splitting the comparison or assignment \
+                     over the array's elements",
+                ));
+            };
+            let Some(k) = flat_constant(&ix, &a.indices) else {
+                return Err(label.syntax(
+                    at,
+                    &format!("index out of range of the clock array `{name}`"),
                 ));
             };
             return Ok(ast::Expr::name(format!("{name}[{k}]")));
@@ -723,5 +853,25 @@ fn flat_index(indices: &[(ast::Expr, i64)]) -> ast::Expr {
     match checks.into_iter().reduce(|a, b| a.binary(BinOp::And, b)) {
         None => flat,
         Some(ok) => Expr::Cond(Box::new(ok), Box::new(flat), Box::new(Expr::Int(-1))),
+    }
+}
+
+/// `e` with every occurrence of `from` replaced by `to`.
+fn replace(e: &ast::Expr, from: &ast::Expr, to: &ast::Expr) -> ast::Expr {
+    use ast::Expr as E;
+    if e == from {
+        return to.clone();
+    }
+    let r = |x: &ast::Expr| Box::new(replace(x, from, to));
+    match e {
+        E::Index(a, b) => E::Index(r(a), r(b)),
+        E::Binary(op, a, b) => E::Binary(*op, r(a), r(b)),
+        E::Unary(op, a) => E::Unary(*op, r(a)),
+        E::Cond(c, a, b) => E::Cond(r(c), r(a), r(b)),
+        E::Call(f, args) => E::Call(
+            f.clone(),
+            args.iter().map(|a| replace(a, from, to)).collect(),
+        ),
+        other => other.clone(),
     }
 }
