@@ -497,9 +497,9 @@ fn unsupported_constructs_are_named_with_their_lines() {
             "while",
         ),
         (
-            plain("clock c[2];\nint[0,1] i;", "", &guard("c[i] &lt;= 2")),
-            "c[i]",
-            "clock array",
+            plain("typedef struct { int a; } s_t;\nvoid f(s_t s) { }", "", ""),
+            "s_t s)",
+            "struct and array types as function parameters",
         ),
         (
             plain("", "", "<label kind=\"probability\">2</label>"),
@@ -1237,5 +1237,45 @@ fn clock_arrays_are_single_clocks_with_computed_indices_split() {
         let m = uppaal::import(&xml).unwrap_or_else(|e| panic!("{e}"));
         let fault = verdict(&m.network, "E<> P1.L2").unwrap_err();
         assert!(fault.contains("out of bounds for `x[]`"), "{fault}");
+    }
+}
+
+#[test]
+fn reference_parameters_of_templates_are_bound_at_instantiation() {
+    let global = "typedef struct { int[0,3] n; bool done; } cell_t;\n\
+        int[0,5] a;\nint[0,5] b;\nint[0,5] arr[2];\ncell_t cells[2];\nclock x, y;";
+    let steps = [
+        (
+            "z &gt;= step",
+            "v = v + step, cell.n = step, cell.done = true, z = 0",
+        ),
+        ("cell.n == step &amp;&amp; cell.done &amp;&amp; z == 0", ""),
+    ];
+    let never = [("L1", "Bad", "cell.n != step", "")];
+    let xml = walk(
+        global,
+        "int[0,5] &amp;v, cell_t &amp;cell, clock &amp;z, const int step",
+        &steps,
+        &never,
+        "P1 = P(a, cells[0], x, 1);\nP2 = P(arr[1], cells[1], y, 2);\nsystem P1, P2;",
+    );
+    let m = uppaal::import(&xml).unwrap_or_else(|e| panic!("{e}"));
+    let (_, verdicts) = answers(
+        &m.network,
+        &[
+            "E<> P1.L2 && P2.L2 && a == 1 && arr[1] == 2",
+            "A[] (P2.L1 imply arr[1] == 2 && arr[0] == 0)",
+            "E<> P1.L1 && a != 1",
+            "E<> b > 0",
+            "E<> P1.Bad || P2.Bad",
+        ],
+    );
+    assert_eq!(verdicts, [true, true, false, false, false]);
+
+    // A template with references is instantiated by name.
+    let xml = walk(global, "int &amp;v", &[("", "v = 1")], &[], "system P;");
+    match import_error(&xml) {
+        ImportError::Syntax { message, .. } => assert!(message.contains("reference"), "{message}"),
+        e => panic!("{e}"),
     }
 }

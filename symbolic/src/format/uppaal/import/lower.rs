@@ -122,7 +122,7 @@ impl<'d, 'i> Importer<'d, 'i> {
     }
 
     /// Parses `t` and expands the typedefs its quantifiers range over.
-    fn parse_expanded(&self, label: Label<'_>, t: &Text) -> Result<ast::Expr> {
+    pub(super) fn parse_expanded(&self, label: Label<'_>, t: &Text) -> Result<ast::Expr> {
         let mut e = syntax::parse_expr(&fields_as_indices(&t.text))
             .map_err(|e| label.syntax_error(t.at, &e))?;
         self.expand_types(&mut e)
@@ -150,7 +150,7 @@ impl<'d, 'i> Importer<'d, 'i> {
     }
 
     /// Checks that every plain name in `e` is declared.
-    fn check_expr(&self, label: Label<'_>, t: &Text, e: &ast::Expr) -> Result<()> {
+    pub(super) fn check_expr(&self, label: Label<'_>, t: &Text, e: &ast::Expr) -> Result<()> {
         self.check_bound(label, t, e, &mut Vec::new())
     }
 

@@ -67,6 +67,9 @@ enum Entry {
     Compound(shape::Shape),
     /// A typedef of a struct or array type.
     Layout(shape::Shape),
+    /// A reference parameter of a template, bound to what it refers to:
+    /// every use is replaced by it (an lvalue of the global scope).
+    Alias(ast::Expr),
 }
 
 /// Nested scopes of names: global, template, function, block.
@@ -145,6 +148,11 @@ struct TemplateDef {
     name: String,
     line: usize,
     params: Vec<(String, ast::Expr, ast::Expr)>,
+    /// Every parameter by name in order, and whether it is a reference.
+    /// A template with references is converted once per instantiation,
+    /// with the references bound; its first conversion stops after the
+    /// parameters.
+    signature: Vec<(String, bool)>,
     params_line: usize,
     actions: Vec<Action>,
     decl_lines: HashMap<String, usize>,
@@ -152,6 +160,12 @@ struct TemplateDef {
     invariant_lines: HashMap<String, usize>,
     initial: Option<String>,
     edges: Vec<EdgeDef>,
+}
+
+impl TemplateDef {
+    fn has_references(&self) -> bool {
+        self.signature.iter().any(|(_, reference)| *reference)
+    }
 }
 
 #[derive(Clone, Debug, Default)]

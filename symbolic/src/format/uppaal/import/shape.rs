@@ -20,7 +20,7 @@
 //! length: an inner index out of range gives the flat index `-1`, which
 //! faults like any index out of range, never an element of the next row.
 
-use super::lower::{find_word, without_comments};
+use super::lower::{find_word, first_variable, without_comments};
 use super::{Action, Entry, Importer, Label, Result, Scalar};
 use crate::format::uppaal::declarations::{Base, Declarator, Init, Text, TypeSpec};
 use crate::format::ImportError;
@@ -458,7 +458,10 @@ impl<'d, 'i> Importer<'d, 'i> {
             E::Int(_) | E::Bool(_) => e.clone(),
             E::Name(p) => match p.name.strip_prefix(FIELD) {
                 Some(field) => return Err(self.not_a_struct(label, t, field, None)),
-                None => e.clone(),
+                None => match (&p.process, self.scopes.get(&p.name)) {
+                    (None, Some(Entry::Alias(target))) => target.clone(),
+                    _ => e.clone(),
+                },
             },
             E::Index(a, i) => E::Index(f(a)?, f(i)?),
             E::Call(name, args) => E::Call(
@@ -702,17 +705,24 @@ impl<'d, 'i> Importer<'d, 'i> {
         let Some((head, steps)) = chain(e) else {
             return Ok(None);
         };
-        let Some(Entry::Compound(shape)) = self.scopes.get(head) else {
-            if let Some(field) = steps.iter().find_map(|s| field_of(s)) {
-                return Err(self.not_a_struct(label, t, field, Some(head)));
+        let mut access = match self.scopes.get(head) {
+            Some(Entry::Compound(shape)) => Access {
+                head: head.to_string(),
+                fields: Vec::new(),
+                indices: Vec::new(),
+                rest: shape.clone(),
+            },
+            // A reference parameter bound to (a part of) a struct or array.
+            Some(Entry::Alias(target)) => match self.access(label, t, target)? {
+                Some(a) => a,
+                None => return Ok(None),
+            },
+            _ => {
+                if let Some(field) = steps.iter().find_map(|s| field_of(s)) {
+                    return Err(self.not_a_struct(label, t, field, Some(head)));
+                }
+                return Ok(None);
             }
-            return Ok(None);
-        };
-        let mut access = Access {
-            head: head.to_string(),
-            fields: Vec::new(),
-            indices: Vec::new(),
-            rest: shape.clone(),
         };
         for step in steps {
             access.rest = match (access.rest, field_of(step)) {
@@ -750,6 +760,48 @@ impl<'d, 'i> Importer<'d, 'i> {
             };
         }
         Ok(Some(access))
+    }
+
+    /// What the argument `t` of a template's reference parameter refers
+    /// to: a variable, clock or channel, an element of an array (with
+    /// constant indices), a struct or a part of one.
+    pub(super) fn reference(&self, label: Label<'_>, t: &Text) -> Result<ast::Expr> {
+        let e = self.parse_expanded(label, t)?;
+        let constant = |indices: &mut dyn Iterator<Item = &ast::Expr>| {
+            for i in indices {
+                if let Some(v) = first_variable(i, &self.scopes) {
+                    return Err(label.unsupported(
+                        t.at,
+                        "a reference parameter bound to an element whose index is not constant",
+                        &format!("the index uses `{v}`; UPPAAL binds it once, clocksmith needs a constant"),
+                    ));
+                }
+            }
+            Ok(())
+        };
+        if let Some(a) = self.access(label, t, &e)? {
+            if !matches!(a.rest, Shape::Leaf(_)) {
+                constant(&mut a.indices.iter().map(|(i, _)| i))?;
+                return Ok(e);
+            }
+        }
+        let flat = self.flatten(label, t, &e)?;
+        self.check_expr(label, t, &flat)?;
+        let mut indices = Vec::new();
+        let mut base = &flat;
+        while let ast::Expr::Index(a, i) = base {
+            indices.push(&**i);
+            base = a;
+        }
+        constant(&mut indices.into_iter())?;
+        match base {
+            ast::Expr::Name(_) => Ok(flat),
+            _ => Err(label.syntax(
+                t.at,
+                "a reference parameter is bound to a variable, clock or channel, \
+                 an array element or a struct",
+            )),
+        }
     }
 
     /// The model expression of a leaf element.

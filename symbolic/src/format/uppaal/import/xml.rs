@@ -120,13 +120,13 @@ pub fn import(xml: &str) -> Result<Model> {
     imp.lines.globals = global_lines;
 
     let mut defs = Vec::new();
-    for t in templates {
-        defs.push(imp.template(t)?);
+    for t in &templates {
+        defs.push(imp.template(*t, None)?);
     }
 
     let mut b = NetworkBuilder::new();
     apply_actions!(b, &globals);
-    for d in &defs {
+    for d in defs.iter().filter(|d| !d.has_references()) {
         emit(&mut b, d, &d.name, &[]);
     }
     let mut insts: Vec<(&decl::Instantiation, Label<'_>)> = section
@@ -137,7 +137,7 @@ pub fn import(xml: &str) -> Result<Model> {
     if let Some((s, label)) = &inst_section {
         insts.extend(s.instantiations.iter().map(|i| (i, *label)));
     }
-    imp.system(&mut b, &section, sys_label, &insts, &defs)?;
+    imp.system(&mut b, &section, sys_label, &insts, &defs, &templates)?;
     let net = b.build().map_err(|e| imp.locate(e, &defs))?;
 
     let mut out = Vec::new();
@@ -195,13 +195,20 @@ fn emit(b: &mut NetworkBuilder, d: &TemplateDef, name: &str, consts: &[(String, 
 impl<'d, 'i> Importer<'d, 'i> {
     // -------------------------------------------------------------- templates
 
-    fn template(&mut self, node: roxmltree::Node<'d, 'i>) -> Result<TemplateDef> {
+    /// Converts a template; `bound` gives what its reference parameters
+    /// refer to (without it, a template with references is read up to its
+    /// parameters).
+    fn template(
+        &mut self,
+        node: roxmltree::Node<'d, 'i>,
+        bound: Option<&HashMap<String, ast::Expr>>,
+    ) -> Result<TemplateDef> {
         let mut def = TemplateDef {
             line: self.node_line(node),
             ..Default::default()
         };
         self.scopes.push();
-        let r = self.template_body(node, &mut def);
+        let r = self.template_body(node, &mut def, bound);
         self.scopes.pop();
         r.map(|()| def)
     }
@@ -210,6 +217,7 @@ impl<'d, 'i> Importer<'d, 'i> {
         &mut self,
         node: roxmltree::Node<'d, 'i>,
         def: &mut TemplateDef,
+        bound: Option<&HashMap<String, ast::Expr>>,
     ) -> Result<()> {
         let child = |name: &str| node.children().find(|c| c.has_tag_name(name));
         let Some(name) = child("name") else {
@@ -220,6 +228,15 @@ impl<'d, 'i> Importer<'d, 'i> {
             let label = self.label(p);
             def.params_line = label.line;
             for param in decl::parameters(label.text).map_err(|e| label.parse_error(e))? {
+                def.signature.push((param.name.clone(), param.reference));
+                if param.reference {
+                    let entry = match bound.and_then(|b| b.get(&param.name)) {
+                        Some(target) => Entry::Alias(target.clone()),
+                        None => Entry::Name,
+                    };
+                    self.scopes.insert(&param.name, entry);
+                    continue;
+                }
                 match self.param_type(label, &param)? {
                     Scalar::Int(lo, hi) => def.params.push((param.name.clone(), lo, hi)),
                     _ => {
@@ -232,6 +249,10 @@ impl<'d, 'i> Importer<'d, 'i> {
                 }
                 self.scopes.insert(&param.name, Entry::Constant);
             }
+        }
+        if bound.is_none() && def.signature.iter().any(|(_, r)| *r) {
+            // Read again for each instantiation, with the references bound.
+            return Ok(());
         }
         if let Some(d) = child("declaration") {
             let label = self.label(d);
@@ -459,6 +480,7 @@ impl<'d, 'i> Importer<'d, 'i> {
         label: Label<'_>,
         insts: &[(&decl::Instantiation, Label<'_>)],
         defs: &[TemplateDef],
+        nodes: &[roxmltree::Node<'d, 'i>],
     ) -> Result<()> {
         if let Some(at) = section.priority_at {
             return Err(label.unsupported(
@@ -467,10 +489,10 @@ impl<'d, 'i> Importer<'d, 'i> {
                 "clocksmith has no priorities; every enabled transition may fire",
             ));
         }
-        let template = |name: &str| defs.iter().find(|d| d.name == name);
+        let template = |name: &str| defs.iter().position(|d| d.name == name);
         for (name, at) in &section.system {
             if let Some(&(inst, label)) = insts.iter().find(|(i, _)| &i.name == name) {
-                let Some(def) = template(&inst.template) else {
+                let Some(index) = template(&inst.template) else {
                     return Err(label.model(
                         inst.at,
                         ModelError::UnknownName {
@@ -480,7 +502,8 @@ impl<'d, 'i> Importer<'d, 'i> {
                         },
                     ));
                 };
-                if inst.params.is_empty() {
+                let def = &defs[index];
+                if inst.params.is_empty() && !def.has_references() {
                     let mut args = Vec::new();
                     for t in &inst.args {
                         let e = self.expr(label, t)?;
@@ -498,6 +521,7 @@ impl<'d, 'i> Importer<'d, 'i> {
                     self.scopes.push();
                     let mut params = Vec::new();
                     let mut consts = Vec::new();
+                    let mut refs = HashMap::new();
                     let r = (|| {
                         for p in &inst.params {
                             let Scalar::Int(lo, hi) = self.param_type(label, p)? else {
@@ -510,31 +534,49 @@ impl<'d, 'i> Importer<'d, 'i> {
                             self.scopes.insert(&p.name, Entry::Constant);
                             params.push((p.name.clone(), lo, hi));
                         }
-                        if inst.args.len() != def.params.len() {
+                        if inst.args.len() != def.signature.len() {
                             return Err(label.model(
                                 inst.at,
                                 ModelError::WrongArity {
                                     at: "system".into(),
                                     name: def.name.clone(),
-                                    expected: def.params.len(),
+                                    expected: def.signature.len(),
                                     found: inst.args.len(),
                                 },
                             ));
                         }
-                        for (t, (pname, _, _)) in inst.args.iter().zip(&def.params) {
-                            consts.push((pname.clone(), self.expr(label, t)?));
+                        for (t, (pname, reference)) in inst.args.iter().zip(&def.signature) {
+                            match reference {
+                                true => {
+                                    refs.insert(pname.clone(), self.reference(label, t)?);
+                                }
+                                false => consts.push((pname.clone(), self.expr(label, t)?)),
+                            }
                         }
                         Ok(())
                     })();
+                    r.inspect_err(|_| self.scopes.pop())?;
+                    let mut derived = match def.has_references() {
+                        true => {
+                            let d = self.template(nodes[index], Some(&refs));
+                            d.inspect_err(|_| self.scopes.pop())?
+                        }
+                        false => def.clone(),
+                    };
                     self.scopes.pop();
-                    r?;
-                    let mut derived = def.clone();
                     derived.params = params;
                     emit(b, &derived, name, &consts);
                     self.lines.derived.insert(name.clone(), def.name.clone());
                     b.instances(name);
                 }
-            } else if let Some(def) = template(name) {
+            } else if let Some(index) = template(name) {
+                let def = &defs[index];
+                if def.has_references() {
+                    return Err(label.syntax(
+                        *at,
+                        &format!("`{name}` has reference parameters: instantiate it (`{name}1 = {name}(..);`) and list the instance"),
+                    ));
+                }
                 if def.params.is_empty() {
                     b.instance(name, Vec::<i64>::new());
                 } else {
