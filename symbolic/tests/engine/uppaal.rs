@@ -1279,3 +1279,27 @@ fn reference_parameters_of_templates_are_bound_at_instantiation() {
         e => panic!("{e}"),
     }
 }
+
+#[test]
+fn arrays_named_like_query_keywords_are_arrays() {
+    // `E` and `A` are path quantifiers in queries, and array names here.
+    let global = "typedef int[0,1] id_t;\nconst int E[id_t] = {2, 3};\nint[0,9] A[id_t];";
+    let xml = walk(
+        global,
+        "const id_t id",
+        &[("", "A[id] = E[id] + E[1 - id]")],
+        &[],
+        "system P;",
+    );
+    let m = uppaal::import(&xml).unwrap_or_else(|e| panic!("{e}"));
+    let (_, verdicts) = answers(
+        &m.network,
+        &[
+            "A[] (P(0).L1 imply A[0] == 5)",
+            "E<> A[1] == 5",
+            "E<> A[0] == 4",
+            "A<> E[0] == 2",
+        ],
+    );
+    assert_eq!(verdicts, [true, true, false, true]);
+}
