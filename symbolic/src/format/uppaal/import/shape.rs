@@ -233,7 +233,7 @@ impl<'d, 'i> Importer<'d, 'i> {
                 for f in fields {
                     if out.iter().any(|(g, _)| *g == f.name) {
                         return Err(
-                            label.syntax(f.at, &format!("field `{}` declared twice", f.name))
+                            label.syntax(f.at, format!("field `{}` declared twice", f.name))
                         );
                     }
                     out.push((f.name.clone(), self.shape(label, &f.ty, &f.dims)?));
@@ -389,7 +389,7 @@ impl<'d, 'i> Importer<'d, 'i> {
             true => Ok(()),
             false => Err(label.syntax(
                 at,
-                &format!(
+                format!(
                     "{what} takes {n} values in its `{{ .. }}`, {} given",
                     items.len()
                 ),
@@ -735,10 +735,7 @@ impl<'d, 'i> Importer<'d, 'i> {
                         None => {
                             return Err(label.syntax(
                                 t.at + find_word(&t.text, f).unwrap_or(0),
-                                &format!(
-                                    "`{}` has no field `{f}`",
-                                    leaf_name(head, &access.fields)
-                                ),
+                                format!("`{}` has no field `{f}`", leaf_name(head, &access.fields)),
                             ))
                         }
                     }
@@ -751,7 +748,7 @@ impl<'d, 'i> Importer<'d, 'i> {
                 (_, None) => {
                     return Err(label.syntax(
                         self.at_name(t, head),
-                        &format!(
+                        format!(
                             "`{}` is indexed, but it is not an array",
                             leaf_name(head, &access.fields)
                         ),
@@ -838,7 +835,7 @@ impl<'d, 'i> Importer<'d, 'i> {
             let Some(k) = flat_constant(&ix, &a.indices) else {
                 return Err(label.syntax(
                     at,
-                    &format!("index out of range of the clock array `{name}`"),
+                    format!("index out of range of the clock array `{name}`"),
                 ));
             };
             return Ok(ast::Expr::name(format!("{name}[{k}]")));

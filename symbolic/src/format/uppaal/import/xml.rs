@@ -574,7 +574,7 @@ impl<'d, 'i> Importer<'d, 'i> {
                 if def.has_references() {
                     return Err(label.syntax(
                         *at,
-                        &format!("`{name}` has reference parameters: instantiate it (`{name}1 = {name}(..);`) and list the instance"),
+                        format!("`{name}` has reference parameters: instantiate it (`{name}1 = {name}(..);`) and list the instance"),
                     ));
                 }
                 if def.params.is_empty() {
