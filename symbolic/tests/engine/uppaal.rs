@@ -459,7 +459,20 @@ fn unsupported_constructs_are_named_with_their_lines() {
             "system P &lt;",
             "process priorities",
         ),
-        (plain("struct { int a; } s;", "", ""), "struct", "struct"),
+        (
+            plain(
+                "struct { int a; } s;\nstruct { bool a; } u;",
+                "",
+                "<label kind=\"assignment\">s = u</label>",
+            ),
+            "s = u",
+            "struct or array assignment between different types",
+        ),
+        (
+            plain("struct { int a; } s, t;", "", &guard("s == t")),
+            "s == t",
+            "whole struct",
+        ),
         (plain("double d;", "", ""), "double", "double"),
         (
             plain("const bool T[2] = {true, false};", "", ""),
@@ -485,11 +498,10 @@ fn unsupported_constructs_are_named_with_their_lines() {
             "while",
             "while",
         ),
-        (plain("clock c[2];", "", ""), "clock c[2]", "clock arrays"),
         (
-            plain("int a[2][2];", "", ""),
-            "int a[2][2]",
-            "multi-dimensional",
+            plain("typedef struct { int a; } s_t;\nvoid f(s_t s) { }", "", ""),
+            "s_t s)",
+            "struct and array types as function parameters",
         ),
         (
             plain("", "", "<label kind=\"probability\">2</label>"),
@@ -1163,4 +1175,215 @@ fn queries_are_read_one_by_one() {
             .unwrap_or_else(|e| panic!("{}: {e}", q.text));
         assert!(v.holds(), "{}", q.text);
     }
+}
+
+// ------------------------------------------- structs and flattened arrays
+
+/// A model whose template `P` walks `L0 → L1 → …`, one edge per step
+/// (`(guard, assignment)`), and has one more edge per `(from, to, guard,
+/// assignment)` of `extra`; `params` is its parameter label.
+fn walk(
+    global: &str,
+    params: &str,
+    steps: &[(&str, &str)],
+    extra: &[(&str, &str, &str, &str)],
+    system: &str,
+) -> String {
+    let mut locations = String::new();
+    let mut names: Vec<String> = (0..=steps.len()).map(|i| format!("L{i}")).collect();
+    for (_, to, _, _) in extra {
+        if !names.iter().any(|n| n == to) {
+            names.push(to.to_string());
+        }
+    }
+    for n in &names {
+        locations.push_str(&format!(
+            "<location id=\"{n}\"><name>{n}</name></location>\n"
+        ));
+    }
+    let edge = |from: &str, to: &str, g: &str, a: &str| {
+        format!(
+            "<transition>\n<source ref=\"{from}\"/><target ref=\"{to}\"/>\n\
+             <label kind=\"guard\">{g}</label>\n<label kind=\"assignment\">{a}</label>\n</transition>\n"
+        )
+    };
+    let mut edges = String::new();
+    for (i, (g, a)) in steps.iter().enumerate() {
+        edges.push_str(&edge(&format!("L{i}"), &format!("L{}", i + 1), g, a));
+    }
+    for (from, to, g, a) in extra {
+        edges.push_str(&edge(from, to, g, a));
+    }
+    format!(
+        "<?xml version=\"1.0\"?>\n<nta>\n<declaration>\n{global}\n</declaration>\n<template>\n<name>P</name>\n\
+         <parameter>{params}</parameter>\n{locations}<init ref=\"L0\"/>\n{edges}</template>\n\
+         <system>\n{system}\n</system>\n</nta>\n"
+    )
+}
+
+/// Whether `query` holds, the same on both engines, or the model error
+/// both report.
+fn verdict(net: &Network, query: &str) -> Result<bool, String> {
+    use clocksmith_symbolic::check::CheckError;
+    let mut explicit = ExplicitChecker::new(net).expect("explicit checker");
+    let mut symbolic = SymbolicChecker::new(net).expect("symbolic checker");
+    let outcome = |r: Result<clocksmith_symbolic::check::Verdict, CheckError>| match r {
+        Ok(v) => Ok(v.holds()),
+        Err(CheckError::Fault(f)) => Err(f.fault.kind.to_string()),
+        Err(e) => panic!("{query}: {e}"),
+    };
+    let e = outcome(explicit.check(query));
+    let s = outcome(symbolic.check(query));
+    assert_eq!(e, s, "engines disagree on `{query}`");
+    e
+}
+
+const STRUCTS: &str = "typedef struct { int[0,3] a; bool b; } pair_t;\n\
+    pair_t p = {2, true};\n\
+    pair_t q;\n\
+    pair_t arr[2] = {{1, false}, {3, true}};\n\
+    struct { pair_t inner; int[0,9] n[2]; } nest = {{1, true}, {4, 5}};\n\
+    int[0,1] k = 1;\n\
+    int[0,9] m[2][3] = {{0, 1, 2}, {3, 4, 5}};\n\
+    int[-1,3] j = 0;";
+
+#[test]
+fn structs_and_multi_dimensional_arrays_are_flattened() {
+    let steps = [
+        // The initialisers, read through fields and computed indices.
+        (
+            "p.a == 2 &amp;&amp; p.b &amp;&amp; !q.b &amp;&amp; q.a == 0 &amp;&amp; arr[k].a == 3 \
+             &amp;&amp; arr[k].b &amp;&amp; !arr[0].b &amp;&amp; nest.inner.a == 1 &amp;&amp; nest.inner.b \
+             &amp;&amp; nest.n[k] == 5 &amp;&amp; nest.n[0] == 4",
+            // Whole structs are copied field by field.
+            "q = p, arr[0] = arr[k], nest.n[0] = arr[k].a + m[1][2]",
+        ),
+        (
+            "q.a == 2 &amp;&amp; q.b &amp;&amp; arr[0].a == 3 &amp;&amp; arr[0].b &amp;&amp; nest.n[0] == 8 \
+             &amp;&amp; m[k][0] == 3 &amp;&amp; m[0][k + 1] == 2",
+            "m[k][j] = 9, j = 2",
+        ),
+        ("m[1][0] == 9 &amp;&amp; m[0][0] == 0", "m[0][j] = 7"),
+        ("m[0][2] == 7 &amp;&amp; m[1][2] == 5", ""),
+    ];
+    // Never enabled: `arr[0].a` is 1 until the first step.
+    let never = [("L0", "Bad", "arr[0].a == 3", "")];
+    let m = uppaal::import(&walk(STRUCTS, "", &steps, &never, "system P;"))
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(verdict(&m.network, "E<> P.L4"), Ok(true));
+    assert_eq!(verdict(&m.network, "E<> P.Bad"), Ok(false));
+    assert_eq!(answers(&m.network, &["A[] !P.Bad"]).1, [true]);
+
+    // An inner index out of its row is a model error, not the next row's
+    // element: `m[0][3]` written, and read, with `m[1][0] == 3`.
+    for (guard, assign) in [("", "m[0][j + 3] = 1"), ("m[0][k + 2] == 3", "")] {
+        let xml = walk(STRUCTS, "", &[(guard, assign)], &[], "system P;");
+        let m = uppaal::import(&xml).unwrap_or_else(|e| panic!("{e}"));
+        let fault = verdict(&m.network, "E<> P.L1").unwrap_err();
+        assert!(fault.contains("out of bounds for `m`"), "{fault}");
+    }
+}
+
+#[test]
+fn clock_arrays_are_single_clocks_with_computed_indices_split() {
+    let global = "clock x[2];";
+    let steps = [
+        ("x[id] &gt;= 2", "x[1 - id] = 0"),
+        (
+            "x[id] &gt;= 2 &amp;&amp; x[1 - id] &lt; 1 &amp;&amp; x[1] == 0",
+            "",
+        ),
+    ];
+    // `x[0]` and `x[1]` advance together until `x[1]` is reset.
+    let never = [("L0", "Bad", "x[id] &gt;= 1 &amp;&amp; x[1 - id] &lt; 1", "")];
+    let xml = walk(
+        global,
+        "const int[0,1] id",
+        &steps,
+        &never,
+        "P0 = P(0);\nsystem P0;",
+    );
+    let m = uppaal::import(&xml).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(m.network.clocks().len(), 2);
+    assert_eq!(verdict(&m.network, "E<> P0.L2"), Ok(true));
+    assert_eq!(verdict(&m.network, "E<> P0.Bad"), Ok(false));
+    // An index out of range faults, in a guard and in an assignment.
+    let global = "clock x[2];\nint[0,2] n;";
+    for (guard, assign) in [("x[n] &gt;= 0", ""), ("", "x[n] = 0")] {
+        let steps = [("", "n = id + 1"), (guard, assign)];
+        let xml = walk(
+            global,
+            "const int[0,1] id",
+            &steps,
+            &[],
+            "P1 = P(1);\nsystem P1;",
+        );
+        let m = uppaal::import(&xml).unwrap_or_else(|e| panic!("{e}"));
+        let fault = verdict(&m.network, "E<> P1.L2").unwrap_err();
+        assert!(fault.contains("out of bounds for `x[]`"), "{fault}");
+    }
+}
+
+#[test]
+fn reference_parameters_of_templates_are_bound_at_instantiation() {
+    let global = "typedef struct { int[0,3] n; bool done; } cell_t;\n\
+        int[0,5] a;\nint[0,5] b;\nint[0,5] arr[2];\ncell_t cells[2];\nclock x, y;";
+    let steps = [
+        (
+            "z &gt;= step",
+            "v = v + step, cell.n = step, cell.done = true, z = 0",
+        ),
+        ("cell.n == step &amp;&amp; cell.done &amp;&amp; z == 0", ""),
+    ];
+    let never = [("L1", "Bad", "cell.n != step", "")];
+    let xml = walk(
+        global,
+        "int[0,5] &amp;v, cell_t &amp;cell, clock &amp;z, const int step",
+        &steps,
+        &never,
+        "P1 = P(a, cells[0], x, 1);\nP2 = P(arr[1], cells[1], y, 2);\nsystem P1, P2;",
+    );
+    let m = uppaal::import(&xml).unwrap_or_else(|e| panic!("{e}"));
+    let (_, verdicts) = answers(
+        &m.network,
+        &[
+            "E<> P1.L2 && P2.L2 && a == 1 && arr[1] == 2",
+            "A[] (P2.L1 imply arr[1] == 2 && arr[0] == 0)",
+            "E<> P1.L1 && a != 1",
+            "E<> b > 0",
+            "E<> P1.Bad || P2.Bad",
+        ],
+    );
+    assert_eq!(verdicts, [true, true, false, false, false]);
+
+    // A template with references is instantiated by name.
+    let xml = walk(global, "int &amp;v", &[("", "v = 1")], &[], "system P;");
+    match import_error(&xml) {
+        ImportError::Syntax { message, .. } => assert!(message.contains("reference"), "{message}"),
+        e => panic!("{e}"),
+    }
+}
+
+#[test]
+fn arrays_named_like_query_keywords_are_arrays() {
+    // `E` and `A` are path quantifiers in queries, and array names here.
+    let global = "typedef int[0,1] id_t;\nconst int E[id_t] = {2, 3};\nint[0,9] A[id_t];";
+    let xml = walk(
+        global,
+        "const id_t id",
+        &[("", "A[id] = E[id] + E[1 - id]")],
+        &[],
+        "system P;",
+    );
+    let m = uppaal::import(&xml).unwrap_or_else(|e| panic!("{e}"));
+    let (_, verdicts) = answers(
+        &m.network,
+        &[
+            "A[] (P(0).L1 imply A[0] == 5)",
+            "E<> A[1] == 5",
+            "E<> A[0] == 4",
+            "A<> E[0] == 2",
+        ],
+    );
+    assert_eq!(verdicts, [true, true, false, true]);
 }

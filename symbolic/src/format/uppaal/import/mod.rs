@@ -13,11 +13,14 @@
 //!   locations and transitions, the system line, queries.
 //! - `lower`: UPPAAL's C declarations, expressions, statements and functions,
 //!   lowered to clocksmith's syntax trees and builder declarations.
+//! - `shape`: structs, multi-dimensional arrays and clock arrays, flattened
+//!   into the model's scalars and one-dimensional arrays.
 //! - `position`: where a label's text stands in the file, and the errors
 //!   that point there, builder errors mapped back to lines included.
 
 mod lower;
 mod position;
+mod shape;
 mod xml;
 
 pub use xml::import;
@@ -59,6 +62,14 @@ enum Entry {
     Type(Scalar),
     /// A function's parameter or local.
     Local,
+    /// A variable the importer flattens: a struct, a multi-dimensional
+    /// array, an array of structs, a clock array (see `shape`).
+    Compound(shape::Shape),
+    /// A typedef of a struct or array type.
+    Layout(shape::Shape),
+    /// A reference parameter of a template, bound to what it refers to:
+    /// every use is replaced by it (an lvalue of the global scope).
+    Alias(ast::Expr),
 }
 
 /// Nested scopes of names: global, template, function, block.
@@ -137,6 +148,11 @@ struct TemplateDef {
     name: String,
     line: usize,
     params: Vec<(String, ast::Expr, ast::Expr)>,
+    /// Every parameter by name in order, and whether it is a reference.
+    /// A template with references is converted once per instantiation,
+    /// with the references bound; its first conversion stops after the
+    /// parameters.
+    signature: Vec<(String, bool)>,
     params_line: usize,
     actions: Vec<Action>,
     decl_lines: HashMap<String, usize>,
@@ -144,6 +160,12 @@ struct TemplateDef {
     invariant_lines: HashMap<String, usize>,
     initial: Option<String>,
     edges: Vec<EdgeDef>,
+}
+
+impl TemplateDef {
+    fn has_references(&self) -> bool {
+        self.signature.iter().any(|(_, reference)| *reference)
+    }
 }
 
 #[derive(Clone, Debug, Default)]
