@@ -160,6 +160,13 @@ impl Checker for FreshPerQuery<'_> {
         self.last = Some((f.clone(), c));
         verdict
     }
+    fn check_value(
+        &mut self,
+        text: &str,
+        q: &clocksmith_symbolic::ctl::ValueQuery,
+    ) -> Result<Verdict, CheckError> {
+        self.checker()?.check_value(text, q)
+    }
     fn count_satisfying(&mut self, f: &Formula) -> Result<BigUint, CheckError> {
         match self.last.take() {
             Some((g, mut c)) if g == *f => c.count_satisfying(f),

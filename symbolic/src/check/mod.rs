@@ -98,8 +98,9 @@
 pub(crate) mod space;
 mod synthesis;
 mod vacuity;
+mod value;
 
-use crate::ctl::{Formula, QueryError};
+use crate::ctl::{Formula, QueryError, Question, ValueQuery};
 use crate::model::{ModelError, Network, Valuation};
 use crate::semantics::{FaultReport, Trace};
 use std::sync::atomic::AtomicBool;
@@ -112,6 +113,7 @@ use thiserror::Error;
 pub use num_bigint::BigUint;
 pub use synthesis::{NamedValuation, Synthesis, ValuationBox};
 pub use vacuity::{check_vacuity, check_vacuity_given, AtomVacuity, Polarity, Relevance, Vacuity};
+pub use value::{ExprValue, ValueBound};
 
 /// What a question is about, and the limits on the work of answering it;
 /// shared by the checkers.
@@ -283,12 +285,18 @@ pub enum StateSpace {
 }
 
 /// The answer to a query, about the initial state.
+///
+/// For a value query ([`ValueQuery`], `sup{cond}: e1, e2`) the answer is
+/// in [`Verdict::values`], one per expression, each with its witness;
+/// `holds` then says whether some reachable state satisfies the condition
+/// (so that the values exist), and `trace` is `None`.
 #[derive(Clone, Debug)]
 #[must_use]
 pub struct Verdict {
     /// The query as checked.
     pub query: String,
-    /// Whether it holds in the initial state.
+    /// Whether it holds in the initial state (for a value query: whether
+    /// some reachable state satisfies its condition).
     pub holds: bool,
     /// The number of reachable states of the model checked, with the
     /// query's clock caps ([`Formula::clock_caps`]): more than
@@ -304,6 +312,9 @@ pub struct Verdict {
     pub trace: Option<(TraceKind, Trace)>,
     /// Figures.
     pub stats: Stats,
+    /// A value query's values, one per expression in order; empty for a
+    /// formula.
+    pub values: Vec<ExprValue>,
     /// The trace as a table, rendered with the network's names.
     trace_table: Option<String>,
 }
@@ -326,8 +337,29 @@ impl Verdict {
             space: StateSpace::Full,
             trace,
             stats,
+            values: Vec::new(),
             trace_table,
         }
+    }
+
+    /// The verdict of a value query: `holds` when some reachable state
+    /// satisfies the condition, and the values.
+    pub fn of_values(
+        net: &Network,
+        query: &str,
+        values: Vec<ExprValue>,
+        reachable_states: BigUint,
+        stats: Stats,
+    ) -> Verdict {
+        let holds = values.iter().any(|v| v.bound.is_some());
+        let mut verdict = Verdict::new(net, query, holds, reachable_states, None, stats);
+        verdict.values = values;
+        verdict
+    }
+
+    /// Whether this is the answer to a value query.
+    pub fn is_value(&self) -> bool {
+        !self.values.is_empty()
     }
 
     /// Whether the query holds.
@@ -341,11 +373,25 @@ impl Verdict {
     }
 }
 
-/// The verdict in a line, the figures in another, then the trace table.
+/// The verdict in a line (a value query's values), the figures in
+/// another, then the trace table (each value's witness).
 impl std::fmt::Display for Verdict {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        let word = if self.holds { "holds" } else { "does not hold" };
-        writeln!(f, "`{}` {word}", self.query)?;
+        if self.is_value() {
+            let shown: Vec<String> = self.values.iter().map(|v| v.to_string()).collect();
+            if self.holds {
+                writeln!(f, "`{}`: {}", self.query, shown.join(", "))?;
+            } else {
+                writeln!(
+                    f,
+                    "`{}`: no reachable state satisfies the condition",
+                    self.query
+                )?;
+            }
+        } else {
+            let word = if self.holds { "holds" } else { "does not hold" };
+            writeln!(f, "`{}` {word}", self.query)?;
+        }
         write!(
             f,
             "  {} reachable states{}, {:.3} s, {} iterations",
@@ -366,6 +412,11 @@ impl std::fmt::Display for Verdict {
                 TraceKind::Counterexample => "counterexample",
             };
             write!(f, "\n{what}:\n{}", table.trim_end())?;
+        }
+        for v in &self.values {
+            if let Some(table) = v.witness_table() {
+                write!(f, "\nwitness of {v}:\n{}", table.trim_end())?;
+            }
         }
         Ok(())
     }
@@ -420,11 +471,22 @@ pub trait Checker {
     /// The network being checked.
     fn network(&self) -> &Network;
 
-    /// Parses, resolves and checks a query in the initial state.
+    /// Parses, resolves and checks a query in the initial state: a
+    /// formula, or a value query ([`Checker::check_value`]).
     fn check(&mut self, query: &str) -> Result<Verdict, CheckError> {
-        let f = Formula::parse(self.network(), query)?;
-        self.check_formula(query, &f)
+        match Question::parse(self.network(), query)? {
+            Question::Formula(f) => self.check_formula(query, &f),
+            Question::Value(q) => self.check_value(query, &q),
+        }
     }
+
+    /// Answers a value query: for each expression, its largest (`sup`) or
+    /// smallest (`inf`) value over the reachable states where the
+    /// condition holds, with a run reaching a state that has it; `text`
+    /// names the verdict. On a network with parameters the states are
+    /// those of every valuation. A model error on a reachable transition,
+    /// or in evaluating the query in a reachable state, is the error.
+    fn check_value(&mut self, text: &str, q: &ValueQuery) -> Result<Verdict, CheckError>;
 
     /// Checks a resolved formula; `text` is how the verdict names it.
     fn check_formula(&mut self, text: &str, f: &Formula) -> Result<Verdict, CheckError>;

@@ -5,7 +5,7 @@
 //! cache only saves rebuilding a space that a recent question used.
 
 use crate::check::{CheckError, Options};
-use crate::ctl::Formula;
+use crate::ctl::{Formula, ValueQuery};
 use crate::model::{ClockId, Network};
 use crate::semantics::{Semantics, Trace};
 use std::collections::BTreeSet;
@@ -38,6 +38,15 @@ impl SpaceKey {
         SpaceKey {
             caps: f.clock_caps(net),
             reduction: options.active_clocks.then(|| f.clocks(net)),
+        }
+    }
+
+    /// The space the value query `q` is asked on
+    /// ([`ValueQuery::clock_caps`], and the reduction keeping its clocks).
+    pub(crate) fn value(net: &Network, q: &ValueQuery, options: &Options) -> SpaceKey {
+        SpaceKey {
+            caps: q.clock_caps(net),
+            reduction: options.active_clocks.then(|| q.clocks(net)),
         }
     }
 

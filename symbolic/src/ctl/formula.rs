@@ -57,7 +57,20 @@ pub enum QueryError {
 
 impl Formula {
     /// Parses and resolves a query against `net`.
+    ///
+    /// A value query (`sup: e`) is an error here: it is not a formula
+    /// (see [`Question::parse`](super::Question::parse)).
     pub fn parse(net: &Network, text: &str) -> Result<Formula, QueryError> {
+        if syntax::is_value_query(text) {
+            let start = text.len() - text.trim_start().len();
+            let word = if text.trim_start().starts_with("inf") {
+                "inf"
+            } else {
+                "sup"
+            };
+            let kind = crate::syntax::SyntaxErrorKind::ValueQuery { word };
+            return Err(SyntaxError::new(text, start, kind).into());
+        }
         let q = syntax::parse_query(text)?;
         Ok(Formula::resolve(net, &q)?)
     }

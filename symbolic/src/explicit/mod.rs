@@ -63,11 +63,12 @@ mod graph;
 mod label;
 mod scc;
 mod store;
+mod value;
 mod witness;
 
 use crate::check::space::{SpaceCache, SpaceKey};
 use crate::check::{valuation_of, CheckError, Checker, Options, Stats, Synthesis, Verdict};
-use crate::ctl::{Formula, QueryError};
+use crate::ctl::{Formula, QueryError, ValueQuery};
 use crate::model::{ModelError, Network, Valuation};
 use crate::semantics::Semantics;
 use graph::{Budget, Graph};
@@ -299,6 +300,21 @@ impl Checker for ExplicitChecker {
         self.check_belongs(f)?;
         let key = SpaceKey::query(&self.net, f, &self.options);
         let r = self.verdict(&key, text, f);
+        key.lift_fault(&self.net, r)
+    }
+
+    fn check_value(&mut self, text: &str, q: &ValueQuery) -> Result<Verdict, CheckError> {
+        self.check_belongs(&q.condition_formula())?;
+        for i in 0..q.exprs.len() {
+            if let Some(f) = q.reaching(i, 0) {
+                self.check_belongs(&f)?;
+            }
+        }
+        if !self.sweep.is_empty() {
+            return self.values_sweep(text, q);
+        }
+        let key = SpaceKey::value(&self.net, q, &self.options);
+        let r = self.values(&key, text, q);
         key.lift_fault(&self.net, r)
     }
 

@@ -56,6 +56,20 @@ pub enum ModelError {
         /// The clock.
         clock: String,
     },
+    /// A clock inside a larger expression of a value query.
+    #[error(
+        "{at}: `{expr}` computes with clock `{clock}`; in a value query a clock must stand \
+         alone (`sup: {clock}`), since its value is capped above the largest constant it is \
+         compared with"
+    )]
+    ClockInValue {
+        /// Where.
+        at: String,
+        /// The clock.
+        clock: String,
+        /// The expression, as text.
+        expr: String,
+    },
     /// A difference of clocks compared with a bound.
     #[error(
         "{at}: diagonal clock constraint `{constraint}` is not supported: digital clocks are capped \

@@ -11,7 +11,7 @@ use crate::check::space::{SpaceCache, SpaceKey};
 use crate::check::{
     valuation_of, CheckError, Checker, Options, Stats, Synthesis, TraceKind, Verdict,
 };
-use crate::ctl::Formula;
+use crate::ctl::{Formula, ValueQuery};
 use crate::encode::expr::Evaluator;
 use crate::encode::{Encoding, Layout};
 use crate::model::{Network, Valuation};
@@ -33,6 +33,10 @@ pub(super) enum Want {
     Holds,
     /// The trace of the verdict.
     Trace,
+    /// A witness from the initial states that satisfy the formula (with
+    /// parameters, some valuations may not); the answer is then whether
+    /// any initial state does.
+    Reaching,
 }
 
 /// One encoding of the network with its reachable set.
@@ -286,7 +290,7 @@ impl SymbolicChecker {
         work: &mut Work,
         want: Want,
     ) -> Result<(Option<StateSet>, bool, Option<Evidence>), CheckError> {
-        let want_trace = want == Want::Trace;
+        let want_trace = matches!(want, Want::Trace | Want::Reaching);
         self.ensure_reach(key, work)?;
         let caps = &key.caps;
         let how = self.symbolic.tuning.pre_image;
@@ -310,7 +314,7 @@ impl SymbolicChecker {
             // The shortcuts of `holds_initially` assume one initial state;
             // a parametric network has one per valuation.
             let one_start = net.valuation_count() == 1;
-            let (sat, holds) = if want != Want::Set && one_start {
+            let (sat, holds) = if matches!(want, Want::Holds | Want::Trace) && one_start {
                 let holds = holds_initially(&mut fx, &ev, &mut model.memo, f, &init)?;
                 (None, holds)
             } else {
@@ -318,11 +322,15 @@ impl SymbolicChecker {
                 let holds = init.is_subset(m, &sat)?;
                 (Some(sat), holds)
             };
-            let trace = if want_trace {
-                // A counterexample starts where the query fails.
-                let initial = match &sat {
-                    Some(sat) if !holds => init.minus(m, sat)?,
-                    _ => init,
+            let (holds, trace) = if want_trace {
+                let (holds, initial) = match &sat {
+                    Some(sat) if want == Want::Reaching => {
+                        let from = init.intersect(m, sat)?;
+                        (!from.is_empty(), from)
+                    }
+                    // A counterexample starts where the query fails.
+                    Some(sat) if !holds => (holds, init.minus(m, sat)?),
+                    _ => (holds, init),
                 };
                 let mut ex = Extractor {
                     net,
@@ -331,9 +339,14 @@ impl SymbolicChecker {
                     fx: &mut fx,
                     initial,
                 };
-                ex.trace_for(f, holds, &ev, &mut model.memo)?
+                let trace = if holds || want != Want::Reaching {
+                    ex.trace_for(f, holds, &ev, &mut model.memo)?
+                } else {
+                    None
+                };
+                (holds, trace)
             } else {
-                None
+                (holds, None)
             };
             Ok((sat, holds, trace))
         })();
@@ -349,6 +362,12 @@ impl Checker for SymbolicChecker {
     fn check_formula(&mut self, text: &str, f: &Formula) -> Result<Verdict, CheckError> {
         let key = SpaceKey::query(&self.net, f, &self.options);
         let r = self.verdict(&key, text, f);
+        key.lift_fault(&self.net, r)
+    }
+
+    fn check_value(&mut self, text: &str, q: &ValueQuery) -> Result<Verdict, CheckError> {
+        let key = SpaceKey::value(&self.net, q, &self.options);
+        let r = self.values(&key, text, q);
         key.lift_fault(&self.net, r)
     }
 
@@ -421,7 +440,12 @@ impl Checker for SymbolicChecker {
 impl SymbolicChecker {
     /// [`Checker::check_formula`] on the space `key`, its trace lifted to
     /// the full space (a model error's run is lifted by the caller).
-    fn verdict(&mut self, key: &SpaceKey, text: &str, f: &Formula) -> Result<Verdict, CheckError> {
+    pub(super) fn verdict(
+        &mut self,
+        key: &SpaceKey,
+        text: &str,
+        f: &Formula,
+    ) -> Result<Verdict, CheckError> {
         let mut work = Work::new(&self.options);
         let (_, holds, trace) = self.run_check(key, f, &mut work, Want::Trace)?;
         let reachable_states = self.reachable_count(key)?;
@@ -457,7 +481,7 @@ impl SymbolicChecker {
     }
 
     /// The number of states reachable in `key`'s space (computed).
-    fn reachable_count(&self, key: &SpaceKey) -> Result<BigUint, CheckError> {
+    pub(super) fn reachable_count(&self, key: &SpaceKey) -> Result<BigUint, CheckError> {
         let model = self.model(key)?;
         let reach = model
             .reach

@@ -15,6 +15,7 @@
 //! - `witness`: witnesses and counterexamples read off the BDD layers,
 //!   replayed on the explicit semantics before they are returned;
 //! - `synthesis`: parameter synthesis as one fixpoint over all valuations;
+//! - `value`: value queries (`sup`, `inf`) by a binary search on thresholds;
 //! - `work`: the work limits of one check.
 
 mod checker;
@@ -23,6 +24,7 @@ mod fixpoint;
 mod options;
 mod reach;
 mod synthesis;
+mod value;
 mod witness;
 mod work;
 

@@ -333,6 +333,48 @@ pub enum Query {
     LeadsTo(Box<Query>, Box<Query>),
 }
 
+/// Which extremum a [`ValueQuery`] asks for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Extremum {
+    /// `sup`: the largest value.
+    Sup,
+    /// `inf`: the smallest value.
+    Inf,
+}
+
+impl Extremum {
+    /// The query word: `sup` or `inf`.
+    pub fn word(self) -> &'static str {
+        match self {
+            Extremum::Sup => "sup",
+            Extremum::Inf => "inf",
+        }
+    }
+}
+
+/// UPPAAL's value query, `sup: e1, e2` or `inf{cond}: e`: the largest (or
+/// smallest) value of each expression over the reachable states where the
+/// condition holds.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub struct ValueQuery {
+    /// `sup` or `inf`.
+    pub extremum: Extremum,
+    /// The condition in braces; `None` for every reachable state.
+    pub condition: Option<Expr>,
+    /// The expressions, at least one.
+    pub exprs: Vec<Expr>,
+}
+
+/// Anything [`parse_question`](super::parse_question) reads: a CTL formula
+/// or a value query.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub enum Question {
+    /// A CTL formula, which holds or not.
+    Formula(Query),
+    /// A value query, which has values.
+    Value(ValueQuery),
+}
+
 impl fmt::Display for ProcRef {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(&self.name)?;

@@ -12,7 +12,7 @@
 
 use std::fmt::{self, Display, Formatter};
 
-use super::ast::{AssignOp, BinOp, Expr, QuantRange, Query, Stmt, UnOp};
+use super::ast::{AssignOp, BinOp, Expr, QuantRange, Query, Question, Stmt, UnOp, ValueQuery};
 use super::prec::{self, Assoc};
 
 type Out<'a, 'b> = &'a mut Formatter<'b>;
@@ -232,6 +232,31 @@ impl Display for Query {
     /// `A[p U q]`, `-->`, `not`, `and`, `or`, `imply`.
     fn fmt(&self, f: &mut Formatter<'_>) -> fmt::Result {
         Printer { words: true }.query(self, 0, 0, f)
+    }
+}
+
+impl Display for ValueQuery {
+    /// `sup{cond}: e1, e2`, UPPAAL's spelling.
+    fn fmt(&self, f: &mut Formatter<'_>) -> fmt::Result {
+        f.write_str(self.extremum.word())?;
+        if let Some(c) = &self.condition {
+            write!(f, "{{{c}}}")?;
+        }
+        f.write_str(":")?;
+        for (i, e) in self.exprs.iter().enumerate() {
+            let sep = if i == 0 { " " } else { ", " };
+            write!(f, "{sep}{e}")?;
+        }
+        Ok(())
+    }
+}
+
+impl Display for Question {
+    fn fmt(&self, f: &mut Formatter<'_>) -> fmt::Result {
+        match self {
+            Question::Formula(q) => write!(f, "{q}"),
+            Question::Value(v) => write!(f, "{v}"),
+        }
     }
 }
 

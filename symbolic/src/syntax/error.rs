@@ -105,6 +105,15 @@ pub enum SyntaxErrorKind {
     /// A `/*` comment without its `*/`.
     #[error("`/*` comment is never closed")]
     UnclosedComment,
+    /// A value query (`sup: e`, `inf{c}: e`) where a CTL formula is expected.
+    #[error(
+        "`{word}` starts a value query, which has values rather than a verdict and is not a \
+         formula: it cannot be nested, synthesized or tested for vacuity (check it on its own)"
+    )]
+    ValueQuery {
+        /// `sup` or `inf`.
+        word: &'static str,
+    },
 }
 
 /// `=` where an operator is expected is usually a mistyped `==`.

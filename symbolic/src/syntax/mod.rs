@@ -93,6 +93,17 @@
 //! let err = parse_query("A[] x >").unwrap_err();
 //! assert_eq!(err.to_string(), "expected an expression at byte 7\n  A[] x >\n         ^");
 //! ```
+//!
+//! # Value queries
+//!
+//! UPPAAL's `sup: e1, e2` and `sup{cond}: e` (and `inf`) ask for the
+//! largest (smallest) value of each expression over the reachable states
+//! where `cond` holds ([`parse_value_query`]; [`parse_question`] reads
+//! either kind). They stand alone: a value query is not a formula and does
+//! not nest in one. The condition and the expressions are state
+//! expressions; the condition may test locations and clocks, and an
+//! expression may be a clock on its own (`sup: x`). The words `sup` and
+//! `inf` are not reserved.
 
 pub mod ast;
 mod display;
@@ -102,7 +113,10 @@ mod prec;
 
 pub use display::display_stmts;
 pub use error::{Expected, SyntaxError, SyntaxErrorKind};
-pub use parse::{parse_expr, parse_query, parse_stmts, MAX_DEPTH, MAX_NESTING};
+pub use parse::{
+    is_value_query, parse_expr, parse_query, parse_question, parse_stmts, parse_value_query,
+    MAX_DEPTH, MAX_NESTING,
+};
 
 #[cfg(test)]
 mod tests;

@@ -13,7 +13,10 @@ use pest::error::{ErrorVariant, InputLocation};
 use pest::iterators::Pair;
 use pest::Parser;
 
-use super::ast::{AssignOp, BinOp, Expr, Path, ProcRef, QuantRange, Quantifier, Query, Stmt, UnOp};
+use super::ast::{
+    AssignOp, BinOp, Expr, Extremum, Path, ProcRef, QuantRange, Quantifier, Query, Question, Stmt,
+    UnOp, ValueQuery,
+};
 use super::error::{Expected, SyntaxError, SyntaxErrorKind};
 use super::prec::{self, Assoc};
 
@@ -99,6 +102,67 @@ pub fn parse_query(text: &str) -> Result<Query, SyntaxError> {
     let mut b = Builder::new(text, Mode::Query);
     let node = b.expr(child(main, Rule::expr))?;
     Ok(node.into_query())
+}
+
+/// Parses UPPAAL's value query: `sup: e1, e2`, `sup{cond}: e`, `inf: e`
+/// or `inf{cond}: e`. The condition and the expressions are state
+/// expressions (no temporal operator); a condition may test locations and
+/// clocks, and an expression may be a clock on its own.
+///
+/// ```
+/// use clocksmith_symbolic::syntax::{ast::Extremum, parse_value_query};
+///
+/// let q = parse_value_query("sup{x > 280}: y, theta").unwrap();
+/// assert_eq!(q.extremum, Extremum::Sup);
+/// assert_eq!(q.exprs.len(), 2);
+/// assert_eq!(q.to_string(), "sup{x > 280}: y, theta");
+/// ```
+pub fn parse_value_query(text: &str) -> Result<ValueQuery, SyntaxError> {
+    let main = parse_rule(Rule::value_main, text)?;
+    let mut b = Builder::new(text, Mode::Expr);
+    let mut extremum = Extremum::Sup;
+    let mut condition = None;
+    let mut exprs = Vec::new();
+    let mut in_braces = false;
+    for pair in main.into_inner() {
+        match pair.as_rule() {
+            Rule::kw_value if pair.as_str() == "inf" => extremum = Extremum::Inf,
+            Rule::lbrace => in_braces = true,
+            Rule::rbrace => in_braces = false,
+            Rule::expr if in_braces => condition = Some(b.plain(pair)?),
+            Rule::expr => exprs.push(b.plain(pair)?),
+            _ => {}
+        }
+    }
+    Ok(ValueQuery {
+        extremum,
+        condition,
+        exprs,
+    })
+}
+
+/// Parses a question: a value query ([`parse_value_query`]) when the text
+/// starts with `sup` or `inf` followed by `{` or `:`, else a CTL formula
+/// ([`parse_query`]).
+///
+/// ```
+/// use clocksmith_symbolic::syntax::{ast::Question, parse_question};
+///
+/// assert!(matches!(parse_question("inf: x").unwrap(), Question::Value(_)));
+/// assert!(matches!(parse_question("E<> sup > 1").unwrap(), Question::Formula(_)));
+/// ```
+pub fn parse_question(text: &str) -> Result<Question, SyntaxError> {
+    if is_value_query(text) {
+        parse_value_query(text).map(Question::Value)
+    } else {
+        parse_query(text).map(Question::Formula)
+    }
+}
+
+/// Whether `text` starts as a value query does: `sup` or `inf`, then `{`
+/// or `:` (blanks and comments allowed between).
+pub fn is_value_query(text: &str) -> bool {
+    Grammar::parse(Rule::value_head, text).is_ok()
 }
 
 type P<'i> = Pair<'i, Rule>;
@@ -263,7 +327,10 @@ fn expectation(rule: Rule) -> &'static [Expected] {
         | Rule::kw_else
         | Rule::EOI
         | Rule::expr_main
-        | Rule::stmts_main => &[],
+        | Rule::stmts_main
+        | Rule::value_head
+        | Rule::value_main => &[],
+        Rule::kw_value => &[X::Token("sup"), X::Token("inf")],
         // Silent rules are never reported.
         Rule::WHITESPACE
         | Rule::COMMENT

@@ -1278,3 +1278,70 @@ fn quantifier_errors() {
         .to_string()
         .contains("expected"));
 }
+
+// ------------------------------------------------------------ value queries
+
+#[test]
+fn value_queries_parse() {
+    use super::ast::{Extremum, Question, ValueQuery};
+    let q = parse_value_query("sup{x > 280}: y, theta").unwrap();
+    assert_eq!(
+        q,
+        ValueQuery {
+            extremum: Extremum::Sup,
+            condition: Some(bin(BinOp::Gt, n("x"), int(280))),
+            exprs: vec![n("y"), n("theta")],
+        }
+    );
+    let q = parse_value_query("inf : C.c + 1").unwrap();
+    assert_eq!(q.extremum, Extremum::Inf);
+    assert_eq!(q.condition, None);
+    assert_eq!(q.exprs, [bin(BinOp::Add, qualified("C", &[], "c"), int(1))]);
+    // The braces may hold any state expression, a ternary among the
+    // expressions too; comments are blanks.
+    let q = parse_value_query("/* max */ sup { P(1).cs && !(x < 3) } : a ? b : c").unwrap();
+    assert!(q.condition.is_some());
+    assert_eq!(q.exprs, [cond(n("a"), n("b"), n("c"))]);
+    for text in ["sup{x > 280}: y, theta", "inf: a[i] + 1", "sup{P.A}: x"] {
+        assert_eq!(parse_value_query(text).unwrap().to_string(), text);
+        assert!(matches!(parse_question(text).unwrap(), Question::Value(_)));
+    }
+}
+
+#[test]
+fn value_query_words_are_not_reserved() {
+    use super::ast::Question;
+    for text in ["E<> sup > 2", "inf == 1", "A[] sup[1] >= inf"] {
+        assert!(!is_value_query(text), "{text}");
+        assert!(matches!(
+            parse_question(text).unwrap(),
+            Question::Formula(_)
+        ));
+    }
+    assert!(is_value_query("  sup :"));
+    assert!(!is_value_query("supremum: x"));
+}
+
+#[test]
+fn bad_value_queries_are_errors() {
+    let err = |t: &str| parse_value_query(t).unwrap_err().to_string();
+    assert!(
+        err("sup:").contains("expected an expression"),
+        "{}",
+        err("sup:")
+    );
+    assert!(
+        err("sup{x > 1: y").contains("`}`"),
+        "{}",
+        err("sup{x > 1: y")
+    );
+    assert!(err("inf{}: y").contains("expected an expression"));
+    assert!(err("sup: y,").contains("expected an expression"));
+    // Temporal operators belong to formulas.
+    assert!(
+        err("sup: E<> y").contains("only allowed in a query"),
+        "{}",
+        err("sup: E<> y")
+    );
+    assert!(err("sup{A[] p}: y").contains("only allowed in a query"));
+}

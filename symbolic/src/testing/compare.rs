@@ -72,6 +72,9 @@ impl Checker for Failed<'_> {
     fn check_formula(&mut self, _: &str, _: &Formula) -> Result<Verdict, CheckError> {
         Err(self.error.clone())
     }
+    fn check_value(&mut self, _: &str, _: &crate::ctl::ValueQuery) -> Result<Verdict, CheckError> {
+        Err(self.error.clone())
+    }
     fn count_satisfying(&mut self, _: &Formula) -> Result<BigUint, CheckError> {
         Err(self.error.clone())
     }

@@ -320,6 +320,11 @@ impl Checker for Fake<'_> {
         ));
         Ok(v)
     }
+    fn check_value(&mut self, _: &str, _: &crate::ctl::ValueQuery) -> Result<Verdict, CheckError> {
+        Err(CheckError::Internal(
+            "the fake engine answers no value query".into(),
+        ))
+    }
     fn count_satisfying(&mut self, _: &Formula) -> Result<BigUint, CheckError> {
         Ok(BigUint::from(self.shape() / 2))
     }
@@ -434,6 +439,9 @@ impl Checker for Faulty<'_> {
         self.net
     }
     fn check_formula(&mut self, _: &str, _: &Formula) -> Result<Verdict, CheckError> {
+        self.fault()
+    }
+    fn check_value(&mut self, _: &str, _: &crate::ctl::ValueQuery) -> Result<Verdict, CheckError> {
         self.fault()
     }
     fn count_satisfying(&mut self, _: &Formula) -> Result<BigUint, CheckError> {

@@ -19,3 +19,4 @@ mod symbolic_vs_explicit;
 mod synthesis;
 mod tchecker;
 mod uppaal;
+mod value_queries;

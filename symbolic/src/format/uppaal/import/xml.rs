@@ -636,6 +636,9 @@ impl<'d, 'i> Importer<'d, 'i> {
                 );
             }
         }
+        if syntax::is_value_query(label.text) {
+            return self.value_query_problem(net, label, line, expanded);
+        }
         let mut q = match syntax::parse_query(label.text) {
             Ok(q) => q,
             Err(e) => return Some(label.syntax_error(0, &e).to_string()),
@@ -657,14 +660,46 @@ impl<'d, 'i> Importer<'d, 'i> {
             Err(error) => Some(ImportError::Model { line, error }.to_string()),
         }
     }
+
+    /// [`query_problem`](Self::query_problem) of a value query,
+    /// `sup{cond}: e1, e2` or `inf{cond}: e`.
+    fn value_query_problem(
+        &self,
+        net: &crate::model::Network,
+        label: &Label<'_>,
+        line: usize,
+        expanded: &mut Option<String>,
+    ) -> Option<String> {
+        let mut q = match syntax::parse_value_query(label.text) {
+            Ok(q) => q,
+            Err(e) => return Some(label.syntax_error(0, &e).to_string()),
+        };
+        let parsed = q.clone();
+        let exprs = q.condition.iter_mut().chain(q.exprs.iter_mut());
+        for e in exprs {
+            if let Err(name) = self.expand_types(e) {
+                let error = ModelError::UnknownName {
+                    at: "query".into(),
+                    kind: "type",
+                    name,
+                };
+                return Some(ImportError::Model { line, error }.to_string());
+            }
+        }
+        if q != parsed {
+            *expanded = Some(q.to_string());
+        }
+        match crate::ctl::ValueQuery::resolve(net, &q) {
+            Ok(_) => None,
+            Err(error) => Some(ImportError::Model { line, error }.to_string()),
+        }
+    }
 }
 
 /// The kinds of UPPAAL query that clocksmith does not check, by the word
 /// they start with.
-const QUERY_KINDS: [(&str, &str); 10] = [
+const QUERY_KINDS: [(&str, &str); 8] = [
     ("Pr", "statistical"),
-    ("sup", "value"),
-    ("inf", "value"),
     ("simulate", "statistical simulation"),
     ("control", "strategy synthesis"),
     ("acontrol", "strategy synthesis"),
