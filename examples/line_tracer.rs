@@ -16,12 +16,15 @@
 
 use clap::{Parser, ValueEnum};
 use clocksmith::check::{
-    check_vacuity_given, CheckError, Checker, Options, Relevance, TraceKind, Vacuity,
+    check_vacuity_given, CheckError, Checker, ExprValue, Options, Relevance, TraceKind, Vacuity,
+    ValueBound,
 };
 use clocksmith::ctl::Formula;
 use clocksmith::explicit::ExplicitChecker;
 use clocksmith::model::{Network, VarId};
-use clocksmith::models::line_tracer::{line_tracer, queries, PaperQuery, ParamSet, Params, SIN};
+use clocksmith::models::line_tracer::{
+    line_tracer, queries, PaperQuery, ParamSet, Params, SIN, VALUE_QUERIES,
+};
 use clocksmith::semantics::{simulate, State, Trace};
 use clocksmith::symbolic::{SymbolicChecker, SymbolicOptions};
 use serde::Serialize;
@@ -157,6 +160,16 @@ struct QueryJson {
 }
 
 #[derive(Serialize)]
+struct ValueJson {
+    id: &'static str,
+    query: &'static str,
+    /// One per expression: its extremum (`null` without a stable state),
+    /// and whether it is exact (a clock at its cap is only a lower bound).
+    values: Vec<(String, Option<i64>, bool)>,
+    seconds: f64,
+}
+
+#[derive(Serialize)]
 struct Report {
     params: ParamsJson,
     engine: Engine,
@@ -164,6 +177,35 @@ struct Report {
     reachability_seconds: f64,
     total_seconds: f64,
     queries: Vec<QueryJson>,
+    value_queries: Vec<ValueJson>,
+}
+
+/// One row of the table's value queries.
+struct ValueRow {
+    id: &'static str,
+    text: &'static str,
+    values: Vec<ExprValue>,
+    seconds: f64,
+}
+
+impl ValueRow {
+    fn json(&self) -> ValueJson {
+        let values = self
+            .values
+            .iter()
+            .map(|v| match v.bound {
+                Some(ValueBound::Exact(n)) => (v.expr.clone(), Some(n), true),
+                Some(ValueBound::AtLeast(n)) => (v.expr.clone(), Some(n), false),
+                None => (v.expr.clone(), None, true),
+            })
+            .collect();
+        ValueJson {
+            id: self.id,
+            query: self.text,
+            values,
+            seconds: self.seconds,
+        }
+    }
 }
 
 /// One row of the table.
@@ -279,6 +321,17 @@ fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
             trace: verdict.trace,
         });
     }
+    let mut value_rows = Vec::new();
+    for (id, text) in VALUE_QUERIES {
+        let t = Instant::now();
+        let verdict = checker.check(text).map_err(|e| explain(&net, e))?;
+        value_rows.push(ValueRow {
+            id,
+            text,
+            values: verdict.values,
+            seconds: t.elapsed().as_secs_f64(),
+        });
+    }
     let total_seconds = start.elapsed().as_secs_f64();
 
     if args.json {
@@ -300,10 +353,12 @@ fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
                     vacuous_in: vacuous_atoms(&net, &r.vacuity),
                 })
                 .collect(),
+            value_queries: value_rows.iter().map(ValueRow::json).collect(),
         };
         println!("{}", serde_json::to_string(&report)?);
     } else {
         print_table(args, &p, &net, &rows, &reachable, reachability_seconds);
+        print_values(&value_rows);
         println!("total: {total_seconds:.3} s");
     }
 
@@ -394,6 +449,25 @@ fn short_text(q: &PaperQuery) -> String {
         parts.join(" and ")
     } else {
         q.text.clone()
+    }
+}
+
+/// The value queries below the table, their values in the last column.
+fn print_values(rows: &[ValueRow]) {
+    if rows.is_empty() {
+        return;
+    }
+    println!();
+    println!("{:>8}  {:<24}  {:>9}  values", "#", "value query", "time");
+    for r in rows {
+        let values: Vec<String> = r.values.iter().map(ExprValue::to_string).collect();
+        println!(
+            "{:>8}  {:<24}  {:>7.4} s  {}",
+            r.id,
+            r.text,
+            r.seconds,
+            values.join(", ")
+        );
     }
 }
 

@@ -56,6 +56,36 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 //!
+//! # Value queries
+//!
+//! UPPAAL's `sup{cond}: e1, e2` and `inf{cond}: e` ask for the largest or
+//! smallest value of each expression over the reachable states where
+//! `cond` holds; in integer time the answer is exact. A clock's value is
+//! tracked up to its cap only, so a clock that can pass the largest
+//! constant it is compared with is reported as at least its cap
+//! ([`ValueBound::AtLeast`](check::ValueBound::AtLeast), UPPAAL's `>= c`).
+//! Each value comes with a witness, a run reaching a state that has it.
+//!
+//! ```
+//! use clocksmith::check::ValueBound;
+//! use clocksmith::prelude::*;
+//!
+//! let mut b = NetworkBuilder::new();
+//! b.int("n", 0, 9, 0);
+//! b.clock("t");
+//! let p = b.automaton("P");
+//! p.location("Count").initial().invariant("t <= 2");
+//! p.edge("Count", "Count").guard("t == 2 && n < 6").update("n = n + 2; t = 0");
+//! let net = b.build()?;
+//!
+//! let v = SymbolicChecker::new(&net)?.check("sup{n > 0}: n, t")?;
+//! let values: Vec<_> = v.values.iter().map(|x| x.bound).collect();
+//! assert_eq!(values, [Some(ValueBound::Exact(6)), Some(ValueBound::Exact(2))]);
+//! assert_eq!(v.values[0].witness.as_ref().map(|w| w.steps.len() > 0), Some(true));
+//! println!("{v}"); // `sup{n > 0}: n, t`: n = 6, t = 2, then each witness
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+//!
 //! # Where things are
 //!
 //! - [`model`]: the network IR and the [`NetworkBuilder`](model::NetworkBuilder).

@@ -11,7 +11,8 @@
 //! delay, the actuator delay and the sensor distance as network parameters
 //! over a [`ParameterGrid`], for parameter synthesis; [`queries`] lists the paper's ten queries and this
 //! crate's extras, each with the paper's verdict and the verdict `docs/line-tracer-model.md` §3
-//! gives for the three parameter sets of [`ParamSet`].
+//! gives for the three parameter sets of [`ParamSet`]; [`VALUE_QUERIES`]
+//! the value queries that give what queries 7 and 8 only bound.
 //!
 //! ```
 //! use clocksmith::models::line_tracer::{line_tracer, Params};
@@ -619,3 +620,12 @@ pub fn queries() -> Vec<PaperQuery> {
     ]);
     out
 }
+
+/// The table's value queries (UPPAAL's `sup` and `inf`), by id: the
+/// extremes of `y` and `θ` once the robot is stable (`x > 280`), the values
+/// that queries 7 (`-100 < y < 100`) and 8 (`θ < 10 || 350 < θ`) only
+/// bound.
+pub const VALUE_QUERIES: [(&str, &str); 2] = [
+    ("sup", "sup{x > 280}: y, theta"),
+    ("inf", "inf{x > 280}: y, theta"),
+];

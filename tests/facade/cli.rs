@@ -398,3 +398,64 @@ fn queries_clocksmith_cannot_check_are_reported_and_the_others_checked() {
         "{text}"
     );
 }
+
+#[test]
+fn value_queries_give_values() {
+    let path = model("values.xml");
+    for engine in ["symbolic", "explicit"] {
+        let out = clocksmith(&[
+            "check",
+            path.to_str().unwrap(),
+            "--engine",
+            engine,
+            "--json",
+        ]);
+        assert_eq!(
+            out.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let report = json(&out);
+        let queries = report["queries"].as_array().unwrap();
+        let values: Vec<&Value> = queries.iter().map(|q| &q["value"]).collect();
+        let one = |expr: &str, value: Value, exact: bool| serde_json::json!({"expr": expr, "value": value, "exact": exact});
+        let expected = [
+            Value::from(vec![one("n", 8.into(), true)]),
+            Value::from(vec![one("n", 5.into(), true), one("x", 3.into(), true)]),
+            Value::from(vec![one("x", 2.into(), true)]),
+            Value::from(vec![one("x", 4.into(), false)]),
+            Value::from(vec![one("n", Value::Null, true)]),
+            Value::Null,
+        ];
+        assert_eq!(values, expected.iter().collect::<Vec<_>>(), "{engine}");
+        let holds: Vec<&Value> = queries.iter().map(|q| &q["holds"]).collect();
+        let t = &Value::Bool(true);
+        assert_eq!(holds, [t, t, t, t, &Value::Bool(false), t]);
+        assert!(queries.iter().all(|q| q.get("error").is_none()));
+    }
+
+    // The table shows the values; `--trace` each witness.
+    let out = clocksmith(&["check", path.to_str().unwrap(), "--trace"]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("sup{P.A}: n, x  [n = 5, x = 3]"), "{text}");
+    assert!(text.contains("sup: x  [x >= 4]"), "{text}");
+    assert!(text.contains("sup{n > 8}: n  [n: none]"), "{text}");
+    assert!(text.contains("witness of n = 8:"), "{text}");
+
+    // A value query given on the command line, and its witness in JSON.
+    let out = clocksmith(&[
+        "check",
+        path.to_str().unwrap(),
+        "-q",
+        "inf{P.B}: n",
+        "--json",
+        "--trace",
+    ]);
+    let report = json(&out);
+    let value = &report["queries"][0]["value"][0];
+    assert_eq!(value["value"], 5);
+    let states = value["trace"]["states"].as_array().unwrap();
+    assert_eq!(states.last().unwrap()["state"]["n"], 5);
+    assert_eq!(value["trace"]["kind"], "witness");
+}

@@ -2,8 +2,8 @@
 
 use crate::args::{CheckArgs, Engine};
 use crate::load;
-use clocksmith::check::{CheckError, Checker, Options, TraceKind};
-use clocksmith::ctl::Formula;
+use clocksmith::check::{CheckError, Checker, ExprValue, Options, TraceKind, ValueBound};
+use clocksmith::ctl::Question;
 use clocksmith::explicit::ExplicitChecker;
 use clocksmith::model::Network;
 use clocksmith::semantics::{State, Trace};
@@ -37,6 +37,21 @@ struct QueryReport {
     error: Option<String>,
     #[serde(skip_serializing_if = "Option::is_none")]
     trace: Option<TraceReport>,
+    /// A value query's values, one per expression.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    value: Option<Vec<ValueReport>>,
+}
+
+/// One expression's value: `value` is `null` when no reachable state
+/// satisfies the condition; `exact` is false for a clock at its cap, whose
+/// values there are only known to be at least `value`.
+#[derive(Serialize)]
+struct ValueReport {
+    expr: String,
+    value: Option<i64>,
+    exact: bool,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    trace: Option<TraceReport>,
 }
 
 #[derive(Serialize)]
@@ -62,6 +77,8 @@ enum Outcome {
         holds: bool,
         trace: Option<(TraceKind, Trace)>,
     },
+    /// A value query's answer.
+    Values(Vec<ExprValue>),
     Error(String),
 }
 
@@ -84,13 +101,17 @@ pub(crate) fn run(args: &CheckArgs) -> Result<ExitCode, String> {
             results.push((text.clone(), Outcome::Error(why.clone()), 0.0));
             continue;
         }
-        let outcome = match Formula::parse(net, text) {
+        let outcome = match Question::parse(net, text) {
             Err(e) => Outcome::Error(format!("bad query: {e}")),
-            Ok(f) => match checker.check_formula(text, &f) {
+            Ok(Question::Formula(f)) => match checker.check_formula(text, &f) {
                 Ok(v) => Outcome::Verdict {
                     holds: v.holds,
                     trace: v.trace,
                 },
+                Err(e) => Outcome::Error(explain(net, &e)),
+            },
+            Ok(Question::Value(q)) => match checker.check_value(text, &q) {
+                Ok(v) => Outcome::Values(v.values),
                 Err(e) => Outcome::Error(explain(net, &e)),
             },
         };
@@ -188,6 +209,16 @@ fn print_table(
                     print!("{}", indent(&trace.display(net).to_string()));
                 }
             }
+            Outcome::Values(values) => {
+                let shown: Vec<String> = values.iter().map(ExprValue::to_string).collect();
+                println!("  value  {seconds:>8.3} s  {text}  [{}]", shown.join(", "));
+                for v in values.iter().filter(|_| args.trace) {
+                    if let Some(trace) = &v.witness {
+                        println!("    witness of {v}:");
+                        print!("{}", indent(&trace.display(net).to_string()));
+                    }
+                }
+            }
             Outcome::Error(message) => {
                 println!("  error  {seconds:>8.3} s  {text}");
                 print!("{}", indent(message));
@@ -218,6 +249,16 @@ fn print_json(
                     .as_ref()
                     .filter(|_| args.trace)
                     .map(|(kind, t)| trace_report(net, *kind, t)),
+                value: None,
+            },
+            Outcome::Values(values) => QueryReport {
+                query: text.clone(),
+                // Whether some reachable state satisfies the condition.
+                holds: Some(values.iter().any(|v| v.bound.is_some())),
+                seconds: *seconds,
+                error: None,
+                trace: None,
+                value: Some(values.iter().map(|v| value_report(args, net, v)).collect()),
             },
             Outcome::Error(message) => QueryReport {
                 query: text.clone(),
@@ -225,6 +266,7 @@ fn print_json(
                 seconds: *seconds,
                 error: Some(message.clone()),
                 trace: None,
+                value: None,
             },
         })
         .collect();
@@ -238,6 +280,24 @@ fn print_json(
     let text = serde_json::to_string(&report).map_err(|e| e.to_string())?;
     println!("{text}");
     Ok(())
+}
+
+fn value_report(args: &CheckArgs, net: &Network, v: &ExprValue) -> ValueReport {
+    let (value, exact) = match v.bound {
+        Some(ValueBound::Exact(n)) => (Some(n), true),
+        Some(ValueBound::AtLeast(n)) => (Some(n), false),
+        None => (None, true),
+    };
+    ValueReport {
+        expr: v.expr.clone(),
+        value,
+        exact,
+        trace: v
+            .witness
+            .as_ref()
+            .filter(|_| args.trace)
+            .map(|t| trace_report(net, TraceKind::Witness, t)),
+    }
 }
 
 /// The state space the counts are of.

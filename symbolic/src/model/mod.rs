@@ -211,7 +211,10 @@ pub struct Clock {
     /// The process owning it, `None` for a global.
     pub owner: Option<ProcessId>,
     /// The largest constant the model compares it with (0 if never compared).
-    /// Its value is capped at `max_constant + 1` (queries may raise the cap).
+    /// Its value is capped at `max_constant + 1` (queries may raise the cap:
+    /// [`Formula::clock_caps`](crate::ctl::Formula::clock_caps),
+    /// [`ValueQuery::clock_caps`](crate::ctl::ValueQuery::clock_caps); a
+    /// value query reports a clock at its cap as at least the cap).
     pub max_constant: i64,
 }
 

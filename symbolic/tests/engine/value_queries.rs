@@ -222,12 +222,19 @@ fn engines_agree_on_random_networks() {
             let text = q.display(&net).to_string();
             let mut explicit = ExplicitChecker::with_options(&net, Options::new()).unwrap();
             let mut symbolic = SymbolicChecker::new(&net).unwrap();
+            let mut reduced =
+                ExplicitChecker::with_options(&net, Options::new().active_clocks(true)).unwrap();
             let e = explicit.check_value(&text, &q);
             let s = symbolic.check_value(&text, &q);
+            let r = reduced.check_value(&text, &q);
             match (&e, &s) {
                 (Ok(e), Ok(s)) => {
                     let bounds = |v: &Verdict| v.values.iter().map(|x| x.bound).collect::<Vec<_>>();
                     assert_eq!(bounds(e), bounds(s), "seed {seed}: `{text}`\n{case}");
+                    // The active-clock reduction keeps the clocks asked about.
+                    let r = r.as_ref().unwrap();
+                    assert_eq!(bounds(e), bounds(r), "seed {seed}: `{text}` reduced");
+                    witnesses_reach(&net, &q, r);
                     witnesses_reach(&net, &q, e);
                     witnesses_reach(&net, &q, s);
                     checked += 1;
@@ -244,4 +251,31 @@ fn engines_agree_on_random_networks() {
         }
     }
     assert!(checked > 30, "only {checked} value queries answered");
+}
+
+#[test]
+fn uppaal_export_writes_value_queries_and_the_others_refuse_them() {
+    use clocksmith_symbolic::format::{smv, tchecker, uppaal};
+    let net = counter();
+    let queries = ["sup{P.A}: n, x", "inf: n", "E<> P.B"];
+    let xml = uppaal::export(&net, &queries).unwrap();
+    let model = uppaal::import(&xml).unwrap();
+    let texts: Vec<&str> = model.queries.iter().map(|q| q.text.as_str()).collect();
+    assert_eq!(texts, queries);
+    assert!(model.queries.iter().all(|q| q.is_checkable()));
+    let again = both(&model.network, "sup{P.A}: n, x");
+    assert_eq!(again, both(&net, "sup{P.A}: n, x"));
+
+    let err = smv::export(&net, &["sup: n"]).unwrap_err().to_string();
+    assert!(
+        err.contains("value query") && err.contains("NuSMV"),
+        "{err}"
+    );
+    let err = tchecker::export(&net, &["inf{P.B}: n"])
+        .unwrap_err()
+        .to_string();
+    assert!(
+        err.contains("value query") && err.contains("TChecker"),
+        "{err}"
+    );
 }

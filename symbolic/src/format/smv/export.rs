@@ -30,6 +30,11 @@ fn unsupported(what: impl Into<String>) -> ExportError {
 pub fn export(net: &Network, queries: &[&str]) -> Result<String, ExportError> {
     let mut formulas = Vec::new();
     for q in queries {
+        if crate::syntax::is_value_query(q) {
+            return Err(unsupported(format!(
+                "the query `{q}`: a value query (`sup`, `inf`) has no NuSMV counterpart (NuSMV checks CTL and LTL)"
+            )));
+        }
         formulas.push(
             Formula::parse(net, q).map_err(|e| unsupported(format!("the query `{q}`: {e}")))?,
         );

@@ -1034,6 +1034,11 @@ fn query_labels(net: &Network, queries: &[&str]) -> Result<Vec<QueryLabels>, Exp
     let mut out = Vec::new();
     for (i, q) in queries.iter().enumerate() {
         let bad = |why: &str| unsupported(format!("the query `{q}`: {why}"));
+        if crate::syntax::is_value_query(q) {
+            return Err(bad(
+                "a value query (`sup`, `inf`) has no TChecker counterpart: TChecker answers reachability",
+            ));
+        }
         let parsed = parse_query(q)
             .map_err(|e| bad(&e.to_string()))?
             .normalized();

@@ -1092,6 +1092,9 @@ impl Writer<'_> {
     // ---------------------------------------------------------------- queries
 
     fn query(&self, text: &str) -> Result<String> {
+        if syntax::is_value_query(text) {
+            return self.value_query(text);
+        }
         let q = syntax::parse_query(text)
             .map_err(|e| unsupported(format!("the query `{text}`, which does not parse: {e}")))?;
         // Resolving checks the names; translation is by name.
@@ -1117,6 +1120,28 @@ impl Writer<'_> {
                     "the query `{text}`: UPPAAL's queries are `A[] p`, `E<> p`, `A<> p`, `E[] p` and `p --> q`"
                 )))
             }
+        };
+        Ok(out.to_string())
+    }
+
+    /// A value query, `sup{cond}: e1, e2`, which UPPAAL spells the same.
+    fn value_query(&self, text: &str) -> Result<String> {
+        let q = syntax::parse_value_query(text)
+            .map_err(|e| unsupported(format!("the query `{text}`, which does not parse: {e}")))?;
+        crate::ctl::ValueQuery::resolve(self.net, &q)
+            .map_err(|e| unsupported(format!("the query `{text}`: {e}")))?;
+        let out = ast::ValueQuery {
+            extremum: q.extremum,
+            condition: q
+                .condition
+                .as_ref()
+                .map(|c| self.rename_expr(c))
+                .transpose()?,
+            exprs: q
+                .exprs
+                .iter()
+                .map(|e| self.rename_expr(e))
+                .collect::<Result<_>>()?,
         };
         Ok(out.to_string())
     }
