@@ -304,11 +304,21 @@ fn comments_are_blanks() {
 #[test]
 fn keywords_are_not_names() {
     for kw in [
-        "and", "or", "not", "imply", "deadlock", "A", "E", "U", "AG", "AF", "AX", "EG", "EF", "EX",
-        "if", "else", "let", "for", "in", "return",
+        "and", "or", "not", "imply", "deadlock", "U", "AG", "AF", "AX", "EG", "EF", "EX", "if",
+        "else", "let", "for", "in", "return",
     ] {
         assert!(parse_expr(kw).is_err(), "{kw} parsed as an expression");
         assert!(parse_stmts(&format!("{kw} = 1;")).is_err(), "{kw} assigned");
+    }
+    // `A` and `E` are path quantifiers only before `[` or `<>`, as in
+    // UPPAAL, whose models name variables so.
+    for q in ["A", "E"] {
+        assert_eq!(expr(q), n(q));
+        assert_eq!(expr(&format!("{q} < 2")), bin(BinOp::Lt, n(q), int(2)));
+        assert!(parse_stmts(&format!("{q} = 1;")).is_ok(), "{q} not assigned");
+        assert!(parse_query(&format!("{q}<> x")).is_ok());
+        assert!(parse_query(&format!("{q} <> x")).is_ok());
+        assert!(parse_query(&format!("{q}[] x")).is_ok());
     }
     // Words that merely start with a keyword are names.
     for word in [

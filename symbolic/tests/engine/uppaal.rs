@@ -1365,6 +1365,31 @@ fn reference_parameters_of_templates_are_bound_at_instantiation() {
 }
 
 #[test]
+fn variables_named_like_query_keywords_are_variables() {
+    // UPPAAL's genosc demo has an `A`; utap's tests an `A` and a `B`.
+    let xml = r#"<nta><declaration>int[0,3] A = 0; int[0,3] E = 1;</declaration>
+<template><name>P</name><location id="l"><name>L</name></location><init ref="l"/>
+<transition><source ref="l"/><target ref="l"/>
+<label kind="guard">A &lt; 2</label><label kind="assignment">A = A + E, E = A</label>
+</transition></template><system>system P;</system>
+<queries><query><formula>E&lt;&gt; A == 2</formula></query></queries></nta>"#;
+    let m = uppaal::import(xml).unwrap_or_else(|e| panic!("{e}"));
+    // (A, E) goes (0, 1), (1, 1), (2, 2).
+    let (states, verdicts) = answers(
+        &m.network,
+        &[
+            "E<> A == 2 && E == 2",
+            "A[] A <= 2",
+            "E<> A > 2",
+            "A[] (E < 2 imply A < 2)",
+        ],
+    );
+    assert_eq!(states, 3);
+    assert_eq!(verdicts, [true, true, false, true]);
+    assert_eq!(file_answers(&m).1, [true]);
+}
+
+#[test]
 fn arrays_named_like_query_keywords_are_arrays() {
     // `E` and `A` are path quantifiers in queries, and array names here.
     let global = "typedef int[0,1] id_t;\nconst int E[id_t] = {2, 3};\nint[0,9] A[id_t];";
