@@ -6,6 +6,7 @@
 mod common;
 
 mod active_clocks;
+mod corpus;
 mod ctl_laws;
 mod explicit_checker;
 mod explicit_ctl;
