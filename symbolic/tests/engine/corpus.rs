@@ -131,6 +131,73 @@ const CASES: &[(&str, Outcome)] = &[
     ("uppaal/test-03.xml", Rejected(Kind::Unsupported, "array typedefs")),
     ("uppaal/test-04.xml", Imports),
     ("uppaal/decl-07.xml", Rejected(Kind::Unsupported, "reference parameters")),
+    // uppaal-py's test models.
+    ("uppaal/uppaalpy-bench-ntas-big_nta.xml", Rejected(Kind::Unsupported, "the diagonal clock constraint")),
+    ("uppaal/uppaalpy-bench-ntas-small_nta.xml", Imports),
+    ("uppaal/uppaalpy-constraint_cache_xml_files-test01.xml", Imports),
+    ("uppaal/uppaalpy-epsilon_tests-test1.xml", Imports),
+    ("uppaal/uppaalpy-epsilon_tests-test2.xml", Imports),
+    ("uppaal/uppaalpy-epsilon_tests-test3.xml", Imports),
+    ("uppaal/uppaalpy-good_nta-good_nta_1.xml", Imports),
+    ("uppaal/uppaalpy-good_nta-good_nta_2.xml", Imports),
+    ("uppaal/uppaalpy-good_nta-good_nta_3.xml", Imports),
+    ("uppaal/uppaalpy-good_nta-good_nta_4.xml", Imports),
+    ("uppaal/uppaalpy-good_nta-good_nta_5.xml", Imports),
+    ("uppaal/uppaalpy-nta_xml_files-big_nta.xml", Rejected(Kind::Unsupported, "the diagonal clock constraint")),
+    ("uppaal/uppaalpy-nta_xml_files-test3.xml", TooBig("6 Fischer processes (52M states): the explicit checker needs more than 3M states")),
+    ("uppaal/uppaalpy-nta_xml_files-test4.xml", Rejected(Kind::Syntax, "expected an expression")),
+    ("uppaal/uppaalpy-path_concatenation-test00.xml", Imports),
+    ("uppaal/uppaalpy-path_concatenation-test01.xml", Imports),
+    ("uppaal/uppaalpy-path_concatenation-test02.xml", Imports),
+    ("uppaal/uppaalpy-path_concatenation-test03.xml", Imports),
+    ("uppaal/uppaalpy-path_concatenation-test04.xml", Imports),
+    ("uppaal/uppaalpy-path_concatenation-test05.xml", Imports),
+    ("uppaal/uppaalpy-path_concatenation-test06.xml", Imports),
+    ("uppaal/uppaalpy-path_concatenation-test07.xml", Imports),
+    ("uppaal/uppaalpy-path_exists-test13.xml", Imports),
+    ("uppaal/uppaalpy-path_exists-test14.xml", Imports),
+    ("uppaal/uppaalpy-path_exists-test19.xml", Imports),
+    ("uppaal/uppaalpy-path_exists-test20.xml", Imports),
+    ("uppaal/uppaalpy-path_exists-test21.xml", Imports),
+    ("uppaal/uppaalpy-path_exists-test22.xml", Imports),
+    ("uppaal/uppaalpy-path_exists-test23.xml", Imports),
+    ("uppaal/uppaalpy-path_exists-test24.xml", Imports),
+    ("uppaal/uppaalpy-path_exists-test25.xml", Imports),
+    ("uppaal/uppaalpy-path_not_exists-test1.xml", Imports),
+    ("uppaal/uppaalpy-path_not_exists-test2.xml", Imports),
+    ("uppaal/uppaalpy-path_not_exists-test3.xml", Imports),
+    ("uppaal/uppaalpy-path_not_exists-test4.xml", Imports),
+    ("uppaal/uppaalpy-path_not_realizable-test1.xml", Imports),
+    ("uppaal/uppaalpy-path_not_realizable-test19.xml", Imports),
+    ("uppaal/uppaalpy-path_not_realizable-test2.xml", Imports),
+    ("uppaal/uppaalpy-path_not_realizable-test3.xml", Imports),
+    ("uppaal/uppaalpy-path_not_realizable-test4.xml", Rejected(Kind::Unsupported, "the diagonal clock constraint")),
+    ("uppaal/uppaalpy-path_not_realizable-test5.xml", Rejected(Kind::Unsupported, "the diagonal clock constraint")),
+    ("uppaal/uppaalpy-path_not_realizable-test6.xml", Imports),
+    ("uppaal/uppaalpy-path_realizable-test01.xml", Imports),
+    ("uppaal/uppaalpy-path_realizable-test02.xml", Imports),
+    ("uppaal/uppaalpy-path_realizable-test03.xml", Imports),
+    ("uppaal/uppaalpy-path_realizable-test04.xml", Imports),
+    ("uppaal/uppaalpy-path_realizable-test05.xml", Imports),
+    ("uppaal/uppaalpy-path_realizable-test06.xml", Imports),
+    ("uppaal/uppaalpy-path_realizable-test07.xml", Imports),
+    ("uppaal/uppaalpy-path_realizable-test08.xml", Imports),
+    ("uppaal/uppaalpy-path_realizable-test10.xml", Imports),
+    ("uppaal/uppaalpy-path_realizable-test11.xml", Imports),
+    ("uppaal/uppaalpy-path_realizable-test12.xml", Imports),
+    ("uppaal/uppaalpy-path_realizable-test13.xml", Imports),
+    ("uppaal/uppaalpy-path_realizable-test14.xml", Imports),
+    ("uppaal/uppaalpy-path_realizable-test15.xml", Imports),
+    ("uppaal/uppaalpy-path_realizable-test16.xml", Imports),
+    ("uppaal/uppaalpy-path_realizable-test17.xml", Imports),
+    ("uppaal/uppaalpy-path_realizable-test18.xml", Imports),
+    ("uppaal/uppaalpy-path_realizable-test20.xml", Imports),
+    ("uppaal/uppaalpy-path_realizable-test21.xml", Imports),
+    ("uppaal/uppaalpy-path_realizable-test22.xml", Imports),
+    ("uppaal/uppaalpy-path_realizable-test23.xml", Rejected(Kind::Unsupported, "the diagonal clock constraint")),
+    ("uppaal/uppaalpy-path_realizable-test24.xml", Rejected(Kind::Unsupported, "the diagonal clock constraint")),
+    ("uppaal/uppaalpy-path_realizable-test25.xml", Rejected(Kind::Unsupported, "the diagonal clock constraint")),
+    ("uppaal/uppaalpy-path_realizable-test26.xml", Rejected(Kind::Unsupported, "the diagonal clock constraint")),
 ];
 
 /// Answers known by an argument stated with them (the files have no
@@ -327,6 +394,9 @@ fn known(file: &str, model: &Model) -> Known {
             k.queries.push((q.to_string(), *v, why.to_string()));
         }
     }
+    if file.contains("path_realizable") {
+        realizable_path(file, model, &mut k);
+    }
     let Some(exp) = (file.starts_with("tchecker/"))
         .then(|| expected_output(file))
         .flatten()
@@ -372,6 +442,35 @@ fn known(file: &str, model: &Model) -> Known {
         }
     }
     k
+}
+
+/// uppaal-py's `path_realizable` tests: the first query's comment is a path
+/// (locations and edge indices, alternating) that its linear program finds
+/// realizable in dense time, from all clocks at 0. That program reads
+/// clock constraints only, and strict ones as non-strict, so the claim
+/// carries over to clocksmith for one process without variables and without
+/// strict constraints: then the path's last location is reachable.
+fn realizable_path(file: &str, model: &Model, k: &mut Known) {
+    let text = std::fs::read_to_string(corpus_dir().join(file)).expect("readable");
+    let comment = text
+        .split("<comment>")
+        .nth(1)
+        .and_then(|rest| rest.split("</comment>").next())
+        .expect("a path in the first comment");
+    let last = comment.split_whitespace().last().expect("a location");
+    let net = &model.network;
+    let query = format!("E<> {}.{last}", net.processes()[0].name);
+    if net.processes().len() == 1 && net.vars().is_empty() && net.strict_constraints().is_empty() {
+        k.queries.push((
+            query,
+            true,
+            format!("uppaal-py: the path `{comment}` is realizable"),
+        ));
+    } else {
+        k.not_comparable.push(format!(
+            "{query}: realizable by uppaal-py's relaxed program"
+        ));
+    }
 }
 
 /// Figures of the whole run.
