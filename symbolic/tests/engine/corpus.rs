@@ -204,6 +204,12 @@ const CASES: &[(&str, Outcome)] = &[
 /// expected output): `(file, query, verdict, why)`.
 const ARGUED: &[(&str, &str, bool, &str)] = &[
     (
+        "tchecker/ad94.tck",
+        "E<> P.l3",
+        true,
+        "l0 -a-> l1 -c-> l3 at time 0 meets the guard x<1 (TChecker: REACHABLE true for label green)",
+    ),
+    (
         "tchecker/gen-fischer_2.tck",
         "E<> (P1.cs and P2.cs)",
         false,
