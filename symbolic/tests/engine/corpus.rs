@@ -8,13 +8,15 @@
 //! Known answers come from TChecker's own test suite, whose expected
 //! outputs sit next to the models (`tchecker/expected/`): `tck-reach`'s
 //! verdict for the model's `#labels=` line, the states it visited, the
-//! graph it explored and the errors it reports. TChecker's clocks are
-//! dense, clocksmith's discrete. Every integer-time run is a dense-time
-//! run, so what TChecker finds unreachable is unreachable here as well,
-//! and this is always checked; what TChecker reaches is reachable with
-//! integer time when the model's constraints are all closed (digital
-//! clocks), so that direction is checked only for models without strict
-//! constraints, and counted as not comparable elsewhere.
+//! graph it explored and the errors it reports; from uppaal-py's tests
+//! (paths it finds realizable); and from arguments stated in [`ARGUED`].
+//! Those tools' clocks are dense, clocksmith's discrete. Every
+//! integer-time run is a dense-time run, so what TChecker finds
+//! unreachable is unreachable here as well, and this is always checked;
+//! what is reachable in dense time is reachable with integer time when the
+//! model's constraints are all closed (digital clocks), so that direction
+//! is checked only for models without strict constraints, and counted as
+//! not comparable elsewhere.
 //!
 //! Run with `-- --nocapture` to see the totals.
 
