@@ -264,3 +264,35 @@ fn synthesis_finds_the_ds_threshold_of_query_8() {
         assert_eq!(v.holds, ds <= 2, "ds = {ds}");
     }
 }
+
+/// The value queries give what queries 7 and 8 only bound, the same on
+/// both engines: once stable the robot is at y = -27, θ on both sides of 0°.
+#[test]
+fn value_queries_base() {
+    use clocksmith::check::ValueBound::Exact;
+    use clocksmith::models::line_tracer::VALUE_QUERIES;
+    let net = net(&Params::default());
+    let expected = [
+        [Some(Exact(-27)), Some(Exact(358))],
+        [Some(Exact(-27)), Some(Exact(0))],
+    ];
+    for (name, mut checker) in engines(&net) {
+        for ((id, text), want) in VALUE_QUERIES.iter().zip(&expected) {
+            let v = checker.check(text).unwrap();
+            let got: Vec<_> = v.values.iter().map(|x| x.bound).collect();
+            assert_eq!(got, want, "{name}: {id}");
+            for x in &v.values {
+                let Some(Exact(n)) = x.bound else {
+                    panic!("{name}: {id}: {x}")
+                };
+                let var = net.var_named(&x.expr).expect("a variable");
+                let w = x.witness.as_ref().expect("a witness");
+                assert_eq!(
+                    w.last().vars[var.index()],
+                    n,
+                    "{name}: {id}: the witness ends at {x}"
+                );
+            }
+        }
+    }
+}
