@@ -55,7 +55,12 @@ macro_rules! assert_not_ctl {
 #[track_caller]
 pub fn __assert_ctl(net: &Network, query: &str, expected: bool, message: Option<String>) {
     let context = message.map(|m| format!("{m}\n")).unwrap_or_default();
-    let verdict = SymbolicChecker::new(net).and_then(|mut c| c.check(query));
+    // A value query has values, not a verdict: asserting it would only
+    // test whether its condition is reachable.
+    let verdict = match crate::ctl::Formula::parse(net, query) {
+        Ok(f) => SymbolicChecker::new(net).and_then(|mut c| c.check_formula(query, &f)),
+        Err(e) => Err(e.into()),
+    };
     match verdict {
         Ok(v) if v.holds() == expected => {}
         Ok(v) => {

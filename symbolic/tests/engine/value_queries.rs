@@ -149,7 +149,7 @@ fn a_value_query_is_not_a_formula() {
 fn a_fault_in_the_expression_is_a_model_error() {
     let mut b = NetworkBuilder::new();
     b.int("n", 0, 2, 0);
-    b.table("T", &[5, 6]);
+    b.table("T", [5, 6]);
     let p = b.automaton("P");
     p.location("A").initial();
     p.edge("A", "A").guard("n < 2").update("n = n + 1");
@@ -261,9 +261,11 @@ fn uppaal_export_writes_value_queries_and_the_others_refuse_them() {
     let xml = uppaal::export(&net, &queries).unwrap();
     let model = uppaal::import(&xml).unwrap();
     let texts: Vec<&str> = model.queries.iter().map(|q| q.text.as_str()).collect();
-    assert_eq!(texts, queries);
+    // `A` is a word UPPAAL reserves: the location is renamed, in the
+    // queries too.
+    assert_eq!(texts, ["sup{P.A_1}: n, x", "inf: n", "E<> P.B"]);
     assert!(model.queries.iter().all(|q| q.is_checkable()));
-    let again = both(&model.network, "sup{P.A}: n, x");
+    let again = both(&model.network, "sup{P.A_1}: n, x");
     assert_eq!(again, both(&net, "sup{P.A}: n, x"));
 
     let err = smv::export(&net, &["sup: n"]).unwrap_err().to_string();
