@@ -1,21 +1,6 @@
 //! Value queries resolved against a network: `sup{cond}: e1, e2` and
 //! `inf{cond}: e`, UPPAAL's questions for the largest or smallest value of
 //! each expression over the reachable states where `cond` holds.
-//!
-//! # Clocks
-//!
-//! A clock is tracked up to its cap, the largest constant it is compared
-//! with (in the model and in the condition) + 1; every value above the
-//! largest constant looks the same to every guard and invariant, so the
-//! capped value stands for "at least the cap". A value query therefore
-//! reports a clock's extremum exactly when it lies below the cap, and as
-//! [`ValueBound::AtLeast`](crate::check::ValueBound::AtLeast) the cap
-//! otherwise: `sup: x` is `>= 6` where `x` can pass its largest constant 5
-//! (it may grow without bound), as UPPAAL prints `sup: x >= c` where its
-//! zones are extrapolated. A larger constant in the condition raises the
-//! cap (`sup{x <= 1000 || true}: x` is exact up to 1000). A clock standing
-//! alone as an expression raises no cap: asking for its value does not
-//! change the space it is asked on.
 
 use crate::model::resolve::{Context, Resolver};
 use crate::model::{ClockId, Expr, ModelError, Network, Type};
@@ -36,7 +21,22 @@ pub enum ValueExpr {
 }
 
 /// A value query: the extremum of each expression over the reachable states
-/// where the condition holds; see the [module docs](self) for clocks.
+/// where the condition holds.
+///
+/// # Clocks
+///
+/// A clock is tracked up to its cap, the largest constant it is compared
+/// with (in the model and in the condition) + 1; every value above the
+/// largest constant looks the same to every guard and invariant, so the
+/// capped value stands for "at least the cap". A value query therefore
+/// reports a clock's extremum exactly when it lies below the cap, and as
+/// [`ValueBound::AtLeast`](crate::check::ValueBound::AtLeast) the cap
+/// otherwise: `sup: x` is `>= 6` where `x` can pass its largest constant 5
+/// (it may grow without bound), as UPPAAL prints `sup: x >= c` where its
+/// zones are extrapolated. A larger constant in the condition raises the
+/// cap (`sup{x <= 1000 || true}: x` is exact up to 1000). A clock standing
+/// alone as an expression raises no cap: asking for its value does not
+/// change the space it is asked on.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct ValueQuery {
     /// `sup` or `inf`.
