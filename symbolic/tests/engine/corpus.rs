@@ -59,7 +59,7 @@ const CASES: &[(&str, Outcome)] = &[
     // TChecker's test/algos models (expected: tck-reach -a reach).
     ("tchecker/ad94.tck", Imports),
     ("tchecker/ad94_mid.tck", TooBig("clock constants of 10^8: integer time steps through every tick")),
-    ("tchecker/ad94_Long.tck", Rejected(Kind::Model, "the bound of `y` is unbounded")),
+    ("tchecker/ad94_Long.tck", Rejected(Kind::Model, "compared with a bound that may reach 2^31")),
     ("tchecker/corsso_2_2_10_1_2.tck", Imports),
     ("tchecker/critical-region-async_2_10.tck", Rejected(Kind::Unsupported, "a sync vector with more than two strong constraints")),
     ("tchecker/csmacd_3.tck", TooBig("4 clocks with constants up to 808: the symbolic reachability passes 12M BDD nodes in 30 s")),
