@@ -478,9 +478,9 @@ fn unsupported_constructs_are_named_with_their_lines() {
             "`const bool` array",
         ),
         (
-            plain("void f(int &amp;r) { r = 1; }", "", ""),
-            "int &amp;r",
-            "reference",
+            plain("void f(int a[2]) { }", "", ""),
+            "int a[2]",
+            "array parameters",
         ),
         (
             plain(
@@ -1302,4 +1302,64 @@ fn arrays_named_like_query_keywords_are_arrays() {
         ],
     );
     assert_eq!(verdicts, [true, true, false, true]);
+}
+
+#[test]
+fn functions_with_reference_parameters_are_inlined() {
+    let global = "typedef struct { int[0,9] n; bool done; } cell_t;\n\
+        cell_t cells[2];\nint[0,9] a[2];\nint[0,9] total;\n\
+        void bump(int &amp;x, int by) { x = x + by; total += by; }\n\
+        void mark(cell_t &amp;c, int v) { c.n = v; c.done = true; bump(total, 1); }\n\
+        void swap(int &amp;p, int &amp;q) { int t = p; p = q; q = t; }";
+    let steps = [
+        // total: 3 from the first bump, then 4 and 5 from the one in mark.
+        ("", "bump(a[1], 3), mark(cells[1], 4)"),
+        (
+            "a[1] == 3 &amp;&amp; cells[1].n == 4 &amp;&amp; cells[1].done \
+             &amp;&amp; !cells[0].done &amp;&amp; total == 5",
+            "swap(a[0], a[1])",
+        ),
+        ("a[0] == 3 &amp;&amp; a[1] == 0", ""),
+    ];
+    let never = [("L1", "Bad", "a[0] != 0", "")];
+    let m = uppaal::import(&walk(global, "", &steps, &never, "system P;"))
+        .unwrap_or_else(|e| panic!("{e}"));
+    let (_, verdicts) = answers(
+        &m.network,
+        &[
+            "E<> P.L3",
+            "E<> total == 3",
+            "A[] (P.L3 imply a[0] == 3 && total == 5)",
+            "E<> P.Bad",
+        ],
+    );
+    assert_eq!(verdicts, [true, false, true, false]);
+
+    // What cannot be inlined is named, with its line.
+    let cases = [
+        (
+            "int[0,9] n;\nint get(int &amp;x) { return x; }",
+            "",
+            "int get",
+            "return a value",
+        ),
+        (
+            "int[0,9] n;\nvoid inc(int &amp;x) { x++; }",
+            "n == inc(n)",
+            "n == inc",
+            "inside an expression",
+        ),
+    ];
+    for (global, guard, needle, construct) in cases {
+        let xml = walk(global, "", &[(guard, "")], &[], "system P;");
+        match import_error(&xml) {
+            ImportError::Unsupported {
+                line, construct: c, ..
+            } => {
+                assert!(c.contains(construct), "`{c}` should name {construct}");
+                assert_eq!(line, line_of(&xml, needle), "{construct}");
+            }
+            e => panic!("{construct}: {e}"),
+        }
+    }
 }

@@ -218,7 +218,7 @@ impl<'d, 'i> Importer<'d, 'i> {
     }
 
     /// One expression statement: an assignment, `x++`, `++x`, or a call.
-    pub(super) fn expr_stmt(&self, label: Label<'_>, t: &Text) -> Result<ast::Stmt> {
+    pub(super) fn expr_stmt(&mut self, label: Label<'_>, t: &Text) -> Result<ast::Stmt> {
         // UPPAAL 3.x's `x := e` is `x = e`; ` =` keeps the offsets. No other
         // construct has `:` just before `=`.
         let old;
@@ -264,6 +264,12 @@ impl<'d, 'i> Importer<'d, 'i> {
         expanded.map_err(|name| self.unknown_type(label, t, &name))?;
         if !matches!(s, ast::Stmt::Assign { .. } | ast::Stmt::Call(..)) {
             return Err(label.syntax(t.at + lead, "expected an assignment or a call"));
+        }
+        if let ast::Stmt::Call(f, args) = &*s {
+            if let Some(Entry::Inline(k)) = self.scopes.get(f) {
+                let (k, args) = (*k, args.clone());
+                return self.inline_call(label, t, k, &args);
+            }
         }
         let s = self.flatten_stmt(label, t, s)?;
         self.check_stmt(label, t, &s)?;
@@ -375,7 +381,7 @@ impl<'d, 'i> Importer<'d, 'i> {
     pub(super) fn declarations(
         &mut self,
         decls: &[Decl],
-        label: Label<'_>,
+        label: Label<'d>,
         lines: &mut HashMap<String, usize>,
     ) -> Result<Vec<Action>> {
         let mut out = Vec::new();
@@ -424,6 +430,10 @@ impl<'d, 'i> Importer<'d, 'i> {
                     at,
                 } => {
                     lines.insert(name.clone(), label.line(*at));
+                    if params.iter().any(|p| p.reference) {
+                        self.inline_function(label, returns, name, params, body, *at)?;
+                        continue;
+                    }
                     out.push(Action::Function(
                         self.function(label, returns, name, params, body)?,
                     ));
@@ -739,6 +749,105 @@ impl<'d, 'i> Importer<'d, 'i> {
         Ok(spec.body(body?))
     }
 
+    /// Keeps the `void` function `name` with reference parameters for
+    /// inlining at its calls.
+    fn inline_function(
+        &mut self,
+        label: Label<'d>,
+        returns: &TypeSpec,
+        name: &str,
+        params: &[Param],
+        body: &[CStmt],
+        at: usize,
+    ) -> Result<()> {
+        let why = "a function with reference parameters is inlined where it is called: \
+                   it returns nothing and has no `return`";
+        if !matches!(returns.base, Base::Void) || returns_anywhere(body) {
+            return Err(label.unsupported(
+                at,
+                "functions with reference parameters that return a value or use `return`",
+                why,
+            ));
+        }
+        for p in params.iter().filter(|p| !p.reference) {
+            self.param_type(label, p)?;
+        }
+        self.scopes.insert(name, Entry::Inline(self.inline.len()));
+        self.inline.push(super::InlineFunction {
+            name: name.to_string(),
+            label,
+            params: params.to_vec(),
+            body: body.to_vec(),
+        });
+        Ok(())
+    }
+
+    /// The call statement `f(args)` of an inlined function: its body in a
+    /// block of its own, value parameters as locals, references bound to
+    /// the arguments (whose indices are evaluated where they are used).
+    fn inline_call(
+        &mut self,
+        label: Label<'_>,
+        t: &Text,
+        k: usize,
+        args: &[ast::Expr],
+    ) -> Result<ast::Stmt> {
+        let f = self.inline[k].clone();
+        if self.inlining.contains(&k) {
+            return Err(label.unsupported(
+                t.at,
+                &format!(
+                    "recursion through `{}`, a function with reference parameters",
+                    f.name
+                ),
+                "its calls are inlined",
+            ));
+        }
+        if args.len() != f.params.len() {
+            return Err(label.model(
+                t.at,
+                ModelError::WrongArity {
+                    at: label.what.into(),
+                    name: f.name.clone(),
+                    expected: f.params.len(),
+                    found: args.len(),
+                },
+            ));
+        }
+        let mut block = Vec::new();
+        let mut bindings = Vec::new();
+        for (p, a) in f.params.iter().zip(args) {
+            if p.reference {
+                bindings.push((
+                    p.name.clone(),
+                    Entry::Alias(self.reference_in_call(label, t, a)?),
+                ));
+            } else {
+                let value = self.flatten(label, t, a)?;
+                self.check_expr(label, t, &value)?;
+                block.push(ast::Stmt::Let {
+                    name: p.name.clone(),
+                    value,
+                });
+                bindings.push((p.name.clone(), Entry::Local));
+            }
+        }
+        self.scopes.push();
+        for (name, entry) in bindings {
+            self.scopes.insert(&name, entry);
+        }
+        self.inlining.push(k);
+        let body = self.stmts(f.label, &f.body);
+        self.inlining.pop();
+        self.scopes.pop();
+        block.extend(body?);
+        Ok(ast::Stmt::If {
+            cond: ast::Expr::Bool(true),
+            then: block,
+            otherwise: Vec::new(),
+        })
+    }
+
     fn stmts(&mut self, label: Label<'_>, body: &[CStmt]) -> Result<Vec<ast::Stmt>> {
         let mut out = Vec::new();
         for s in body {
@@ -1048,4 +1157,24 @@ pub(super) fn without_comments(text: &str) -> String {
         rest = tail;
     }
     out
+}
+
+/// Whether `body` has a `return` anywhere.
+fn returns_anywhere(body: &[CStmt]) -> bool {
+    body.iter().any(|s| match s {
+        CStmt::Return { .. } => true,
+        CStmt::Block(b) => returns_anywhere(b),
+        CStmt::If {
+            then, otherwise, ..
+        } => {
+            returns_anywhere(std::slice::from_ref(then))
+                || otherwise
+                    .as_ref()
+                    .is_some_and(|o| returns_anywhere(std::slice::from_ref(o)))
+        }
+        CStmt::ForRange { body, .. } | CStmt::ForC { body, .. } => {
+            returns_anywhere(std::slice::from_ref(body))
+        }
+        _ => false,
+    })
 }

@@ -25,6 +25,8 @@ mod xml;
 
 pub use xml::import;
 
+use super::declarations;
+
 use crate::format::ImportError;
 use crate::model::{ChannelKind, Direction, FunctionSpec, LocationKind};
 use crate::syntax::ast;
@@ -67,9 +69,12 @@ enum Entry {
     Compound(shape::Shape),
     /// A typedef of a struct or array type.
     Layout(shape::Shape),
-    /// A reference parameter of a template, bound to what it refers to:
-    /// every use is replaced by it (an lvalue of the global scope).
+    /// A reference parameter, bound to what it refers to: every use is
+    /// replaced by it (an lvalue of the scope it was bound in).
     Alias(ast::Expr),
+    /// A function with reference parameters: its index in
+    /// `Importer::inline`, its calls inlined.
+    Inline(usize),
 }
 
 /// Nested scopes of names: global, template, function, block.
@@ -194,4 +199,19 @@ struct Importer<'d, 'i> {
     doc: &'d roxmltree::Document<'i>,
     scopes: Scopes,
     lines: Lines,
+    /// The functions with reference parameters, inlined where called.
+    inline: Vec<InlineFunction<'d>>,
+    /// The ones being inlined now, innermost last (recursion is an error).
+    inlining: Vec<usize>,
+}
+
+/// A `void` function with reference parameters, kept as written: each call
+/// statement is replaced by its body with the references bound to the
+/// call's arguments.
+#[derive(Clone)]
+struct InlineFunction<'d> {
+    name: String,
+    label: Label<'d>,
+    params: Vec<declarations::Param>,
+    body: Vec<declarations::CStmt>,
 }

@@ -464,6 +464,13 @@ impl<'d, 'i> Importer<'d, 'i> {
                 },
             },
             E::Index(a, i) => E::Index(f(a)?, f(i)?),
+            E::Call(name, _) if matches!(self.scopes.get(name), Some(Entry::Inline(_))) => {
+                return Err(label.unsupported(
+                    self.at_name(t, name),
+                    &format!("a call of `{name}`, a function with reference parameters, inside an expression"),
+                    "such functions are inlined: call them as statements",
+                ))
+            }
             E::Call(name, args) => E::Call(
                 name.clone(),
                 args.iter()
@@ -791,6 +798,35 @@ impl<'d, 'i> Importer<'d, 'i> {
             base = a;
         }
         constant(&mut indices.into_iter())?;
+        match base {
+            ast::Expr::Name(_) => Ok(flat),
+            _ => Err(label.syntax(
+                t.at,
+                "a reference parameter is bound to a variable, clock or channel, \
+                 an array element or a struct",
+            )),
+        }
+    }
+
+    /// What the argument `a` of an inlined function's reference parameter
+    /// refers to: like [`reference`](Self::reference), but any index.
+    pub(super) fn reference_in_call(
+        &self,
+        label: Label<'_>,
+        t: &Text,
+        a: &ast::Expr,
+    ) -> Result<ast::Expr> {
+        if let Some(access) = self.access(label, t, a)? {
+            if !matches!(access.rest, Shape::Leaf(_)) {
+                return Ok(a.clone());
+            }
+        }
+        let flat = self.flatten(label, t, a)?;
+        self.check_expr(label, t, &flat)?;
+        let mut base = &flat;
+        while let ast::Expr::Index(inner, _) = base {
+            base = inner;
+        }
         match base {
             ast::Expr::Name(_) => Ok(flat),
             _ => Err(label.syntax(

@@ -76,6 +76,8 @@ pub fn import(xml: &str) -> Result<Model> {
         doc: &doc,
         scopes: Scopes::new(),
         lines: Lines::default(),
+        inline: Vec::new(),
+        inlining: Vec::new(),
     };
     let mut globals = Vec::new();
     let mut global_lines = HashMap::new();
