@@ -1189,6 +1189,8 @@ fn structs_and_multi_dimensional_arrays_are_flattened() {
     assert_eq!(verdict(&m.network, "E<> P.L4"), Ok(true));
     assert_eq!(verdict(&m.network, "E<> P.Bad"), Ok(false));
     assert_eq!(answers(&m.network, &["A[] !P.Bad"]).1, [true]);
+    // The flattened names (`p.a`, `arr.b`) are renamed on export.
+    round_trip(&m.network, &["E<> P.L4", "E<> P.Bad"]);
 
     // An inner index out of its row is a model error, not the next row's
     // element: `m[0][3]` written, and read, with `m[1][0] == 3`.
@@ -1223,6 +1225,10 @@ fn clock_arrays_are_single_clocks_with_computed_indices_split() {
     assert_eq!(m.network.clocks().len(), 2);
     assert_eq!(verdict(&m.network, "E<> P0.L2"), Ok(true));
     assert_eq!(verdict(&m.network, "E<> P0.Bad"), Ok(false));
+    // The case split is a disjunction of clock constraints, which UPPAAL's
+    // guards cannot hold: a clear export error.
+    let export = uppaal::export(&m.network, &[]).map(|_| ()).unwrap_err();
+    assert!(export.to_string().contains("only as conjuncts"), "{export}");
     // An index out of range faults, in a guard and in an assignment.
     let global = "clock x[2];\nint[0,2] n;";
     for (guard, assign) in [("x[n] &gt;= 0", ""), ("", "x[n] = 0")] {
