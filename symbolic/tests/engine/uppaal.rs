@@ -1229,6 +1229,22 @@ fn clock_arrays_are_single_clocks_with_computed_indices_split() {
     // guards cannot hold: a clear export error.
     let export = uppaal::export(&m.network, &[]).map(|_| ()).unwrap_err();
     assert!(export.to_string().contains("only as conjuncts"), "{export}");
+    // In an invariant: `A` must be left by time 3, and can be only at 3.
+    let xml = plain(
+        "clock x[2];\nint[0,1] n = 1;",
+        "",
+        "<label kind=\"guard\">x[n] &gt;= 3</label>",
+    )
+    .replace(
+        "<name>A</name>",
+        "<name>A</name><label kind=\"invariant\">x[n] &lt;= 3</label>",
+    );
+    let m = uppaal::import(&xml).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(
+        answers(&m.network, &["A<> P.B", "E<> P.A && deadlock"]).1,
+        [true, false]
+    );
+
     // An index out of range faults, in a guard and in an assignment.
     let global = "clock x[2];\nint[0,2] n;";
     for (guard, assign) in [("x[n] &gt;= 0", ""), ("", "x[n] = 0")] {
