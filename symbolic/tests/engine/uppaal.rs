@@ -1385,3 +1385,38 @@ fn functions_with_reference_parameters_are_inlined() {
         }
     }
 }
+
+#[test]
+fn array_typedefs_and_arrays_sized_by_types_flatten_too() {
+    let global = "typedef int[0,1] id_t;\ntypedef int[0,9] row_t[3];\n\
+        row_t rows[2] = {{1, 2, 3}, {4, 5, 6}};\nbool seen[id_t][id_t];\nint[0,2] c = 2;";
+    let steps = [
+        (
+            "rows[1][c] == 6 &amp;&amp; rows[0][0] == 1 &amp;&amp; !seen[1][0]",
+            "seen[1][0] = true, rows[0] = rows[1]",
+        ),
+        (
+            "seen[1][0] &amp;&amp; !seen[0][1] &amp;&amp; rows[0][2] == 6 \
+             &amp;&amp; forall (i : id_t) rows[i][1] == 5",
+            "",
+        ),
+    ];
+    let never = [("L0", "Bad", "seen[0][1] || rows[0][0] == 4", "")];
+    let m = uppaal::import(&walk(global, "", &steps, &never, "system P;"))
+        .unwrap_or_else(|e| panic!("{e}"));
+    let (_, verdicts) = answers(
+        &m.network,
+        &["E<> P.L2", "E<> P.Bad", "A[] (P.L1 imply rows[3] == 4)"],
+    );
+    assert_eq!(verdicts, [true, false, true]);
+
+    // A list of the wrong length is an error with its line.
+    let xml = walk("int m[2][2] = {{1, 2}, {3}};", "", &[], &[], "system P;");
+    match import_error(&xml) {
+        ImportError::Syntax { line, message, .. } => {
+            assert!(message.contains("takes 2 values"), "{message}");
+            assert_eq!(line, line_of(&xml, "int m[2][2]"));
+        }
+        e => panic!("{e}"),
+    }
+}
