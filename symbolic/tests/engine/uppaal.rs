@@ -1420,3 +1420,34 @@ fn array_typedefs_and_arrays_sized_by_types_flatten_too() {
         e => panic!("{e}"),
     }
 }
+
+#[test]
+fn function_local_arrays_are_locals_per_element() {
+    let global = "int[0,20] out[3];\nint[0,20] total;\n\
+        void fill(int n) {\n  int buf[3] = {1, 2, 3};\n  int m[2][2];\n\
+          for (i : int[0,2]) buf[i] = buf[i] * n;\n  m[1][0] = buf[2];\n\
+          total = buf[0] + buf[1] + m[1][0];\n  for (i : int[0,2]) out[i] = buf[i];\n}\n\
+        int get(int k) { int buf[2] = {5, 6}; return buf[k]; }\n\
+        void put(int k) { int buf[2]; buf[k] = 1; }";
+    let steps = [
+        ("get(1) == 6 &amp;&amp; get(0) == 5", "fill(2)"),
+        (
+            "total == 12 &amp;&amp; out[2] == 6 &amp;&amp; out[0] == 2",
+            "put(1)",
+        ),
+    ];
+    let never = [("L1", "Bad", "total != 12", "")];
+    let m = uppaal::import(&walk(global, "", &steps, &never, "system P;"))
+        .unwrap_or_else(|e| panic!("{e}"));
+    let (_, verdicts) = answers(&m.network, &["E<> P.L2", "E<> P.Bad", "E<> total == 6"]);
+    assert_eq!(verdicts, [true, false, false]);
+
+    // An index out of range faults, read or written.
+    for (guard, assign) in [("get(2) == 0", ""), ("", "put(2)")] {
+        let xml = walk(global, "", &[(guard, assign)], &[], "system P;");
+        let m = uppaal::import(&xml).unwrap_or_else(|e| panic!("{e}"));
+        let fault = verdict(&m.network, "E<> P.L1").unwrap_err();
+        // `buf2[]`: `fill`'s `buf[]` has another length.
+        assert!(fault.contains("out of bounds for `buf2[]`"), "{fault}");
+    }
+}

@@ -914,6 +914,15 @@ impl<'d, 'i> Importer<'d, 'i> {
                 };
                 out.push(ast::Stmt::Return(v));
             }
+            CStmt::Local { ty, items }
+                if items
+                    .iter()
+                    .any(|d| !d.dims.is_empty() || self.needs_flattening(ty, &d.dims)) =>
+            {
+                for d in items {
+                    out.extend(self.local_compound(label, ty, d)?);
+                }
+            }
             CStmt::Local { ty, items } => {
                 let s = self.scalar(label, ty)?;
                 for d in items {

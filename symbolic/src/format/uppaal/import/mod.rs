@@ -72,6 +72,10 @@ enum Entry {
     /// A reference parameter, bound to what it refers to: every use is
     /// replaced by it (an lvalue of the scope it was bound in).
     Alias(ast::Expr),
+    /// A function-local array or struct, one local per element: its
+    /// shape, and the name its tables of zeros are named after (see
+    /// `shape`).
+    LocalArray(shape::Shape, String),
     /// A function with reference parameters: its index in
     /// `Importer::inline`, its calls inlined.
     Inline(usize),
@@ -203,6 +207,9 @@ struct Importer<'d, 'i> {
     inline: Vec<InlineFunction<'d>>,
     /// The ones being inlined now, innermost last (recursion is an error).
     inlining: Vec<usize>,
+    /// The tables of zeros of function-local arrays, declared globally:
+    /// name and length.
+    local_tables: Vec<(String, i64)>,
 }
 
 /// A `void` function with reference parameters, kept as written: each call

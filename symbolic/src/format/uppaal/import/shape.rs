@@ -148,6 +148,16 @@ struct Access {
     fields: Vec<String>,
     indices: Vec<(ast::Expr, i64)>,
     rest: Shape,
+    /// For a function-local array: the name its tables are named after.
+    local: Option<String>,
+}
+
+impl Access {
+    /// The table of zeros read to check a computed index of this leaf.
+    fn zeros(&self) -> String {
+        let base = self.local.as_deref().unwrap_or(&self.head);
+        format!("{}[]", leaf_name(base, &self.fields))
+    }
 }
 
 /// `text` with each field access `.f` (after a name, `]` or `)`) written as
@@ -376,6 +386,89 @@ impl<'d, 'i> Importer<'d, 'i> {
         Ok(out)
     }
 
+    /// Declares the function-local array or struct `d`: one local per
+    /// element, `buf[0]`, `buf[1]`, … (`c.n` for a field), and for each
+    /// array a global table of zeros, `buf[]`, read where an index is
+    /// computed so that an index out of range faults.
+    pub(super) fn local_compound(
+        &mut self,
+        label: Label<'_>,
+        ty: &TypeSpec,
+        d: &Declarator,
+    ) -> Result<Vec<ast::Stmt>> {
+        let shape = self.shape(label, ty, &d.dims)?;
+        if shape.elements() > MAX_ELEMENTS {
+            return Err(label.unsupported(
+                d.at,
+                &format!("local arrays and structs of more than {MAX_ELEMENTS} elements"),
+                "each element is a local of the function",
+            ));
+        }
+        let leaves = shape.leaves();
+        let mut values = vec![Vec::new(); leaves.len()];
+        self.initial_values(label, &shape, d.init.as_ref(), &mut values)?;
+        // Names for the tables: unique among arrays of other lengths.
+        let mut prefix = d.name.clone();
+        let lengths: Vec<(String, i64)> = leaves
+            .iter()
+            .filter(|l| !l.dims.is_empty())
+            .map(|l| (format!("{}[]", l.name(&prefix)), l.elements()))
+            .collect();
+        let clash = |p: &str, lengths: &[(String, i64)]| {
+            lengths.iter().any(|(n, len)| {
+                let n = n.replacen(&d.name, p, 1);
+                self.local_tables.iter().any(|(m, k)| *m == n && k != len)
+            })
+        };
+        let mut suffix = 1;
+        while clash(&prefix, &lengths) {
+            suffix += 1;
+            prefix = format!("{}{suffix}", d.name);
+        }
+        let mut out = Vec::new();
+        for (leaf, vals) in leaves.iter().zip(values) {
+            let name = leaf.name(&d.name);
+            let elements: Vec<String> = match leaf.dims.is_empty() {
+                true => vec![name.clone()],
+                false => (0..leaf.elements())
+                    .map(|k| format!("{name}[{k}]"))
+                    .collect(),
+            };
+            for (element, v) in elements.iter().zip(&vals) {
+                let value = match (&leaf.scalar, v) {
+                    (Scalar::Int(..), Some(t)) => self.expr(label, t)?,
+                    (Scalar::Bool, Some(t)) => self.expr(label, t)?,
+                    (Scalar::Int(..), None) => ast::Expr::Int(0),
+                    (Scalar::Bool, None) => ast::Expr::Bool(false),
+                    _ => {
+                        return Err(label.unsupported(
+                            d.at,
+                            "local clocks and channels",
+                            "function locals are integers or booleans",
+                        ))
+                    }
+                };
+                out.push(ast::Stmt::Let {
+                    name: element.clone(),
+                    value,
+                });
+            }
+            for element in &elements {
+                self.scopes.insert(element, Entry::Local);
+            }
+            if !leaf.dims.is_empty() {
+                let table = format!("{}[]", leaf.name(&prefix));
+                self.scopes.insert(&table, Entry::Name);
+                if !self.local_tables.iter().any(|(n, _)| *n == table) {
+                    self.local_tables.push((table, leaf.elements()));
+                }
+            }
+        }
+        self.scopes
+            .insert(&d.name, Entry::LocalArray(shape, prefix));
+        Ok(out)
+    }
+
     /// Appends to `out` (one list per leaf of `shape`) the initial value of
     /// each element, in row-major order; `None` for the default.
     fn initial_values(
@@ -556,7 +649,7 @@ impl<'d, 'i> Importer<'d, 'i> {
                 Some(c) => c.binary(BinOp::Or, case),
             });
         }
-        let in_range = Expr::name(format!("{name}[]"))
+        let in_range = Expr::name(a.zeros())
             .index(index)
             .binary(BinOp::Eq, Expr::Int(0));
         Ok(in_range.binary(BinOp::And, cases.unwrap_or(Expr::Bool(false))))
@@ -591,7 +684,7 @@ impl<'d, 'i> Importer<'d, 'i> {
             }];
         }
         Ok(ast::Stmt::If {
-            cond: Expr::name(format!("{name}[]"))
+            cond: Expr::name(a.zeros())
                 .index(index)
                 .binary(BinOp::Eq, Expr::Int(0)),
             then: chain,
@@ -613,6 +706,9 @@ impl<'d, 'i> Importer<'d, 'i> {
                     let constant = whole.indices.iter().all(|(i, _)| self.eval(i).is_some());
                     match &whole.rest {
                         Shape::Leaf(Scalar::Clock) if !constant => {
+                            return self.clock_assignment(label, t, whole, *op, value)
+                        }
+                        Shape::Leaf(_) if !constant && whole.local.is_some() => {
                             return self.clock_assignment(label, t, whole, *op, value)
                         }
                         Shape::Leaf(_) => {}
@@ -690,6 +786,7 @@ impl<'d, 'i> Importer<'d, 'i> {
                         fields,
                         indices: ix,
                         rest: Shape::Leaf(leaf.scalar.clone()),
+                        local: a.local.clone(),
                     }
                 };
                 stmts.push(ast::Stmt::Assign {
@@ -718,6 +815,14 @@ impl<'d, 'i> Importer<'d, 'i> {
                 fields: Vec::new(),
                 indices: Vec::new(),
                 rest: shape.clone(),
+                local: None,
+            },
+            Some(Entry::LocalArray(shape, prefix)) => Access {
+                head: head.to_string(),
+                fields: Vec::new(),
+                indices: Vec::new(),
+                rest: shape.clone(),
+                local: Some(prefix.clone()),
             },
             // A reference parameter bound to (a part of) a struct or array.
             Some(Entry::Alias(target)) => match self.access(label, t, target)? {
@@ -855,8 +960,12 @@ impl<'d, 'i> Importer<'d, 'i> {
         if a.indices.is_empty() {
             return Ok(ast::Expr::name(name));
         }
-        if matches!(scalar, Scalar::Clock) {
+        let split = matches!(scalar, Scalar::Clock) || a.local.is_some();
+        if split {
             let constant: Option<Vec<i64>> = a.indices.iter().map(|(i, _)| self.eval(i)).collect();
+            if constant.is_none() && a.local.is_some() {
+                return Ok(self.local_element(&a, &name));
+            }
             let Some(ix) = constant else {
                 return Err(label.unsupported(
                     at,
@@ -869,14 +978,34 @@ impl<'d, 'i> Importer<'d, 'i> {
                 ));
             };
             let Some(k) = flat_constant(&ix, &a.indices) else {
-                return Err(label.syntax(
-                    at,
-                    format!("index out of range of the clock array `{name}`"),
-                ));
+                return Err(label.syntax(at, format!("index out of range of the array `{name}`")));
             };
             return Ok(ast::Expr::name(format!("{name}[{k}]")));
         }
         Ok(ast::Expr::name(name).index(flat_index(&a.indices)))
+    }
+
+    /// The element of the function-local array `a` (with a computed
+    /// index), named `name[k]`: `buf[][i] == 0 ? (i == 0 ? buf[0] : i == 1 ?
+    /// buf[1] : buf[2]) : buf[0]`, where reading the table `buf[]` faults
+    /// when the index is out of range.
+    fn local_element(&self, a: &Access, name: &str) -> ast::Expr {
+        use ast::{BinOp, Expr};
+        let index = flat_index(&a.indices);
+        let count: i64 = a.indices.iter().map(|(_, n)| *n).product();
+        let element = |k: i64| Expr::name(format!("{name}[{k}]"));
+        let mut chain = element(count - 1);
+        for k in (0..count - 1).rev() {
+            chain = Expr::Cond(
+                Box::new(index.clone().binary(BinOp::Eq, Expr::Int(k))),
+                Box::new(element(k)),
+                Box::new(chain),
+            );
+        }
+        let in_range = Expr::name(a.zeros())
+            .index(index)
+            .binary(BinOp::Eq, Expr::Int(0));
+        Expr::Cond(Box::new(in_range), Box::new(chain), Box::new(element(0)))
     }
 
     fn not_a_struct(

@@ -78,6 +78,7 @@ pub fn import(xml: &str) -> Result<Model> {
         lines: Lines::default(),
         inline: Vec::new(),
         inlining: Vec::new(),
+        local_tables: Vec::new(),
     };
     let mut globals = Vec::new();
     let mut global_lines = HashMap::new();
@@ -126,6 +127,11 @@ pub fn import(xml: &str) -> Result<Model> {
         defs.push(imp.template(*t, None)?);
     }
 
+    let tables = imp
+        .local_tables
+        .iter()
+        .map(|(name, len)| Action::Table(name.clone(), vec![0; *len as usize]));
+    globals.splice(0..0, tables);
     let mut b = NetworkBuilder::new();
     apply_actions!(b, &globals);
     for d in defs.iter().filter(|d| !d.has_references()) {
