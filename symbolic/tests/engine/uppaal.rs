@@ -480,9 +480,9 @@ fn unsupported_constructs_are_named_with_their_lines() {
             "`const bool` array",
         ),
         (
-            plain("void f(int &amp;r) { r = 1; }", "", ""),
-            "int &amp;r",
-            "reference",
+            plain("void f(int a[2]) { }", "", ""),
+            "int a[2]",
+            "array parameters",
         ),
         (
             plain(
@@ -1273,6 +1273,8 @@ fn structs_and_multi_dimensional_arrays_are_flattened() {
     assert_eq!(verdict(&m.network, "E<> P.L4"), Ok(true));
     assert_eq!(verdict(&m.network, "E<> P.Bad"), Ok(false));
     assert_eq!(answers(&m.network, &["A[] !P.Bad"]).1, [true]);
+    // The flattened names (`p.a`, `arr.b`) are renamed on export.
+    round_trip(&m.network, &["E<> P.L4", "E<> P.Bad"]);
 
     // An inner index out of its row is a model error, not the next row's
     // element: `m[0][3]` written, and read, with `m[1][0] == 3`.
@@ -1307,6 +1309,26 @@ fn clock_arrays_are_single_clocks_with_computed_indices_split() {
     assert_eq!(m.network.clocks().len(), 2);
     assert_eq!(verdict(&m.network, "E<> P0.L2"), Ok(true));
     assert_eq!(verdict(&m.network, "E<> P0.Bad"), Ok(false));
+    // The case split is a disjunction of clock constraints, which UPPAAL's
+    // guards cannot hold: a clear export error.
+    let export = uppaal::export(&m.network, &[]).map(|_| ()).unwrap_err();
+    assert!(export.to_string().contains("only as conjuncts"), "{export}");
+    // In an invariant: `A` must be left by time 3, and can be only at 3.
+    let xml = plain(
+        "clock x[2];\nint[0,1] n = 1;",
+        "",
+        "<label kind=\"guard\">x[n] &gt;= 3</label>",
+    )
+    .replace(
+        "<name>A</name>",
+        "<name>A</name><label kind=\"invariant\">x[n] &lt;= 3</label>",
+    );
+    let m = uppaal::import(&xml).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(
+        answers(&m.network, &["A<> P.B", "E<> P.A && deadlock"]).1,
+        [true, false]
+    );
+
     // An index out of range faults, in a guard and in an assignment.
     let global = "clock x[2];\nint[0,2] n;";
     for (guard, assign) in [("x[n] &gt;= 0", ""), ("", "x[n] = 0")] {
@@ -1411,4 +1433,130 @@ fn arrays_named_like_query_keywords_are_arrays() {
         ],
     );
     assert_eq!(verdicts, [true, true, false, true]);
+}
+
+#[test]
+fn functions_with_reference_parameters_are_inlined() {
+    let global = "typedef struct { int[0,9] n; bool done; } cell_t;\n\
+        cell_t cells[2];\nint[0,9] a[2];\nint[0,9] total;\n\
+        void bump(int &amp;x, int by) { x = x + by; total += by; }\n\
+        void mark(cell_t &amp;c, int v) { c.n = v; c.done = true; bump(total, 1); }\n\
+        void swap(int &amp;p, int &amp;q) { int t = p; p = q; q = t; }";
+    let steps = [
+        // total: 3 from the first bump, then 4 and 5 from the one in mark.
+        ("", "bump(a[1], 3), mark(cells[1], 4)"),
+        (
+            "a[1] == 3 &amp;&amp; cells[1].n == 4 &amp;&amp; cells[1].done \
+             &amp;&amp; !cells[0].done &amp;&amp; total == 5",
+            "swap(a[0], a[1])",
+        ),
+        ("a[0] == 3 &amp;&amp; a[1] == 0", ""),
+    ];
+    let never = [("L1", "Bad", "a[0] != 0", "")];
+    let m = uppaal::import(&walk(global, "", &steps, &never, "system P;"))
+        .unwrap_or_else(|e| panic!("{e}"));
+    let (_, verdicts) = answers(
+        &m.network,
+        &[
+            "E<> P.L3",
+            "E<> total == 3",
+            "A[] (P.L3 imply a[0] == 3 && total == 5)",
+            "E<> P.Bad",
+        ],
+    );
+    assert_eq!(verdicts, [true, false, true, false]);
+
+    // What cannot be inlined is named, with its line.
+    let cases = [
+        (
+            "int[0,9] n;\nint get(int &amp;x) { return x; }",
+            "",
+            "int get",
+            "return a value",
+        ),
+        (
+            "int[0,9] n;\nvoid inc(int &amp;x) { x++; }",
+            "n == inc(n)",
+            "n == inc",
+            "inside an expression",
+        ),
+    ];
+    for (global, guard, needle, construct) in cases {
+        let xml = walk(global, "", &[(guard, "")], &[], "system P;");
+        match import_error(&xml) {
+            ImportError::Unsupported {
+                line, construct: c, ..
+            } => {
+                assert!(c.contains(construct), "`{c}` should name {construct}");
+                assert_eq!(line, line_of(&xml, needle), "{construct}");
+            }
+            e => panic!("{construct}: {e}"),
+        }
+    }
+}
+
+#[test]
+fn array_typedefs_and_arrays_sized_by_types_flatten_too() {
+    let global = "typedef int[0,1] id_t;\ntypedef int[0,9] row_t[3];\n\
+        row_t rows[2] = {{1, 2, 3}, {4, 5, 6}};\nbool seen[id_t][id_t];\nint[0,2] c = 2;";
+    let steps = [
+        (
+            "rows[1][c] == 6 &amp;&amp; rows[0][0] == 1 &amp;&amp; !seen[1][0]",
+            "seen[1][0] = true, rows[0] = rows[1]",
+        ),
+        (
+            "seen[1][0] &amp;&amp; !seen[0][1] &amp;&amp; rows[0][2] == 6 \
+             &amp;&amp; forall (i : id_t) rows[i][1] == 5",
+            "",
+        ),
+    ];
+    let never = [("L0", "Bad", "seen[0][1] || rows[0][0] == 4", "")];
+    let m = uppaal::import(&walk(global, "", &steps, &never, "system P;"))
+        .unwrap_or_else(|e| panic!("{e}"));
+    let (_, verdicts) = answers(
+        &m.network,
+        &["E<> P.L2", "E<> P.Bad", "A[] (P.L1 imply rows[3] == 4)"],
+    );
+    assert_eq!(verdicts, [true, false, true]);
+
+    // A list of the wrong length is an error with its line.
+    let xml = walk("int m[2][2] = {{1, 2}, {3}};", "", &[], &[], "system P;");
+    match import_error(&xml) {
+        ImportError::Syntax { line, message, .. } => {
+            assert!(message.contains("takes 2 values"), "{message}");
+            assert_eq!(line, line_of(&xml, "int m[2][2]"));
+        }
+        e => panic!("{e}"),
+    }
+}
+
+#[test]
+fn function_local_arrays_are_locals_per_element() {
+    let global = "int[0,20] out[3];\nint[0,20] total;\n\
+        void fill(int n) {\n  int buf[3] = {1, 2, 3};\n  int m[2][2];\n\
+          for (i : int[0,2]) buf[i] = buf[i] * n;\n  m[1][0] = buf[2];\n\
+          total = buf[0] + buf[1] + m[1][0];\n  for (i : int[0,2]) out[i] = buf[i];\n}\n\
+        int get(int k) { int buf[2] = {5, 6}; return buf[k]; }\n\
+        void put(int k) { int buf[2]; buf[k] = 1; }";
+    let steps = [
+        ("get(1) == 6 &amp;&amp; get(0) == 5", "fill(2)"),
+        (
+            "total == 12 &amp;&amp; out[2] == 6 &amp;&amp; out[0] == 2",
+            "put(1)",
+        ),
+    ];
+    let never = [("L1", "Bad", "total != 12", "")];
+    let m = uppaal::import(&walk(global, "", &steps, &never, "system P;"))
+        .unwrap_or_else(|e| panic!("{e}"));
+    let (_, verdicts) = answers(&m.network, &["E<> P.L2", "E<> P.Bad", "E<> total == 6"]);
+    assert_eq!(verdicts, [true, false, false]);
+
+    // An index out of range faults, read or written.
+    for (guard, assign) in [("get(2) == 0", ""), ("", "put(2)")] {
+        let xml = walk(global, "", &[(guard, assign)], &[], "system P;");
+        let m = uppaal::import(&xml).unwrap_or_else(|e| panic!("{e}"));
+        let fault = verdict(&m.network, "E<> P.L1").unwrap_err();
+        // `buf2[]`: `fill`'s `buf[]` has another length.
+        assert!(fault.contains("out of bounds for `buf2[]`"), "{fault}");
+    }
 }
