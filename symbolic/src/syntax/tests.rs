@@ -315,7 +315,10 @@ fn keywords_are_not_names() {
     for q in ["A", "E"] {
         assert_eq!(expr(q), n(q));
         assert_eq!(expr(&format!("{q} < 2")), bin(BinOp::Lt, n(q), int(2)));
-        assert!(parse_stmts(&format!("{q} = 1;")).is_ok(), "{q} not assigned");
+        assert!(
+            parse_stmts(&format!("{q} = 1;")).is_ok(),
+            "{q} not assigned"
+        );
         assert!(parse_query(&format!("{q}<> x")).is_ok());
         assert!(parse_query(&format!("{q} <> x")).is_ok());
         assert!(parse_query(&format!("{q}[] x")).is_ok());

@@ -820,7 +820,10 @@ impl<'d, 'i> Importer<'d, 'i> {
             if p.reference {
                 bindings.push((
                     p.name.clone(),
-                    Entry::Alias(self.reference_in_call(label, t, a)?),
+                    Entry::Alias {
+                        target: self.reference_in_call(label, t, a)?,
+                        depth: self.scopes.depth(),
+                    },
                 ));
             } else {
                 let value = self.flatten(label, t, a)?;

@@ -70,8 +70,10 @@ enum Entry {
     /// A typedef of a struct or array type.
     Layout(shape::Shape),
     /// A reference parameter, bound to what it refers to: every use is
-    /// replaced by it (an lvalue of the scope it was bound in).
-    Alias(ast::Expr),
+    /// replaced by it. It is an lvalue of the scope it was bound in, whose
+    /// frames are the first `depth`: its names are looked up there, not in
+    /// the scope of the parameter (`Door(closed2, closed1)` swaps names).
+    Alias { target: ast::Expr, depth: usize },
     /// A function-local array or struct, one local per element: its
     /// shape, and the name its tables of zeros are named after (see
     /// `shape`).
@@ -105,7 +107,18 @@ impl Scopes {
         }
     }
     fn get(&self, name: &str) -> Option<&Entry> {
-        self.frames.iter().rev().find_map(|f| f.get(name))
+        self.get_within(name, self.frames.len())
+    }
+    /// `name` in the first `depth` frames only.
+    fn get_within(&self, name: &str, depth: usize) -> Option<&Entry> {
+        self.frames[..depth.min(self.frames.len())]
+            .iter()
+            .rev()
+            .find_map(|f| f.get(name))
+    }
+    /// The number of frames.
+    fn depth(&self) -> usize {
+        self.frames.len()
     }
     fn consts(&self, name: &str) -> Option<i64> {
         match self.get(name) {

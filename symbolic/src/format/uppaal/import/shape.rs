@@ -552,7 +552,7 @@ impl<'d, 'i> Importer<'d, 'i> {
             E::Name(p) => match p.name.strip_prefix(FIELD) {
                 Some(field) => return Err(self.not_a_struct(label, t, field, None)),
                 None => match (&p.process, self.scopes.get(&p.name)) {
-                    (None, Some(Entry::Alias(target))) => target.clone(),
+                    (None, Some(Entry::Alias { target, .. })) => target.clone(),
                     _ => e.clone(),
                 },
             },
@@ -806,10 +806,21 @@ impl<'d, 'i> Importer<'d, 'i> {
     /// `e` as an access to a flattened variable, its indices flattened;
     /// `None` when `e` is no such access.
     fn access(&self, label: Label<'_>, t: &Text, e: &ast::Expr) -> Result<Option<Access>> {
+        self.access_within(label, t, e, self.scopes.depth())
+    }
+
+    /// [`Self::access`] with names looked up in the first `depth` frames.
+    fn access_within(
+        &self,
+        label: Label<'_>,
+        t: &Text,
+        e: &ast::Expr,
+        depth: usize,
+    ) -> Result<Option<Access>> {
         let Some((head, steps)) = chain(e) else {
             return Ok(None);
         };
-        let mut access = match self.scopes.get(head) {
+        let mut access = match self.scopes.get_within(head, depth) {
             Some(Entry::Compound(shape)) => Access {
                 head: head.to_string(),
                 fields: Vec::new(),
@@ -825,10 +836,12 @@ impl<'d, 'i> Importer<'d, 'i> {
                 local: Some(prefix.clone()),
             },
             // A reference parameter bound to (a part of) a struct or array.
-            Some(Entry::Alias(target)) => match self.access(label, t, target)? {
-                Some(a) => a,
-                None => return Ok(None),
-            },
+            Some(Entry::Alias { target, depth }) => {
+                match self.access_within(label, t, target, *depth)? {
+                    Some(a) => a,
+                    None => return Ok(None),
+                }
+            }
             _ => {
                 if let Some(field) = steps.iter().find_map(|s| field_of(s)) {
                     return Err(self.not_a_struct(label, t, field, Some(head)));

@@ -239,7 +239,11 @@ impl<'d, 'i> Importer<'d, 'i> {
                 def.signature.push((param.name.clone(), param.reference));
                 if param.reference {
                     let entry = match bound.and_then(|b| b.get(&param.name)) {
-                        Some(target) => Entry::Alias(target.clone()),
+                        // Bound outside the template's own frame.
+                        Some(target) => Entry::Alias {
+                            target: target.clone(),
+                            depth: self.scopes.depth().saturating_sub(1),
+                        },
                         None => Entry::Name,
                     };
                     self.scopes.insert(&param.name, entry);
