@@ -184,9 +184,13 @@ impl Checker for FreshPerQuery<'_> {
 
 /// A campaign with `options` and [`engines`]`(options, alternative)`.
 fn campaign(options: Options, alternative: bool) {
+    campaign_with(&GenConfig::default(), options, alternative);
+}
+
+fn campaign_with(config: &GenConfig, options: Options, alternative: bool) {
     let engines = engines(&options, alternative);
     let (first, cases) = (first_seed_from_env(), cases_from_env(CASES));
-    match run_campaign(first, cases, &GenConfig::default(), &engines) {
+    match run_campaign(first, cases, config, &engines) {
         Ok(stats) => eprintln!("{options:?}, {:?}: {stats}", symbolic_options(alternative)),
         Err(failure) => panic!("{failure}"),
     }
@@ -229,6 +233,19 @@ fn engines_agree_with_active_clocks_under_time_divergence() {
     );
 }
 
+/// Stopwatches: locations stop clocks, on the full and on the reduced
+/// space (a stopped clock is no read, but keeps the active-clock analysis
+/// to the process that stops it).
+#[test]
+fn engines_agree_with_stopwatches() {
+    campaign_with(&GenConfig::with_stopwatches(), Options::new(), false);
+    campaign_with(
+        &GenConfig::with_stopwatches(),
+        Options::new().active_clocks(true).time_divergence(true),
+        true,
+    );
+}
+
 // ---- regressions: shrunk cases from failed campaigns, pasted as tests ----
 //
 // A failed campaign prints its shrunk case as a test function calling
@@ -254,6 +271,7 @@ fn counts_do_not_depend_on_earlier_queries() {
                 name: "L0".into(),
                 kind: Default::default(),
                 invariant: None,
+                stopped: vec![],
             }],
             edges: vec![],
         }],

@@ -17,7 +17,8 @@
 //!   or an update statement mentions it before a top-level reset of it;
 //! - an edge *resets* it when a top-level statement of its update resets it
 //!   before any mention;
-//! - a location reads it when its invariant mentions it.
+//! - a location reads it when its invariant mentions it (stopping it, as a
+//!   stopwatch, is a mention but not a read).
 //!
 //! Liveness is the least solution of `live(l) = reads(l) ∨ ⋁_{e: l → l'}
 //! (reads(e) ∨ (¬resets(e) ∧ live(l')))`; dead is its complement.
@@ -60,6 +61,10 @@ impl ActiveClocks {
                 if let Some(inv) = &l.invariant {
                     mine.extend(mentions(inv));
                 }
+                // Stopping a clock does not read it, but a clock another
+                // process stops is left alone: the analysis follows one
+                // process only.
+                mine.extend(l.stopped.iter().copied());
             }
             for e in &proc.edges {
                 mine.extend(edge_head_clocks(e, &fn_clocks));

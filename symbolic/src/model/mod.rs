@@ -441,6 +441,9 @@ pub struct Location {
     pub kind: LocationKind,
     /// Its invariant, `None` for `true`.
     pub invariant: Option<Expr>,
+    /// The clocks that do not advance while its process is here
+    /// (stopwatches: UPPAAL's `x' == 0`), without repetition.
+    pub stopped: Vec<ClockId>,
 }
 
 /// Direction of a synchronisation.
@@ -656,6 +659,12 @@ impl Network {
         let a = ActiveClocks::analyse(&net, keep);
         net.reduction = (!a.is_empty()).then_some(a);
         net
+    }
+    /// Whether some location stops a clock (the network has stopwatches).
+    pub fn has_stopwatches(&self) -> bool {
+        self.processes
+            .iter()
+            .any(|p| p.locations.iter().any(|l| !l.stopped.is_empty()))
     }
     /// The active-clock reduction in force, if any.
     pub fn reduction(&self) -> Option<&ActiveClocks> {

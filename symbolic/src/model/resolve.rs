@@ -265,7 +265,8 @@ impl<'a> Resolver<'a> {
         }
     }
 
-    fn clock_of(&self, e: &ast::Expr) -> Option<ClockId> {
+    /// The clock `e` names, if it is a clock's name.
+    pub(crate) fn clock_of(&self, e: &ast::Expr) -> Option<ClockId> {
         match e {
             ast::Expr::Name(p) => match self.lookup(p) {
                 Ok(Lookup::Entity(Entity::Clock(c))) => Some(c),

@@ -333,11 +333,15 @@ pub(super) fn build_clustered(
     }
     let mut ex = Exec::new(m);
     let held = held_where(net, enc)?;
+    let stopped = stopped_where(net, enc)?;
     for (ci, _) in net.clocks().iter().enumerate() {
         let slot = enc.layout.clock_slot[ci];
         let x = ev.slot_value(&ex.env, slot)?;
         let x1 = bits::add(m, &x, &SymInt::constant(m, 1))?;
         let mut capped = bits::min(m, &x1, &SymInt::constant(m, enc.layout.caps[ci]))?;
+        if !stopped[ci].is_false() {
+            capped = bits::ite(m, &stopped[ci], &x, &capped)?;
+        }
         if !held[ci].is_false() {
             capped = bits::ite(m, &held[ci], &SymInt::constant(m, 0), &capped)?;
         }
@@ -372,6 +376,22 @@ fn held_where(net: &Network, enc: &Encoding) -> Result<Vec<Bdd>, EncodeError> {
         }
     }
     Ok(held)
+}
+
+/// For each clock, where a stopwatch stops it: some process is at a
+/// location stopping it (`false` for a clock no location stops).
+fn stopped_where(net: &Network, enc: &Encoding) -> Result<Vec<Bdd>, EncodeError> {
+    let m = &enc.manager;
+    let mut stopped = vec![m.ff(); net.clocks().len()];
+    for p in net.process_ids() {
+        for (l, loc) in net.process(p).locations.iter().enumerate() {
+            for c in &loc.stopped {
+                let at = enc.at(p, LocationId(l as u32))?;
+                stopped[c.index()] = m.or(&stopped[c.index()], &at)?;
+            }
+        }
+    }
+    Ok(stopped)
 }
 
 struct PartitionBuilder<'a> {

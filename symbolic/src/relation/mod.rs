@@ -39,7 +39,7 @@
 //! rule, and the invariants of every process after the update (see
 //! [`crate::semantics`]); for the tick it includes "time may pass" (no
 //! committed or urgent location, no enabled transition on an urgent channel)
-//! and the invariants after all clocks advance.
+//! and the invariants after all clocks advance (but those a stopwatch stops).
 //!
 //! # Images
 //!

@@ -32,7 +32,9 @@
 //! **Tick.** Time may pass unless a process is in a committed or urgent
 //! location, or some action transition on an urgent channel exists (as
 //! defined above, invariants included). The tick advances every clock by 1,
-//! capped at its cap; it exists only if every invariant holds afterwards.
+//! capped at its cap, except a clock that the current location of some
+//! process stops (a stopwatch, UPPAAL's `x' == 0`): that clock keeps its
+//! value. The tick exists only if every invariant holds afterwards.
 //!
 //! **Active-clock reduction** (only on a network whose
 //! [`Network::reduction`](crate::model::Network::reduction) is `Some`, as

@@ -533,13 +533,20 @@ impl<'n> Semantics<'n> {
     }
 
     /// The tick from `s` (assuming time may pass): every clock advances by
-    /// one, capped at its cap (a clock held at its process's location, see
+    /// one, capped at its cap, except the clocks stopped at the current
+    /// locations, which keep their values (a clock held at its process's location, see
     /// [`Network::reduce_clocks`], stays at 0); `None` if an invariant fails
     /// afterwards.
     fn tick(&self, s: &State) -> Result<Option<State>, Fault> {
         let mut next = s.clone();
         for (c, cap) in next.clocks.iter_mut().zip(&self.caps) {
             *c = c.saturating_add(1).min(*cap);
+        }
+        // Stopwatches: a clock stopped where some process is keeps its value.
+        for (p, l) in self.net.processes().iter().zip(&s.locations) {
+            for c in &p.location(*l).stopped {
+                next.clocks[c.index()] = s.clocks[c.index()];
+            }
         }
         if let Some(a) = self.net.reduction() {
             a.normalise(&next.locations, &mut next.clocks, self.net.process_ids());

@@ -566,10 +566,18 @@ pub fn check_trace(
                         "step {step}: a tick changed locations or variables"
                     ));
                 }
+                let stopped = |k: usize| {
+                    net.processes().iter().zip(&prev.locations).any(|(p, l)| {
+                        p.locations
+                            .get(l.index())
+                            .is_some_and(|l| l.stopped.iter().any(|c| c.index() == k))
+                    })
+                };
                 for (k, ((a, b), cap)) in prev.clocks.iter().zip(&s.clocks).zip(caps).enumerate() {
                     let model_cap = net.clocks()[k].max_constant + 1;
                     let saturated = *a >= model_cap && a == b;
-                    if *b != (a + 1).min(*cap) && !saturated {
+                    let advanced = if stopped(k) { a } else { &(a + 1).min(*cap) };
+                    if b != advanced && !saturated {
                         return Err(format!(
                             "step {step}: a tick took clock {} from {a} to {b} (cap {cap})",
                             net.clocks()[k].name

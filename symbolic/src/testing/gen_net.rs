@@ -913,6 +913,18 @@ pub fn gen_network(rng: &mut StdRng, config: &GenConfig) -> NetDesc {
         }
     }
 
+    // Stopwatches last, so that the rest of the network does not depend on
+    // whether they are drawn.
+    if config.stopwatches {
+        for (d, s) in drafts.iter_mut().zip(&scopes) {
+            for l in &mut d.desc.locations {
+                if !s.clocks.is_empty() && g.chance(0.3) {
+                    l.stopped.push(g.pick(&s.clocks));
+                }
+            }
+        }
+    }
+
     for d in drafts {
         for args in &d.instances {
             net.system.push(InstanceDesc {
@@ -935,6 +947,7 @@ fn template(name: &str, params: Vec<(String, i64, i64)>, locations: usize) -> Te
                 name: format!("L{i}"),
                 kind: LocationKind::Normal,
                 invariant: None,
+                stopped: Vec::new(),
             })
             .collect(),
         edges: vec![],

@@ -130,6 +130,9 @@ impl NetDesc {
                 if let Some(inv) = &l.invariant {
                     in_form!(form, inv, expr_text, |e| spec.invariant(e));
                 }
+                for c in &l.stopped {
+                    spec.stop(c);
+                }
             }
             for e in &t.edges {
                 let spec = tb.edge(&e.source, &e.target);

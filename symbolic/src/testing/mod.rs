@@ -224,6 +224,8 @@ pub struct LocationDesc {
     pub kind: LocationKind,
     /// Invariant, if any.
     pub invariant: Option<ast::Expr>,
+    /// Clocks stopped here (stopwatches).
+    pub stopped: Vec<String>,
 }
 
 /// An edge.
@@ -286,6 +288,10 @@ pub struct GenConfig {
     /// invariants, clock bounds, updates and queries). Off by default, so
     /// that the seeds of the other campaigns keep their cases.
     pub parameters: bool,
+    /// Whether locations may stop clocks (stopwatches). Off by default,
+    /// like [`GenConfig::parameters`], so that other campaigns keep their
+    /// cases; drawn after the rest of the network.
+    pub stopwatches: bool,
 }
 
 impl Default for GenConfig {
@@ -296,6 +302,7 @@ impl Default for GenConfig {
             queries: 4,
             query_depth: 3,
             parameters: false,
+            stopwatches: false,
         }
     }
 }
@@ -305,6 +312,14 @@ impl GenConfig {
     pub fn with_parameters() -> Self {
         GenConfig {
             parameters: true,
+            ..GenConfig::default()
+        }
+    }
+
+    /// The default configuration with stopwatches.
+    pub fn with_stopwatches() -> Self {
+        GenConfig {
+            stopwatches: true,
             ..GenConfig::default()
         }
     }

@@ -300,6 +300,9 @@ impl fmt::Display for NetDesc {
                 if let Some(inv) = &l.invariant {
                     let _ = write!(out, ".invariant({:?})", expr_text(inv));
                 }
+                for c in &l.stopped {
+                    let _ = write!(out, ".stop({c:?})");
+                }
                 out.push_str(";\n");
             }
             for e in &t.edges {

@@ -176,12 +176,17 @@ pub(crate) fn candidates(case: &Case) -> Vec<Case> {
             out.push(with_net(m));
         }
     }
-    // Locations: no invariant, normal kind.
+    // Locations: no invariant, no stopwatch, normal kind.
     for (t, tpl) in n.templates.iter().enumerate() {
         for (l, loc) in tpl.locations.iter().enumerate() {
             if loc.invariant.is_some() {
                 let mut m = n.clone();
                 m.templates[t].locations[l].invariant = None;
+                out.push(with_net(m));
+            }
+            if !loc.stopped.is_empty() {
+                let mut m = n.clone();
+                m.templates[t].locations[l].stopped.clear();
                 out.push(with_net(m));
             }
             if loc.kind != LocationKind::Normal {

@@ -641,3 +641,48 @@ fn semantics_rejects_states_of_another_network() {
     s.clocks[0] = 4;
     assert!(sem.is_deadlock(&s).is_err());
 }
+
+/// A stopwatch: `x` does not advance while `P` is at `A`, so it leaves `A`
+/// at 0 when `y` reaches 2. With the stop: at A (x, y) = (0,0) (0,1) (0,2),
+/// at B (0,2) (1,3) (2,3) (3,3) — `y` capped at 3, `x` held by `x <= 3` —
+/// 7 states. Without it: at A (0,0) (1,1) (2,2), at B (2,2) (3,3): 5.
+#[test]
+fn a_stopped_clock_keeps_its_value_through_ticks() {
+    for stopped in [true, false] {
+        let mut b = NetworkBuilder::new();
+        b.clock("x");
+        b.clock("y");
+        let p = b.automaton("P");
+        let a = p.location("A");
+        a.initial().invariant("y <= 2");
+        if stopped {
+            a.stop("x");
+        }
+        p.location("B").invariant("x <= 3");
+        p.edge("A", "B").guard("y == 2");
+        let net = b.build().unwrap();
+        let sem = Semantics::new(&net);
+        let s0 = sem.initial();
+        let ticked = sem.step(&s0, &Transition::Tick).unwrap().unwrap();
+        assert_eq!(ticked.clocks, if stopped { [0, 1] } else { [1, 1] });
+        assert_eq!(states(&net), if stopped { 7 } else { 5 });
+        assert_eq!(holds(&net, "E<> P.B and x == 0"), stopped);
+        assert!(holds(&net, "A[] (P.A imply x == 0)") == stopped);
+        let mut symbolic = clocksmith_symbolic::symbolic::SymbolicChecker::new(&net).unwrap();
+        assert_eq!(
+            symbolic.reachable_states().unwrap(),
+            (if stopped { 7u32 } else { 5 }).into()
+        );
+    }
+}
+
+/// A clock that is no clock cannot be stopped.
+#[test]
+fn only_clocks_can_be_stopped() {
+    let mut b = NetworkBuilder::new();
+    b.int("n", 0, 1, 0);
+    let p = b.automaton("P");
+    p.location("A").initial().stop("n");
+    let e = b.build().unwrap_err();
+    assert!(e.to_string().contains("unknown clock `n`"), "{e}");
+}

@@ -441,7 +441,7 @@ fn scalars_are_integers_from_zero() {
 fn unsupported_constructs_are_named_with_their_lines() {
     let guard = |g: &str| format!("<label kind=\"guard\">{g}</label>");
     let cases: Vec<(String, &str, &str)> = vec![
-        (plain("", "clock x;", &guard("x' == 0")), "x'", "stopwatch"),
+        (plain("", "clock x;", &guard("x' == 0")), "x'", "clock rate"),
         (
             plain("clock x, y;", "", &guard("x - y &lt;= 2")),
             "x - y",
@@ -1079,4 +1079,131 @@ fn queries_are_read_one_by_one() {
             .unwrap_or_else(|e| panic!("{}: {e}", q.text));
         assert!(v.holds(), "{}", q.text);
     }
+}
+
+/// A template `P` with locations `A` (initial) and `B` and one edge `A -> B`,
+/// each given its labels.
+fn two_locations(global: &str, a: &str, b: &str, edge: &str, system: &str) -> String {
+    format!(
+        "<?xml version=\"1.0\"?>\n<nta>\n<declaration>\n{global}\n</declaration>\n<template>\n<name>P</name>\n\
+         <location id=\"a\"><name>A</name>{a}</location>\n\
+         <location id=\"b\"><name>B</name>{b}</location>\n<init ref=\"a\"/>\n<transition>\n\
+         <source ref=\"a\"/><target ref=\"b\"/>\n{edge}\n</transition>\n</template>\n\
+         <system>\n{system}\n</system>\n</nta>\n"
+    )
+}
+
+fn invariant(text: &str) -> String {
+    format!("<label kind=\"invariant\">{text}</label>")
+}
+
+/// `x' == 0` stops `x` in `A`: it stays 0 for the three ticks `y` needs to
+/// reach 3, then both run in `B` (where `x' == 1` is the normal rate).
+#[test]
+fn stopwatches_stop_their_clock_where_the_invariant_says() {
+    let xml = two_locations(
+        "clock x, y;",
+        &invariant("y &lt;= 3 &amp;&amp; x' == 0"),
+        &invariant("x' == 1 &amp;&amp; x &lt;= 2"),
+        "<label kind=\"guard\">y == 3</label>",
+        "system P;",
+    );
+    let m = uppaal::import(&xml).unwrap_or_else(|e| panic!("{e}"));
+    let a = &m.network.processes()[0].locations[0];
+    assert_eq!(a.stopped.len(), 1);
+    assert!(m.network.processes()[0].locations[1].stopped.is_empty());
+    let (_, verdicts) = answers(
+        &m.network,
+        &[
+            "A[] (P.A imply x == 0)",
+            "E<> P.B && y == 3 && x == 0",
+            "E<> P.B && x == 2 && y == 5",
+            "E<> P.B && x == 1 && y == 1",
+            "E<> P.A && x > 0",
+        ],
+    );
+    assert_eq!(verdicts, [true, true, true, false, false]);
+}
+
+/// Another process's location stops a clock too: `x` runs only while `Q`
+/// is away from `S`, so `x` lags `y` by the time `Q` spent in `S` (2).
+#[test]
+fn a_stopwatch_stops_the_clock_for_every_process() {
+    let xml = "<?xml version=\"1.0\"?>\n<nta>\n<declaration>clock x, y;</declaration>\n\
+        <template><name>P</name><location id=\"a\"><name>A</name></location><init ref=\"a\"/></template>\n\
+        <template><name>Q</name>\n\
+        <location id=\"s\"><name>S</name><label kind=\"invariant\">x' == 0 &amp;&amp; y &lt;= 2</label></location>\n\
+        <location id=\"t\"><name>T</name></location><init ref=\"s\"/>\n\
+        <transition><source ref=\"s\"/><target ref=\"t\"/><label kind=\"guard\">y == 2</label></transition>\n\
+        </template>\n<system>system P, Q;</system>\n</nta>\n";
+    let m = uppaal::import(xml).unwrap_or_else(|e| panic!("{e}"));
+    let (_, verdicts) = answers(
+        &m.network,
+        &[
+            "A[] (Q.S imply x == 0)",
+            "E<> Q.T && y == 4 && x == 2",
+            "E<> x == 1 && y == 1",
+        ],
+    );
+    assert_eq!(verdicts, [true, true, false]);
+}
+
+#[test]
+fn other_clock_rates_are_rejected_with_their_lines() {
+    let cases = [
+        ("x' == 2", "the clock rate `x' == 2`"),
+        ("x' == n", "the clock rate `x' == n`"),
+        ("x' == 0 || x &lt;= 1", "other than an invariant conjunct"),
+        ("x' &lt;= 1", "other than an invariant conjunct"),
+    ];
+    for (inv, construct) in cases {
+        let xml = two_locations(
+            "clock x;\nint n;",
+            "",
+            &format!("\n{}", invariant(inv)),
+            "",
+            "system P;",
+        );
+        match import_error(&xml) {
+            ImportError::Unsupported {
+                line, construct: c, ..
+            } => {
+                assert!(c.contains(construct), "`{c}` should name {construct}");
+                assert_eq!(line, line_of(&xml, "x'"), "{inv}");
+            }
+            e => panic!("{inv}: {e}"),
+        }
+    }
+    // A rate on a name that is no clock is an unknown clock, on its line.
+    let xml = two_locations(
+        "int n;",
+        "",
+        &format!("\n{}", invariant("n' == 0")),
+        "",
+        "system P;",
+    );
+    match import_error(&xml) {
+        ImportError::Model { line, error } => {
+            assert_eq!(line, line_of(&xml, "n'"));
+            assert!(error.to_string().contains("unknown clock `n`"), "{error}");
+        }
+        e => panic!("{e}"),
+    }
+}
+
+#[test]
+fn stopwatches_round_trip() {
+    let xml = two_locations(
+        "clock x, y;",
+        &invariant("y &lt;= 3 &amp;&amp; x' == 0"),
+        "",
+        "<label kind=\"guard\">y == 3</label>",
+        "system P;",
+    );
+    let m = uppaal::import(&xml).unwrap_or_else(|e| panic!("{e}"));
+    let out = round_trip(
+        &m.network,
+        &["E<> P.B && x == 0 && y == 3", "E<> P.A && x > 0"],
+    );
+    assert!(out.contains("x&apos; == 0"), "{out}");
 }

@@ -163,17 +163,32 @@ impl<'n> Writer<'n> {
         }
     }
 
-    /// The environment after `k` ticks (clocks capped).
+    /// The environment after `k` ticks (clocks capped, stopwatches
+    /// stopped where the locations stop them: ticks do not move them).
     fn shifted_env(&self, k: i64) -> Env {
         let mut env = self.base_env();
         if k > 0 {
+            let mut stopped = vec![FALSE.to_string(); env.clocks.len()];
+            for p in self.net.process_ids() {
+                for (li, l) in self.net.process(p).locations.iter().enumerate() {
+                    for c in &l.stopped {
+                        let at = format!("({} = {li})", env.locs[p.index()]);
+                        stopped[c.index()] = or(&stopped[c.index()], &at);
+                    }
+                }
+            }
             for (i, c) in env.clocks.iter_mut().enumerate() {
                 let cap = self.caps[i];
-                *c = case(
+                let moved = case(
                     &format!("{c} + {k} > {cap}"),
                     &cap.to_string(),
                     &format!("({c} + {k})"),
                 );
+                *c = if stopped[i] == FALSE {
+                    moved
+                } else {
+                    case(&stopped[i], &c.clone(), &moved)
+                };
             }
         }
         env

@@ -421,6 +421,12 @@ impl Writer<'_> {
                     LocationKind::Urgent => attrs.push("urgent:".into()),
                     LocationKind::Normal => {}
                 }
+                if !l.stopped.is_empty() {
+                    return Err(unsupported(format!(
+                        "location {}.{}: it stops a clock (a stopwatch), which TChecker's clocks cannot do",
+                        proc.name, l.name
+                    )));
+                }
                 if let Some(inv) = &l.invariant {
                     let r = Render {
                         w: self,

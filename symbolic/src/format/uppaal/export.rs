@@ -952,9 +952,17 @@ impl Writer<'_> {
                 escape(&n.locations[pid.index()][k])
             )
             .ok();
+            let mut conjuncts = Vec::new();
             if let Some(inv) = &l.invariant {
                 let what = format!("the invariant of {}.{}", p.name, l.name);
-                let text = self.constraint(inv, &empty, &what, true)?;
+                conjuncts.push(self.constraint(inv, &empty, &what, true)?);
+            }
+            // A stopwatch is UPPAAL's rate conjunct `x' == 0`.
+            for c in &l.stopped {
+                conjuncts.push(format!("{}' == 0", self.names.clocks[c.index()]));
+            }
+            if !conjuncts.is_empty() {
+                let text = conjuncts.join(" && ");
                 writeln!(
                     body,
                     "\t\t\t<label kind=\"invariant\" x=\"{}\" y=\"{}\">{}</label>",

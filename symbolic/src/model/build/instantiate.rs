@@ -351,6 +351,7 @@ pub(super) fn skeleton(
             name: l.name.clone(),
             kind: l.kind,
             invariant: None,
+            stopped: Vec::new(),
         });
     }
     let Some((init, _)) = initial else {
@@ -398,14 +399,34 @@ pub(super) fn instantiate(
             }
         });
     }
+    let mut stopped = Vec::new();
+    for l in &t.locations {
+        let at = format!("process {pname}, invariant of location `{}`", l.name);
+        let r = resolver(net, &scope, Some(pid), &at, Context::Pure);
+        let mut clocks = Vec::new();
+        for name in &l.stopped {
+            let Some(c) = r.clock_of(&ast::Expr::name(name)) else {
+                return Err(ModelError::UnknownName {
+                    at,
+                    kind: "clock",
+                    name: name.clone(),
+                });
+            };
+            if !clocks.contains(&c) {
+                clocks.push(c);
+            }
+        }
+        stopped.push(clocks);
+    }
     let mut edges = Vec::new();
     for (k, e) in t.edges.iter().enumerate() {
         let at = format!("process {pname}, edge {k} ({} -> {})", e.source, e.target);
         edges.push(resolve_edge(net, pid, &scope, &at, e)?);
     }
     let p = &mut net.processes[pid.index()];
-    for (l, inv) in p.locations.iter_mut().zip(invariants) {
+    for ((l, inv), stops) in p.locations.iter_mut().zip(invariants).zip(stopped) {
         l.invariant = inv;
+        l.stopped = stops;
     }
     p.edges = edges;
     Ok(())

@@ -323,6 +323,7 @@ pub struct LocationSpec {
     kind: LocationKind,
     initial: bool,
     invariant: Option<ExprSource>,
+    stopped: Vec<String>,
 }
 
 impl LocationSpec {
@@ -349,6 +350,14 @@ impl LocationSpec {
     /// Sets its invariant.
     pub fn invariant(&mut self, inv: impl IntoExpr) -> &mut Self {
         self.invariant = Some(inv.into_source());
+        self
+    }
+    /// Stops the clock named `clock` while its process is here: a
+    /// stopwatch (UPPAAL's invariant conjunct `clock' == 0`).
+    pub fn stop(&mut self, clock: &str) -> &mut Self {
+        if !self.stopped.iter().any(|c| c == clock) {
+            self.stopped.push(clock.into());
+        }
         self
     }
 }
@@ -427,6 +436,7 @@ impl TemplateBuilder {
             kind: LocationKind::Normal,
             initial: false,
             invariant: None,
+            stopped: Vec::new(),
         });
         let last = self.locations.len() - 1;
         &mut self.locations[last]

@@ -32,8 +32,8 @@ impl<'d, 'i> Importer<'d, 'i> {
         if let Some(i) = code.find('\'') {
             return Err(label.unsupported(
                 t.at + i,
-                "stopwatches and clock rates (`x'`)",
-                "clocksmith's clocks all advance together, one tick at a time",
+                "a clock rate (`x'`) outside an invariant",
+                "UPPAAL reads clock rates in invariants, where clocksmith reads `x' == 0` as a stopwatch",
             ));
         }
         Ok(())
@@ -994,7 +994,7 @@ pub(super) fn find_word(text: &str, word: &str) -> Option<usize> {
 
 /// `text` with the characters of its comments replaced by blanks, so that
 /// offsets stay the same.
-fn without_comments(text: &str) -> String {
+pub(super) fn without_comments(text: &str) -> String {
     let mut out = String::with_capacity(text.len());
     let mut rest = text;
     while !rest.is_empty() {

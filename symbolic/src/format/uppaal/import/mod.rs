@@ -13,11 +13,13 @@
 //!   locations and transitions, the system line, queries.
 //! - `lower`: UPPAAL's C declarations, expressions, statements and functions,
 //!   lowered to clocksmith's syntax trees and builder declarations.
+//! - `rates`: clock rates in invariants (stopwatches, `x' == 0`).
 //! - `position`: where a label's text stands in the file, and the errors
 //!   that point there, builder errors mapped back to lines included.
 
 mod lower;
 mod position;
+mod rates;
 mod xml;
 
 pub use xml::import;
@@ -140,7 +142,8 @@ struct TemplateDef {
     params_line: usize,
     actions: Vec<Action>,
     decl_lines: HashMap<String, usize>,
-    locations: Vec<(String, LocationKind, Option<ast::Expr>)>,
+    /// Name, kind, invariant and the clocks it stops.
+    locations: Vec<(String, LocationKind, Option<ast::Expr>, Vec<String>)>,
     invariant_lines: HashMap<String, usize>,
     initial: Option<String>,
     edges: Vec<EdgeDef>,

@@ -165,9 +165,12 @@ fn emit(b: &mut NetworkBuilder, d: &TemplateDef, name: &str, consts: &[(String, 
         t.constant(c, v.clone());
     }
     apply_actions!(t, &d.actions);
-    for (lname, kind, inv) in &d.locations {
+    for (lname, kind, inv, stopped) in &d.locations {
         let l = t.location(lname);
         l.kind(*kind);
+        for c in stopped {
+            l.stop(c);
+        }
         if let Some(inv) = inv {
             l.invariant(inv.clone());
         }
@@ -257,15 +260,14 @@ impl<'d, 'i> Importer<'d, 'i> {
                         LocationKind::Normal
                     };
                     let mut invariant = None;
+                    let mut stopped = Vec::new();
                     for l in n.children().filter(|c| c.has_tag_name("label")) {
                         let label = self.label(l);
                         match l.attribute("kind") {
                             Some("invariant") if !label.text.trim().is_empty() => {
-                                let t = Text {
-                                    text: label.text.to_string(),
-                                    at: 0,
-                                };
+                                let (t, stops) = self.invariant_rates(label, label.text)?;
                                 invariant = Some(self.expr(label, &t)?);
+                                stopped = stops;
                                 def.invariant_lines.insert(lname.clone(), label.line);
                             }
                             Some("invariant") => {}
@@ -274,7 +276,7 @@ impl<'d, 'i> Importer<'d, 'i> {
                         }
                     }
                     names.insert(id, lname.clone());
-                    def.locations.push((lname, kind, invariant));
+                    def.locations.push((lname, kind, invariant, stopped));
                 }
                 "branchpoint" => {
                     return Err(unsupported_at(
