@@ -492,13 +492,9 @@ fn unsupported_constructs_are_named_with_their_lines() {
         (
             plain("", "", "<label kind=\"probability\">2</label>"),
             "probability",
-            "probabilistic",
+            "`probability` label",
         ),
-        (
-            plain("", "", "").replace("<init ref", "<branchpoint id=\"bp\"/>\n<init ref"),
-            "branchpoint",
-            "probabilistic",
-        ),
+        (plain("hybrid clock h;", "", ""), "hybrid", "hybrid clocks"),
         (
             plain("", "", "").replace(
                 "<name>P</name>",
@@ -1206,4 +1202,69 @@ fn stopwatches_round_trip() {
         &["E<> P.B && x == 0 && y == 3", "E<> P.A && x > 0"],
     );
     assert!(out.contains("x&apos; == 0"), "{out}");
+}
+
+/// A statistical model's branchpoint: `A -> bp` (guard `x >= 1`, sync `go!`,
+/// update `n = 1`) with branches `bp -> B` (weight 3, `n += 1`) and
+/// `bp -> C` (weight 1, `n = 0`) becomes the edges `A -> B` and `A -> C`,
+/// each with the guard and sync and the two updates in order: B is reached
+/// with n == 2, C with n == 0, never B with another value.
+fn branching(extra_branch: &str) -> String {
+    format!(
+        "<?xml version=\"1.0\"?>\n<nta>\n<declaration>int[0,3] n; chan go;</declaration>\n\
+         <template><name>P</name><declaration>clock x;</declaration>\n\
+         <location id=\"a\"><name>A</name></location>\n\
+         <location id=\"b\"><name>B</name></location>\n\
+         <location id=\"c\"><name>C</name><label kind=\"exponentialrate\">2</label></location>\n\
+         <branchpoint id=\"bp\"/>\n<init ref=\"a\"/>\n\
+         <transition><source ref=\"a\"/><target ref=\"bp\"/>\
+         <label kind=\"guard\">x &gt;= 1</label><label kind=\"synchronisation\">go!</label>\
+         <label kind=\"assignment\">n = 1</label></transition>\n\
+         <transition><source ref=\"bp\"/><target ref=\"b\"/>\
+         <label kind=\"assignment\">n += 1</label><label kind=\"probability\">3</label></transition>\n\
+         <transition><source ref=\"bp\"/><target ref=\"c\"/>\
+         <label kind=\"assignment\">n = 0</label><label kind=\"probability\">1</label>{extra_branch}</transition>\n\
+         </template>\n\
+         <template><name>R</name><location id=\"r\"><name>R0</name></location><init ref=\"r\"/>\
+         <transition><source ref=\"r\"/><target ref=\"r\"/><label kind=\"synchronisation\">go?</label></transition></template>\n\
+         <system>system P, R;</system>\n</nta>\n"
+    )
+}
+
+#[test]
+fn branchpoints_are_a_nondeterministic_choice() {
+    let m = uppaal::import(&branching("")).unwrap_or_else(|e| panic!("{e}"));
+    let p = &m.network.processes()[0];
+    assert_eq!(p.edges.len(), 2);
+    let (_, verdicts) = answers(
+        &m.network,
+        &[
+            "E<> P.B",
+            "E<> P.C",
+            "A[] (P.B imply n == 2)",
+            "A[] (P.C imply n == 0)",
+            "A[] (P.A imply n == 0)",
+            "E<> P.B && P.x < 1",
+            "A<> (P.B || P.C)",
+        ],
+    );
+    // A<> fails: P may wait in A forever (A has no invariant).
+    assert_eq!(verdicts, [true, true, true, true, true, false, false]);
+}
+
+#[test]
+fn a_branch_with_a_guard_is_rejected_with_its_line() {
+    let xml = branching("<label kind=\"guard\">n == 1</label>");
+    match import_error(&xml) {
+        ImportError::Unsupported {
+            line, construct, ..
+        } => {
+            assert!(construct.contains("leaving a branchpoint"), "{construct}");
+            assert_eq!(
+                line,
+                line_of(&xml, "<transition><source ref=\"bp\"/><target ref=\"c\"")
+            );
+        }
+        e => panic!("{e}"),
+    }
 }

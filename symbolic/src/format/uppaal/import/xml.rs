@@ -10,7 +10,7 @@ use crate::format::uppaal::declarations::{self as decl, Text};
 use crate::format::{FileQuery, ImportError, Model};
 use crate::model::{Direction, LocationKind, ModelError, NetworkBuilder};
 use crate::syntax::{self, ast};
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 
 /// The most processes one template of the system line may make.
 const MAX_VALUATIONS: i64 = 4096;
@@ -244,6 +244,7 @@ impl<'d, 'i> Importer<'d, 'i> {
             def.decl_lines = lines;
         }
         let mut names: HashMap<String, String> = HashMap::new();
+        let mut branchpoints: HashSet<String> = HashSet::new();
         for n in node.children().filter(|c| c.is_element()) {
             match n.tag_name().name() {
                 "location" => {
@@ -279,12 +280,7 @@ impl<'d, 'i> Importer<'d, 'i> {
                     def.locations.push((lname, kind, invariant, stopped));
                 }
                 "branchpoint" => {
-                    return Err(unsupported_at(
-                        self.doc,
-                        n,
-                        "probabilistic branches (`branchpoint`)",
-                        "clocksmith checks non-probabilistic timed automata",
-                    ))
+                    branchpoints.insert(n.attribute("id").unwrap_or_default().to_string());
                 }
                 _ => {}
             }
@@ -296,9 +292,84 @@ impl<'d, 'i> Importer<'d, 'i> {
             };
             def.initial = Some(l.clone());
         }
+        if branchpoints.is_empty() {
+            for t in node.children().filter(|c| c.has_tag_name("transition")) {
+                let e = self.transition(t, &names, false)?;
+                def.edges.push(e);
+            }
+        } else {
+            self.branching_transitions(node, &names, &branchpoints, def)?;
+        }
+        Ok(())
+    }
+
+    /// The transitions of a template with `<branchpoint>`s (statistical
+    /// models): an edge into a branchpoint and each edge out of it become
+    /// one edge, a nondeterministic choice among the branches (what
+    /// UPPAAL's symbolic verifier makes of them). The combined edge has the
+    /// select, guard and synchronisation of the edge into the branchpoint,
+    /// and its update followed by the branch's; `probability` weights are
+    /// ignored.
+    fn branching_transitions(
+        &mut self,
+        node: roxmltree::Node<'d, 'i>,
+        names: &HashMap<String, String>,
+        branchpoints: &HashSet<String>,
+        def: &mut TemplateDef,
+    ) -> Result<()> {
+        let end = |t: roxmltree::Node<'_, '_>, tag: &str| {
+            t.children()
+                .find(|c| c.has_tag_name(tag))
+                .and_then(|n| n.attribute("ref"))
+                .filter(|r| branchpoints.contains(*r))
+                .map(str::to_string)
+        };
+        // Branchpoint ids stand for themselves while the edges are read.
+        let mut with_points = names.clone();
+        for b in branchpoints {
+            with_points.insert(b.clone(), b.clone());
+        }
+        let mut into = Vec::new();
+        let mut out_of = Vec::new();
         for t in node.children().filter(|c| c.has_tag_name("transition")) {
-            let e = self.transition(t, &names)?;
-            def.edges.push(e);
+            match (end(t, "source"), end(t, "target")) {
+                (None, None) => {
+                    let e = self.transition(t, names, false)?;
+                    def.edges.push(e);
+                }
+                (None, Some(b)) => into.push((b, self.transition(t, &with_points, false)?)),
+                (Some(b), None) => {
+                    let e = self.transition(t, &with_points, true)?;
+                    if e.guard.is_some() || e.sync.is_some() || !e.selects.is_empty() {
+                        return Err(unsupported_at(
+                            self.doc,
+                            t,
+                            "a select, guard or synchronisation on an edge leaving a branchpoint",
+                            "a branch carries only its `probability` and its update; the edge into the branchpoint carries the rest",
+                        ));
+                    }
+                    out_of.push((b, e));
+                }
+                (Some(_), Some(_)) => {
+                    return Err(unsupported_at(
+                        self.doc,
+                        t,
+                        "an edge from a branchpoint to a branchpoint",
+                        "each branch of a branchpoint leads to a location",
+                    ))
+                }
+            }
+        }
+        for (b, incoming) in &into {
+            for (_, branch) in out_of.iter().filter(|(c, _)| c == b) {
+                let mut e = incoming.clone();
+                e.target = branch.target.clone();
+                e.update.extend(branch.update.iter().cloned());
+                if e.lines.update.is_none() {
+                    e.lines.update = branch.lines.update;
+                }
+                def.edges.push(e);
+            }
         }
         Ok(())
     }
@@ -320,8 +391,8 @@ impl<'d, 'i> Importer<'d, 'i> {
             "probability" => Err(unsupported_at(
                 self.doc,
                 l,
-                "probabilistic branches (`probability` labels)",
-                "clocksmith checks non-probabilistic timed automata",
+                "a `probability` label on an edge that does not leave a branchpoint",
+                "UPPAAL weighs only the branches of a `<branchpoint>`",
             )),
             // Comments and test code do not change the semantics, nor do
             // exponential rates (used only by UPPAAL's statistical checker).
@@ -329,10 +400,13 @@ impl<'d, 'i> Importer<'d, 'i> {
         }
     }
 
+    /// One `<transition>`; `branch` for an edge leaving a branchpoint,
+    /// whose `probability` label is read (and ignored).
     fn transition(
         &mut self,
         t: roxmltree::Node<'d, 'i>,
         names: &HashMap<String, String>,
+        branch: bool,
     ) -> Result<EdgeDef> {
         let mut e = EdgeDef::default();
         e.lines.line = self.node_line(t);
@@ -361,7 +435,8 @@ impl<'d, 'i> Importer<'d, 'i> {
         };
         for l in &labels {
             if let Some(k) = l.attribute("kind") {
-                if !matches!(k, "select" | "guard" | "synchronisation" | "assignment") {
+                let weight = branch && k == "probability";
+                if !weight && !matches!(k, "select" | "guard" | "synchronisation" | "assignment") {
                     self.other_label(*l, k)?;
                 }
             }
