@@ -246,6 +246,19 @@ fn engines_agree_with_stopwatches() {
     );
 }
 
+/// Priorities: channels below, at and above the default level, templates
+/// at two levels; on the full space and with the active-clock reduction
+/// under time divergence.
+#[test]
+fn engines_agree_with_priorities() {
+    campaign_with(&GenConfig::with_priorities(), Options::new(), false);
+    campaign_with(
+        &GenConfig::with_priorities(),
+        Options::new().active_clocks(true).time_divergence(true),
+        true,
+    );
+}
+
 // ---- regressions: shrunk cases from failed campaigns, pasted as tests ----
 //
 // A failed campaign prints its shrunk case as a test function calling
@@ -279,6 +292,8 @@ fn counts_do_not_depend_on_earlier_queries() {
             template: "Q".into(),
             args: vec![],
         }],
+        channel_priorities: vec![],
+        process_priorities: vec![],
     };
     let at_l0 = Expr::Name(Path {
         process: Some(ProcRef {

@@ -254,6 +254,9 @@ pub struct Channel {
     pub name: String,
     /// Binary or broadcast, urgent or not.
     pub kind: ChannelKind,
+    /// Its priority level (UPPAAL's `chan priority`), relative to the
+    /// default level 0 of unnamed channels and internal transitions.
+    pub priority: i32,
 }
 
 /// An array of channels, stored as consecutive [`ChannelId`]s.
@@ -525,6 +528,8 @@ pub struct Process {
     pub initial: LocationId,
     /// Its edges.
     pub edges: Vec<Edge>,
+    /// Its priority level (UPPAAL's `system A < B;`), 0 by default.
+    pub priority: i32,
 }
 
 impl Process {
@@ -659,6 +664,29 @@ impl Network {
         let a = ActiveClocks::analyse(&net, keep);
         net.reduction = (!a.is_empty()).then_some(a);
         net
+    }
+    /// Whether some channel or process has a priority level of its own
+    /// (see [`Network::priority`]).
+    pub fn has_priorities(&self) -> bool {
+        self.channels.iter().any(|c| c.priority != 0)
+            || self.processes.iter().any(|p| p.priority != 0)
+    }
+    /// The priority of an action transition on `channel` (`None`:
+    /// internal) with the given participants, UPPAAL's: the channel's level
+    /// first, then the highest level of a participating process. A
+    /// transition is blocked while one of higher priority is enabled.
+    pub fn priority(
+        &self,
+        channel: Option<ChannelId>,
+        participants: impl IntoIterator<Item = ProcessId>,
+    ) -> (i32, i32) {
+        let chan = channel.map_or(0, |c| self.channel(c).priority);
+        let proc = participants
+            .into_iter()
+            .map(|p| self.process(p).priority)
+            .max()
+            .unwrap_or(0);
+        (chan, proc)
     }
     /// Whether some location stops a clock (the network has stopwatches).
     pub fn has_stopwatches(&self) -> bool {

@@ -218,6 +218,7 @@ pub(super) fn build_clustered(
         committed_p: &committed_p,
         fault,
         partitions: Vec::new(),
+        priorities: Vec::new(),
         invariants_now: Vec::new(),
         cluster_nodes,
     };
@@ -322,6 +323,10 @@ pub(super) fn build_clustered(
         }
     }
 
+    if net.has_priorities() {
+        super::priority::block_lower(m, &mut builder.partitions, &builder.priorities)?;
+    }
+
     // The tick.
     let mut may_pass = m.not(&m.or(&committed_any, &urgent_loc)?)?;
     let mut action_enabled = m.ff();
@@ -402,6 +407,8 @@ struct PartitionBuilder<'a> {
     committed_p: &'a [Bdd],
     fault: Bdd,
     partitions: Vec<Partition>,
+    /// The priority of each action partition (see [`Network::priority`]).
+    priorities: Vec<(i32, i32)>,
     /// Each process's invariant over the current state, if every reachable
     /// state satisfies it (empty otherwise).
     invariants_now: Vec<Bdd>,
@@ -517,6 +524,8 @@ impl PartitionBuilder<'_> {
         let urgent = channel.is_some_and(|c| self.net.channel(c).kind.urgent);
         let part = self.partition(enabled, &ex.env, &loc_slots, urgent)?;
         self.partitions.push(part);
+        let processes = parts.iter().map(|i| i.participant.process);
+        self.priorities.push(self.net.priority(channel, processes));
         Ok(())
     }
 

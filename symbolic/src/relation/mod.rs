@@ -40,6 +40,8 @@
 //! [`crate::semantics`]); for the tick it includes "time may pass" (no
 //! committed or urgent location, no enabled transition on an urgent channel)
 //! and the invariants after all clocks advance (but those a stopwatch stops).
+//! With priorities, an action partition's `en` also says that no partition
+//! of higher priority is enabled (its `en` before this restriction).
 //!
 //! # Images
 //!
@@ -68,6 +70,7 @@ mod blind;
 mod build;
 mod delay;
 mod image;
+mod priority;
 
 pub(crate) use blind::BlindWrites;
 pub(crate) use blind::BLIND_FRONTIER_NODES;

@@ -29,6 +29,17 @@
 //! order — then all participants move to their targets, and the transition
 //! exists only if every process's invariant holds in the resulting state.
 //!
+//! **Priorities** (UPPAAL's `chan priority` and `system A < B`). Each
+//! action transition has a priority: the priority level of its channel
+//! (internal transitions and channels not named have the default level),
+//! then the highest priority level among its participating processes;
+//! priorities compare the channel level first and the process level on a
+//! tie. Of the transitions kept above, those of less than the highest
+//! priority present are blocked: they are not enabled. Priorities do not
+//! block time: the tick below looks at the enabled transitions (so an
+//! urgent channel's transition that a higher one blocks does not stop
+//! time), and faults are those of the kept transitions, blocked or not.
+//!
 //! **Tick.** Time may pass unless a process is in a committed or urgent
 //! location, or some action transition on an urgent channel exists (as
 //! defined above, invariants included). The tick advances every clock by 1,

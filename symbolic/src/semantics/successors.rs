@@ -394,7 +394,8 @@ impl<'n> Semantics<'n> {
     /// committed only transitions with a committed participant are kept.
     /// A kept transition runs its updates in order (sender first) on a copy
     /// of `s`, moves its participants, and exists only if every invariant
-    /// holds in the result.
+    /// holds in the result. With priorities, only the transitions of the
+    /// highest priority among those are enabled.
     fn actions(&self, s: &State) -> Result<Vec<(Transition, State)>, Fault> {
         let ready = self.ready(s)?;
         let committed = self.committed(s);
@@ -462,7 +463,29 @@ impl<'n> Semantics<'n> {
                 }
             }
         }
+        if self.net.has_priorities() {
+            self.keep_highest_priority(&mut out);
+        }
         Ok(out)
+    }
+
+    /// Priorities: keeps the transitions of the highest priority among
+    /// `actions` (all that exist in the state); the others are blocked.
+    fn keep_highest_priority(&self, actions: &mut Vec<(Transition, State)>) {
+        let priority = |t: &Transition| match t {
+            Transition::Action {
+                channel,
+                participants,
+            } => Some(
+                self.net
+                    .priority(*channel, participants.iter().map(|p| p.process)),
+            ),
+            _ => None,
+        };
+        let Some(top) = actions.iter().filter_map(|(t, _)| priority(t)).max() else {
+            return;
+        };
+        actions.retain(|(t, _)| priority(t) == Some(top));
     }
 
     /// Runs an action transition on `s`: updates in participant order, then

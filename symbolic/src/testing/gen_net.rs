@@ -925,6 +925,27 @@ pub fn gen_network(rng: &mut StdRng, config: &GenConfig) -> NetDesc {
         }
     }
 
+    // Priorities last too: channels one level below, at or above the
+    // default, templates at level 0 or 1.
+    if config.priorities {
+        let mut groups = vec![Vec::new(), vec!["default".to_string()], Vec::new()];
+        for d in &net.decls {
+            if let DeclDesc::Channel { name, .. } | DeclDesc::ChannelArray { name, .. } = d {
+                match g.int(0, 2) {
+                    0 => groups[0].push(name.clone()),
+                    2 => groups[2].push(name.clone()),
+                    _ => {}
+                }
+            }
+        }
+        net.channel_priorities = groups;
+        let mut levels = vec![Vec::new(), Vec::new()];
+        for d in &drafts {
+            levels[g.int(0, 1) as usize].push(d.desc.name.clone());
+        }
+        net.process_priorities = levels;
+    }
+
     for d in drafts {
         for args in &d.instances {
             net.system.push(InstanceDesc {

@@ -160,6 +160,18 @@ impl NetDesc {
         for i in &self.system {
             b.instance(&i.template, i.args.clone());
         }
+        let (chans, procs) = (
+            str_groups(&self.channel_priorities),
+            str_groups(&self.process_priorities),
+        );
+        if !chans.is_empty() {
+            let g: Vec<&[&str]> = chans.iter().map(Vec::as_slice).collect();
+            b.channel_priorities(&g);
+        }
+        if !procs.is_empty() {
+            let g: Vec<&[&str]> = procs.iter().map(Vec::as_slice).collect();
+            b.process_priorities(&g);
+        }
         b
     }
 
@@ -194,4 +206,12 @@ impl NetDesc {
         }
         product
     }
+}
+
+/// Priority groups as the builder takes them.
+fn str_groups(groups: &[Vec<String>]) -> Vec<Vec<&str>> {
+    groups
+        .iter()
+        .map(|g| g.iter().map(String::as_str).collect())
+        .collect()
 }

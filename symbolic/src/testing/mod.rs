@@ -91,6 +91,12 @@ pub struct NetDesc {
     pub templates: Vec<TemplateDesc>,
     /// The system: one process per entry, in order.
     pub system: Vec<InstanceDesc>,
+    /// Channel priority groups, lowest first (see
+    /// [`NetworkBuilder::channel_priorities`](crate::model::NetworkBuilder::channel_priorities));
+    /// empty for none.
+    pub channel_priorities: Vec<Vec<String>>,
+    /// Process priority groups of template names, lowest first; empty for none.
+    pub process_priorities: Vec<Vec<String>>,
 }
 
 /// A declaration, global or local to a template.
@@ -292,6 +298,9 @@ pub struct GenConfig {
     /// like [`GenConfig::parameters`], so that other campaigns keep their
     /// cases; drawn after the rest of the network.
     pub stopwatches: bool,
+    /// Whether channels and templates get priority levels. Off by default
+    /// for the same reason; drawn after the rest of the network.
+    pub priorities: bool,
 }
 
 impl Default for GenConfig {
@@ -303,6 +312,7 @@ impl Default for GenConfig {
             query_depth: 3,
             parameters: false,
             stopwatches: false,
+            priorities: false,
         }
     }
 }
@@ -320,6 +330,14 @@ impl GenConfig {
     pub fn with_stopwatches() -> Self {
         GenConfig {
             stopwatches: true,
+            ..GenConfig::default()
+        }
+    }
+
+    /// The default configuration with channel and process priorities.
+    pub fn with_priorities() -> Self {
+        GenConfig {
+            priorities: true,
             ..GenConfig::default()
         }
     }

@@ -329,6 +329,15 @@ impl fmt::Display for NetDesc {
         for i in &self.system {
             let _ = writeln!(out, "b.instance({:?}, {:?});", i.template, i.args);
         }
+        for (method, groups) in [
+            ("channel_priorities", &self.channel_priorities),
+            ("process_priorities", &self.process_priorities),
+        ] {
+            if !groups.is_empty() {
+                let gs: Vec<String> = groups.iter().map(|g| format!("&{g:?}")).collect();
+                let _ = writeln!(out, "b.{method}(&[{}]);", gs.join(", "));
+            }
+        }
         out.push_str("let net = b.build()?;\n");
         f.write_str(&out)
     }

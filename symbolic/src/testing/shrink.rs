@@ -176,6 +176,17 @@ pub(crate) fn candidates(case: &Case) -> Vec<Case> {
             out.push(with_net(m));
         }
     }
+    // No priorities.
+    if !n.channel_priorities.is_empty() {
+        let mut m = n.clone();
+        m.channel_priorities.clear();
+        out.push(with_net(m));
+    }
+    if !n.process_priorities.is_empty() {
+        let mut m = n.clone();
+        m.process_priorities.clear();
+        out.push(with_net(m));
+    }
     // Locations: no invariant, no stopwatch, normal kind.
     for (t, tpl) in n.templates.iter().enumerate() {
         for (l, loc) in tpl.locations.iter().enumerate() {

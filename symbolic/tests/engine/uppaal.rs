@@ -448,14 +448,9 @@ fn unsupported_constructs_are_named_with_their_lines() {
             "diagonal",
         ),
         (
-            plain("chan a, b;\nchan priority a &lt; b;", "", ""),
+            plain("chan a;", "chan priority a &lt; default;", ""),
             "chan priority",
-            "channel priorities",
-        ),
-        (
-            skeleton("", "", "", "Q = P();\nsystem P &lt; Q;", "E&lt;&gt; P.B"),
-            "system P &lt;",
-            "process priorities",
+            "channel priorities in a template",
         ),
         (plain("struct { int a; } s;", "", ""), "struct", "struct"),
         (plain("double d;", "", ""), "double", "double"),
@@ -1263,6 +1258,123 @@ fn a_branch_with_a_guard_is_rejected_with_its_line() {
             assert_eq!(
                 line,
                 line_of(&xml, "<transition><source ref=\"bp\"/><target ref=\"c\"")
+            );
+        }
+        e => panic!("{e}"),
+    }
+}
+
+/// `P` may send on `a` (to `B`), send on `b` once `x >= 2` (to `C`), or
+/// take an internal edge, to `D` while `x < 2` and to `E` from then on;
+/// `R` receives on both channels at any time. Priorities do not force a
+/// transition (time may still pass), they only block lower ones.
+fn prioritised(chan_priority: &str, system: &str) -> String {
+    format!(
+        "<?xml version=\"1.0\"?>\n<nta>\n<declaration>chan a, b;\n{chan_priority}</declaration>\n\
+         <template><name>P</name><declaration>clock x;</declaration>\n\
+         <location id=\"a\"><name>A</name></location><location id=\"b\"><name>B</name></location>\n\
+         <location id=\"c\"><name>C</name></location><location id=\"d\"><name>D</name></location>\
+         <location id=\"e\"><name>E</name></location>\n\
+         <init ref=\"a\"/>\n\
+         <transition><source ref=\"a\"/><target ref=\"b\"/><label kind=\"synchronisation\">a!</label></transition>\n\
+         <transition><source ref=\"a\"/><target ref=\"c\"/><label kind=\"guard\">x &gt;= 2</label>\
+         <label kind=\"synchronisation\">b!</label></transition>\n\
+         <transition><source ref=\"a\"/><target ref=\"d\"/><label kind=\"guard\">x &lt; 2</label></transition>\n\
+         <transition><source ref=\"a\"/><target ref=\"e\"/><label kind=\"guard\">x &gt;= 2</label></transition>\n\
+         </template>\n\
+         <template><name>R</name><location id=\"r\"><name>R0</name></location><init ref=\"r\"/>\n\
+         <transition><source ref=\"r\"/><target ref=\"r\"/><label kind=\"synchronisation\">a?</label></transition>\n\
+         <transition><source ref=\"r\"/><target ref=\"r\"/><label kind=\"synchronisation\">b?</label></transition>\n\
+         </template>\n<system>{system}</system>\n</nta>\n"
+    )
+}
+
+const PRIORITY_QUERIES: [&str; 4] = ["E<> P.B", "E<> P.C", "E<> P.D", "E<> P.E"];
+
+#[test]
+fn channel_priorities_block_lower_transitions() {
+    let verdicts = |decl: &str| {
+        let m = uppaal::import(&prioritised(decl, "system P, R;"))
+            .unwrap_or_else(|e| panic!("{decl}: {e}"));
+        answers(&m.network, &PRIORITY_QUERIES).1
+    };
+    // No priorities: everything.
+    assert_eq!(verdicts(""), [true, true, true, true]);
+    // `a` below the internal edges' default level: never taken, since one
+    // internal edge is enabled in A at any time.
+    assert_eq!(
+        verdicts("chan priority a &lt; default;"),
+        [false, true, true, true]
+    );
+    // `b` above the default too: from x == 2 on it blocks the internal
+    // edge to E.
+    assert_eq!(
+        verdicts("chan priority a &lt; default &lt; b;"),
+        [false, true, true, false]
+    );
+    // Without `default`, unnamed channels and internal edges share the
+    // lowest group's level, here `a`'s: `a` and the internal edges tie.
+    assert_eq!(
+        verdicts("chan priority a &lt; b;"),
+        [true, true, true, false]
+    );
+    // `,` puts channels at one level: `a`, always enabled, blocks both
+    // internal edges.
+    assert_eq!(
+        verdicts("chan priority default &lt; a, b;"),
+        [true, true, false, false]
+    );
+}
+
+#[test]
+fn process_priorities_take_the_highest_participant() {
+    // `P < R`: a synchronisation has R's level, the internal edges P's
+    // lower one: they are blocked, since `a` is always enabled.
+    let m = uppaal::import(&prioritised("", "system P &lt; R;")).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(
+        answers(&m.network, &PRIORITY_QUERIES).1,
+        [true, true, false, false]
+    );
+    // `R < P`: every transition of P has P's level; nothing is blocked.
+    let m = uppaal::import(&prioritised("", "system R &lt; P;")).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(
+        answers(&m.network, &PRIORITY_QUERIES).1,
+        [true, true, true, true]
+    );
+    // Channels first, then processes: with `R < P` and `b` above the
+    // default, `b` blocks everything else from x == 2 on.
+    let m = uppaal::import(&prioritised(
+        "chan priority default &lt; b;",
+        "system R &lt; P;",
+    ))
+    .unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(
+        answers(&m.network, &PRIORITY_QUERIES).1,
+        [true, true, true, false]
+    );
+}
+
+#[test]
+fn priorities_round_trip_and_unknown_channels_are_errors() {
+    let m = uppaal::import(&prioritised(
+        "chan priority a &lt; default &lt; b;",
+        "system P &lt; R;",
+    ))
+    .unwrap_or_else(|e| panic!("{e}"));
+    let out = round_trip(&m.network, &PRIORITY_QUERIES);
+    assert!(
+        out.contains("chan priority a &lt; default &lt; b;"),
+        "{out}"
+    );
+    // (`R` is renamed: the exporter avoids names UPPAAL reserves.)
+    assert!(out.contains("system P &lt; R"), "{out}");
+    let xml = prioritised("chan priority a &lt; nope;", "system P, R;");
+    match import_error(&xml) {
+        ImportError::Model { line, error } => {
+            assert_eq!(line, line_of(&xml, "chan priority"));
+            assert!(
+                error.to_string().contains("unknown channel `nope`"),
+                "{error}"
             );
         }
         e => panic!("{e}"),

@@ -28,6 +28,11 @@ fn unsupported(what: impl Into<String>) -> ExportError {
 /// Writes `net` in NuSMV's SMV language with one `SPEC` per query, then
 /// `SPEC AG !err`. See the [module docs](super).
 pub fn export(net: &Network, queries: &[&str]) -> Result<String, ExportError> {
+    if net.has_priorities() {
+        return Err(unsupported(
+            "channel or process priorities (the SMV export writes no priority rule)",
+        ));
+    }
     let mut formulas = Vec::new();
     for q in queries {
         formulas.push(

@@ -29,6 +29,11 @@ fn unsupported(what: impl Into<String>) -> ExportError {
 /// A network with parameters is an error (see [`crate::format::export`]).
 pub fn export(net: &Network, queries: &[&str]) -> Result<String, ExportError> {
     crate::format::single_initial_state(net, crate::format::Format::TChecker)?;
+    if net.has_priorities() {
+        return Err(unsupported(
+            "channel or process priorities (TChecker has no priorities)",
+        ));
+    }
     let names = Names::new(net)?;
     let mut w = Writer {
         net,

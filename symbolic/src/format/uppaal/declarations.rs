@@ -94,9 +94,8 @@ pub(super) enum Decl {
         body: Vec<CStmt>,
         at: usize,
     },
-    ChanPriority {
-        at: usize,
-    },
+    /// `chan priority a, b[1] < default < c;`: the list, as written.
+    ChanPriority { list: Text, at: usize },
 }
 
 /// A statement of a function body, as written.
@@ -159,6 +158,9 @@ pub(super) struct SystemSection {
     pub system_at: usize,
     /// Offset of a `<` (process priorities), if any.
     pub priority_at: Option<usize>,
+    /// The priority group of each process listed (0 for the lowest: each
+    /// `<` starts the next).
+    pub levels: Vec<usize>,
 }
 
 /// A syntax error: byte offset in the label and what was expected.
@@ -279,6 +281,7 @@ fn section(main: P<'_>) -> SystemSection {
         system: Vec::new(),
         system_at: 0,
         priority_at: None,
+        levels: Vec::new(),
     };
     for p in main.into_inner() {
         match p.as_rule() {
@@ -302,13 +305,17 @@ fn section(main: P<'_>) -> SystemSection {
             }
             Rule::system_line => {
                 out.system_at = p.as_span().start();
+                let mut level = 0;
                 for q in p.into_inner() {
                     match q.as_rule() {
-                        Rule::ident => out
-                            .system
-                            .push((q.as_str().to_string(), q.as_span().start())),
+                        Rule::ident => {
+                            out.system
+                                .push((q.as_str().to_string(), q.as_span().start()));
+                            out.levels.push(level);
+                        }
                         Rule::system_sep if q.as_str() == "<" => {
                             out.priority_at.get_or_insert(q.as_span().start());
+                            level += 1;
                         }
                         _ => {}
                     }
@@ -437,7 +444,19 @@ fn decl(p: P<'_>) -> Decl {
                 .collect();
             Decl::Typedef { ty, name, dims, at }
         }
-        Rule::chan_priority => Decl::ChanPriority { at },
+        Rule::chan_priority => {
+            let list = p
+                .into_inner()
+                .find(|q| q.as_rule() == Rule::priority_list)
+                .map_or(
+                    Text {
+                        text: String::new(),
+                        at,
+                    },
+                    text_of,
+                );
+            Decl::ChanPriority { list, at }
+        }
         Rule::function => {
             let mut it = p.into_inner();
             let returns = type_spec(it.next().expect("type"));

@@ -21,6 +21,28 @@ const FORMAT: &str = "UPPAAL";
 
 type Result<T, E = ExportError> = std::result::Result<T, E>;
 
+/// The processes, by priority level (`system A < B, C;`) when they have
+/// levels of their own.
+fn system_line(net: &Network, names: &Names) -> String {
+    let mut levels: Vec<i32> = net.processes().iter().map(|p| p.priority).collect();
+    levels.sort_unstable();
+    levels.dedup();
+    let groups: Vec<String> = levels
+        .iter()
+        .map(|&l| {
+            let members: Vec<&str> = net
+                .processes()
+                .iter()
+                .zip(&names.processes)
+                .filter(|(p, _)| p.priority == l)
+                .map(|(_, n)| n.as_str())
+                .collect();
+            members.join(", ")
+        })
+        .collect();
+    groups.join(" < ")
+}
+
 fn unsupported(what: impl Into<String>) -> ExportError {
     ExportError::Unsupported {
         format: FORMAT,
@@ -182,8 +204,12 @@ pub fn export(net: &Network, queries: &[&str]) -> Result<String> {
     for pid in net.process_ids() {
         out.push_str(&w.template(pid)?);
     }
-    let list: Vec<&str> = names.processes.iter().map(String::as_str).collect();
-    writeln!(out, "\t<system>system {};</system>", list.join(", ")).ok();
+    writeln!(
+        out,
+        "\t<system>system {};</system>",
+        escape(&system_line(net, &names))
+    )
+    .ok();
     out.push_str("\t<queries>\n");
     for q in queries {
         let text = w.query(q)?;
@@ -566,6 +592,58 @@ impl Writer<'_> {
         found
     }
 
+    /// `chan priority …;` for the channels with a level of their own, the
+    /// others at `default`.
+    fn channel_priorities(&self) -> Result<String> {
+        let (net, n) = (self.net, self.names);
+        let mut levels: Vec<i32> = net.channels().iter().map(|c| c.priority).collect();
+        levels.push(0);
+        levels.sort_unstable();
+        levels.dedup();
+        let name = |i: usize| -> Result<String> {
+            if !n.channels[i].is_empty() {
+                if n.channel_owner[i].is_some() {
+                    return Err(unsupported(format!(
+                        "a priority on the template-local channel `{}` (UPPAAL's `chan priority` is global)",
+                        net.channels()[i].name
+                    )));
+                }
+                return Ok(n.channels[i].clone());
+            }
+            for (k, a) in net.channel_arrays().iter().enumerate() {
+                let first = a.first.index();
+                if (first..first + a.len as usize).contains(&i) {
+                    if n.channel_array_owner[k].is_some() {
+                        return Err(unsupported(format!(
+                            "a priority on the template-local channel `{}` (UPPAAL's `chan priority` is global)",
+                            net.channels()[i].name
+                        )));
+                    }
+                    return Ok(format!("{}[{}]", n.channel_arrays[k], i - first));
+                }
+            }
+            Err(unsupported(format!(
+                "the channel `{}`",
+                net.channels()[i].name
+            )))
+        };
+        let mut groups = Vec::new();
+        for l in levels {
+            let mut members = Vec::new();
+            if l == 0 {
+                members.push("default".to_string());
+            } else {
+                for (i, c) in net.channels().iter().enumerate() {
+                    if c.priority == l {
+                        members.push(name(i)?);
+                    }
+                }
+            }
+            groups.push(members.join(", "));
+        }
+        Ok(format!("chan priority {};\n", groups.join(" < ")))
+    }
+
     /// A guard or invariant: a conjunction whose clock constraints are
     /// conjuncts of their own, as UPPAAL requires.
     fn constraint(&self, e: &Expr, frame: &Frame, what: &str, invariant: bool) -> Result<String> {
@@ -881,6 +959,9 @@ impl Writer<'_> {
                 let k = net.channel(a.first).kind;
                 writeln!(out, "{} {}[{}];", kind(k), n.channel_arrays[i], a.len).ok();
             }
+        }
+        if owner.is_none() && net.channels().iter().any(|c| c.priority != 0) {
+            out.push_str(&self.channel_priorities()?);
         }
         for (i, f) in net.functions().iter().enumerate() {
             if n.function_owner[i] == owner {

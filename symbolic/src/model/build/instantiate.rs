@@ -251,6 +251,7 @@ pub(super) fn declare(
                         net.channels.push(Channel {
                             name: qname,
                             kind: *kind,
+                            priority: 0,
                         });
                     }
                     Some(l) => {
@@ -270,6 +271,7 @@ pub(super) fn declare(
                             net.channels.push(Channel {
                                 name: format!("{qname}[{k}]"),
                                 kind: *kind,
+                                priority: 0,
                             });
                         }
                         net.channel_arrays.push(ChannelArray {
@@ -366,6 +368,7 @@ pub(super) fn skeleton(
         locations,
         initial: LocationId(init as u32),
         edges: Vec::new(),
+        priority: 0,
     })
 }
 

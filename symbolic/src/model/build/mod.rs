@@ -9,6 +9,7 @@
 
 mod clock_caps;
 mod instantiate;
+mod priorities;
 
 use clock_caps::compute_clock_caps;
 use instantiate::{declare, global_constant, instantiate, skeleton};
@@ -488,6 +489,8 @@ pub struct NetworkBuilder {
     decls: Decls,
     templates: Vec<TemplateBuilder>,
     system: Vec<Instance>,
+    channel_priorities: Vec<Vec<String>>,
+    process_priorities: Vec<Vec<String>>,
 }
 
 impl NetworkBuilder {
@@ -569,6 +572,31 @@ impl NetworkBuilder {
         self
     }
 
+    /// Channel priorities, UPPAAL's `chan priority a, d[0] < default < b;`:
+    /// groups from the lowest priority to the highest, each naming
+    /// channels, channel arrays (every element), elements (`d[0]`) or
+    /// `default`, the level of every channel not named and of internal
+    /// transitions. Without `default`, that level is the lowest group's.
+    pub fn channel_priorities(&mut self, groups: &[&[&str]]) -> &mut Self {
+        self.channel_priorities = groups
+            .iter()
+            .map(|g| g.iter().map(|c| c.to_string()).collect())
+            .collect();
+        self
+    }
+
+    /// Process priorities, UPPAAL's `system A < B, C;`: groups from the
+    /// lowest priority to the highest, each naming processes or templates
+    /// (every process of the template). A process not named has the lowest
+    /// group's level.
+    pub fn process_priorities(&mut self, groups: &[&[&str]]) -> &mut Self {
+        self.process_priorities = groups
+            .iter()
+            .map(|g| g.iter().map(|c| c.to_string()).collect())
+            .collect();
+        self
+    }
+
     /// Validates everything and builds the network.
     pub fn build(&self) -> Result<Network, ModelError> {
         let mut net = Network {
@@ -611,6 +639,7 @@ impl NetworkBuilder {
         for (i, (template, args)) in specs.into_iter().enumerate() {
             instantiate(&mut net, ProcessId(i as u32), template, &args)?;
         }
+        priorities::assign(&mut net, &self.channel_priorities, &self.process_priorities)?;
         compute_clock_caps(&mut net)?;
         Ok(net)
     }

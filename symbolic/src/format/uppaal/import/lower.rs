@@ -335,6 +335,67 @@ impl<'d, 'i> Importer<'d, 'i> {
 
     // ----------------------------------------------------------- declarations
 
+    /// The groups of a `chan priority` list, lowest first: each `<` starts
+    /// a group, `,` separates its members, written `default`, `c` or `c[i]`
+    /// with `i` folded to a number.
+    fn priority_groups(&self, label: Label<'_>, list: &Text) -> Result<Vec<Vec<String>>> {
+        let mut groups = Vec::new();
+        let mut start = 0;
+        for group in list.text.split('<') {
+            let mut members = Vec::new();
+            let mut offset = start;
+            for member in group.split(',') {
+                let at = list.at + offset + (member.len() - member.trim_start().len());
+                offset += member.len() + 1;
+                let member = member.trim();
+                if member == "default" {
+                    members.push(member.to_string());
+                    continue;
+                }
+                let (name, index) = match member.split_once('[') {
+                    Some((n, rest)) => (n.trim(), rest.strip_suffix(']').map(str::trim)),
+                    None => (member, None),
+                };
+                let ident =
+                    !name.is_empty() && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
+                if !ident || (member.contains('[') && index.is_none()) {
+                    return Err(label.syntax(at, "expected a channel, `c[i]` or `default`"));
+                }
+                if self.scopes.get(name).is_none() {
+                    return Err(label.model(
+                        at,
+                        ModelError::UnknownName {
+                            at: "channel priorities".into(),
+                            kind: "channel",
+                            name: name.to_string(),
+                        },
+                    ));
+                }
+                match index {
+                    None => members.push(name.to_string()),
+                    Some(i) => {
+                        let t = Text {
+                            text: i.to_string(),
+                            at,
+                        };
+                        let e = self.expr(label, &t)?;
+                        let Some(v) = self.eval(&e) else {
+                            return Err(label.unsupported(
+                                at,
+                                "a channel priority on an element with a non-constant index",
+                                "index channel arrays in `chan priority` with constants",
+                            ));
+                        };
+                        members.push(format!("{name}[{v}]"));
+                    }
+                }
+            }
+            start += group.len() + 1;
+            groups.push(members);
+        }
+        Ok(groups)
+    }
+
     /// Converts declarations into builder actions, declaring their names in
     /// the innermost scope and noting each name's line in `lines`.
     pub(super) fn declarations(
@@ -346,12 +407,18 @@ impl<'d, 'i> Importer<'d, 'i> {
         let mut out = Vec::new();
         for d in decls {
             match d {
-                Decl::ChanPriority { at } => {
-                    return Err(label.unsupported(
-                        *at,
-                        "channel priorities",
-                        "clocksmith has no priorities; every enabled transition may fire",
-                    ))
+                Decl::ChanPriority { list, at } => {
+                    if self.scopes.frames.len() > 1 {
+                        return Err(label.unsupported(
+                            *at,
+                            "channel priorities in a template",
+                            "UPPAAL declares them among the global declarations",
+                        ));
+                    }
+                    if self.channel_priorities.is_some() {
+                        return Err(label.syntax(*at, "a second `chan priority` declaration"));
+                    }
+                    self.channel_priorities = Some(self.priority_groups(label, list)?);
                 }
                 Decl::Typedef { ty, name, dims, at } => {
                     if !dims.is_empty() {

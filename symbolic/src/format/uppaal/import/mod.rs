@@ -175,4 +175,6 @@ struct Importer<'d, 'i> {
     doc: &'d roxmltree::Document<'i>,
     scopes: Scopes,
     lines: Lines,
+    /// The groups of the `chan priority` declaration, lowest first.
+    channel_priorities: Option<Vec<Vec<String>>>,
 }

@@ -76,6 +76,7 @@ pub fn import(xml: &str) -> Result<Model> {
         doc: &doc,
         scopes: Scopes::new(),
         lines: Lines::default(),
+        channel_priorities: None,
     };
     let mut globals = Vec::new();
     let mut global_lines = HashMap::new();
@@ -138,6 +139,14 @@ pub fn import(xml: &str) -> Result<Model> {
         insts.extend(s.instantiations.iter().map(|i| (i, *label)));
     }
     imp.system(&mut b, &section, sys_label, &insts, &defs)?;
+    if let Some(groups) = &imp.channel_priorities {
+        let groups: Vec<Vec<&str>> = groups
+            .iter()
+            .map(|g| g.iter().map(String::as_str).collect())
+            .collect();
+        let groups: Vec<&[&str]> = groups.iter().map(Vec::as_slice).collect();
+        b.channel_priorities(&groups);
+    }
     let net = b.build().map_err(|e| imp.locate(e, &defs))?;
 
     let mut out = Vec::new();
@@ -537,12 +546,14 @@ impl<'d, 'i> Importer<'d, 'i> {
         insts: &[(&decl::Instantiation, Label<'_>)],
         defs: &[TemplateDef],
     ) -> Result<()> {
-        if let Some(at) = section.priority_at {
-            return Err(label.unsupported(
-                at,
-                "process priorities (`<` in `system`)",
-                "clocksmith has no priorities; every enabled transition may fire",
-            ));
+        if section.priority_at.is_some() {
+            let top = section.levels.iter().copied().max().unwrap_or(0);
+            let mut groups: Vec<Vec<&str>> = vec![Vec::new(); top + 1];
+            for ((name, _), level) in section.system.iter().zip(&section.levels) {
+                groups[*level].push(name);
+            }
+            let groups: Vec<&[&str]> = groups.iter().map(Vec::as_slice).collect();
+            b.process_priorities(&groups);
         }
         let template = |name: &str| defs.iter().find(|d| d.name == name);
         for (name, at) in &section.system {
