@@ -243,6 +243,27 @@ fn random_networks_agree_with_nusmv() {
     );
 }
 
+/// Stopwatches: the SMV tick leaves a clock stopped at a current location
+/// where it is; NuSMV agrees with both engines on random networks whose
+/// locations stop clocks.
+#[test]
+fn random_networks_with_stopwatches_agree_with_nusmv() {
+    let config = GenConfig::with_stopwatches();
+    let mut exported = 0;
+    for seed in 0..40 {
+        let case = gen_case(seed, &config);
+        let Ok(net) = case.net.build() else { continue };
+        let queries: Vec<String> = case.queries.iter().map(query_text).collect();
+        if cross_check(&net, &queries, &format!("stopwatch{seed}")).is_some() {
+            exported += usize::from(net.has_stopwatches());
+        }
+    }
+    assert!(
+        exported >= 5,
+        "only {exported} of 40 stopwatch networks exported"
+    );
+}
+
 /// A counter that counts too far: `update` runs on each `tick`-separated
 /// step, guarded by `guard`.
 fn faulty(guard: &str, update: &str) -> Network {

@@ -1165,6 +1165,15 @@ fn other_clock_rates_are_rejected_with_their_lines() {
             e => panic!("{inv}: {e}"),
         }
     }
+    // Text that is not ASCII is an error, not a split inside a character.
+    let xml = two_locations(
+        "clock x;",
+        "",
+        &format!("\n{}", invariant("x' == 0 &amp;&amp; é &lt;= 1")),
+        "",
+        "system P;",
+    );
+    assert!(uppaal::import(&xml).is_err());
     // A rate on a name that is no clock is an unknown clock, on its line.
     let xml = two_locations(
         "int n;",

@@ -97,9 +97,9 @@ fn conjuncts(code: &str) -> Vec<(usize, usize)> {
         }
         let sep = if depth != 0 {
             0
-        } else if code[i..].starts_with("&&") {
+        } else if bytes[i..].starts_with(b"&&") {
             2
-        } else if code[i..].starts_with("and") && (i == 0 || !word(i - 1)) && !word(i + 3) {
+        } else if bytes[i..].starts_with(b"and") && (i == 0 || !word(i - 1)) && !word(i + 3) {
             3
         } else {
             0
