@@ -218,6 +218,7 @@ pub(super) fn build_clustered(
         committed_p: &committed_p,
         fault,
         partitions: Vec::new(),
+        priorities: Vec::new(),
         invariants_now: Vec::new(),
         cluster_nodes,
     };
@@ -322,6 +323,10 @@ pub(super) fn build_clustered(
         }
     }
 
+    if net.has_priorities() {
+        super::priority::block_lower(m, &mut builder.partitions, &builder.priorities)?;
+    }
+
     // The tick.
     let mut may_pass = m.not(&m.or(&committed_any, &urgent_loc)?)?;
     let mut action_enabled = m.ff();
@@ -333,11 +338,15 @@ pub(super) fn build_clustered(
     }
     let mut ex = Exec::new(m);
     let held = held_where(net, enc)?;
+    let stopped = stopped_where(net, enc)?;
     for (ci, _) in net.clocks().iter().enumerate() {
         let slot = enc.layout.clock_slot[ci];
         let x = ev.slot_value(&ex.env, slot)?;
         let x1 = bits::add(m, &x, &SymInt::constant(m, 1))?;
         let mut capped = bits::min(m, &x1, &SymInt::constant(m, enc.layout.caps[ci]))?;
+        if !stopped[ci].is_false() {
+            capped = bits::ite(m, &stopped[ci], &x, &capped)?;
+        }
         if !held[ci].is_false() {
             capped = bits::ite(m, &held[ci], &SymInt::constant(m, 0), &capped)?;
         }
@@ -374,6 +383,22 @@ fn held_where(net: &Network, enc: &Encoding) -> Result<Vec<Bdd>, EncodeError> {
     Ok(held)
 }
 
+/// For each clock, where a stopwatch stops it: some process is at a
+/// location stopping it (`false` for a clock no location stops).
+fn stopped_where(net: &Network, enc: &Encoding) -> Result<Vec<Bdd>, EncodeError> {
+    let m = &enc.manager;
+    let mut stopped = vec![m.ff(); net.clocks().len()];
+    for p in net.process_ids() {
+        for (l, loc) in net.process(p).locations.iter().enumerate() {
+            for c in &loc.stopped {
+                let at = enc.at(p, LocationId(l as u32))?;
+                stopped[c.index()] = m.or(&stopped[c.index()], &at)?;
+            }
+        }
+    }
+    Ok(stopped)
+}
+
 struct PartitionBuilder<'a> {
     net: &'a Network,
     enc: &'a Encoding,
@@ -382,6 +407,8 @@ struct PartitionBuilder<'a> {
     committed_p: &'a [Bdd],
     fault: Bdd,
     partitions: Vec<Partition>,
+    /// The priority of each action partition (see [`Network::priority`]).
+    priorities: Vec<(i32, i32)>,
     /// Each process's invariant over the current state, if every reachable
     /// state satisfies it (empty otherwise).
     invariants_now: Vec<Bdd>,
@@ -497,6 +524,8 @@ impl PartitionBuilder<'_> {
         let urgent = channel.is_some_and(|c| self.net.channel(c).kind.urgent);
         let part = self.partition(enabled, &ex.env, &loc_slots, urgent)?;
         self.partitions.push(part);
+        let processes = parts.iter().map(|i| i.participant.process);
+        self.priorities.push(self.net.priority(channel, processes));
         Ok(())
     }
 

@@ -913,6 +913,39 @@ pub fn gen_network(rng: &mut StdRng, config: &GenConfig) -> NetDesc {
         }
     }
 
+    // Stopwatches last, so that the rest of the network does not depend on
+    // whether they are drawn.
+    if config.stopwatches {
+        for (d, s) in drafts.iter_mut().zip(&scopes) {
+            for l in &mut d.desc.locations {
+                if !s.clocks.is_empty() && g.chance(0.3) {
+                    l.stopped.push(g.pick(&s.clocks));
+                }
+            }
+        }
+    }
+
+    // Priorities last too: channels one level below, at or above the
+    // default, templates at level 0 or 1.
+    if config.priorities {
+        let mut groups = vec![Vec::new(), vec!["default".to_string()], Vec::new()];
+        for d in &net.decls {
+            if let DeclDesc::Channel { name, .. } | DeclDesc::ChannelArray { name, .. } = d {
+                match g.int(0, 2) {
+                    0 => groups[0].push(name.clone()),
+                    2 => groups[2].push(name.clone()),
+                    _ => {}
+                }
+            }
+        }
+        net.channel_priorities = groups;
+        let mut levels = vec![Vec::new(), Vec::new()];
+        for d in &drafts {
+            levels[g.int(0, 1) as usize].push(d.desc.name.clone());
+        }
+        net.process_priorities = levels;
+    }
+
     for d in drafts {
         for args in &d.instances {
             net.system.push(InstanceDesc {
@@ -935,6 +968,7 @@ fn template(name: &str, params: Vec<(String, i64, i64)>, locations: usize) -> Te
                 name: format!("L{i}"),
                 kind: LocationKind::Normal,
                 invariant: None,
+                stopped: Vec::new(),
             })
             .collect(),
         edges: vec![],

@@ -130,6 +130,9 @@ impl NetDesc {
                 if let Some(inv) = &l.invariant {
                     in_form!(form, inv, expr_text, |e| spec.invariant(e));
                 }
+                for c in &l.stopped {
+                    spec.stop(c);
+                }
             }
             for e in &t.edges {
                 let spec = tb.edge(&e.source, &e.target);
@@ -156,6 +159,18 @@ impl NetDesc {
         }
         for i in &self.system {
             b.instance(&i.template, i.args.clone());
+        }
+        let (chans, procs) = (
+            str_groups(&self.channel_priorities),
+            str_groups(&self.process_priorities),
+        );
+        if !chans.is_empty() {
+            let g: Vec<&[&str]> = chans.iter().map(Vec::as_slice).collect();
+            b.channel_priorities(&g);
+        }
+        if !procs.is_empty() {
+            let g: Vec<&[&str]> = procs.iter().map(Vec::as_slice).collect();
+            b.process_priorities(&g);
         }
         b
     }
@@ -191,4 +206,12 @@ impl NetDesc {
         }
         product
     }
+}
+
+/// Priority groups as the builder takes them.
+fn str_groups(groups: &[Vec<String>]) -> Vec<Vec<&str>> {
+    groups
+        .iter()
+        .map(|g| g.iter().map(String::as_str).collect())
+        .collect()
 }

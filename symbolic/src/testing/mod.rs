@@ -91,6 +91,12 @@ pub struct NetDesc {
     pub templates: Vec<TemplateDesc>,
     /// The system: one process per entry, in order.
     pub system: Vec<InstanceDesc>,
+    /// Channel priority groups, lowest first (see
+    /// [`NetworkBuilder::channel_priorities`](crate::model::NetworkBuilder::channel_priorities));
+    /// empty for none.
+    pub channel_priorities: Vec<Vec<String>>,
+    /// Process priority groups of template names, lowest first; empty for none.
+    pub process_priorities: Vec<Vec<String>>,
 }
 
 /// A declaration, global or local to a template.
@@ -224,6 +230,8 @@ pub struct LocationDesc {
     pub kind: LocationKind,
     /// Invariant, if any.
     pub invariant: Option<ast::Expr>,
+    /// Clocks stopped here (stopwatches).
+    pub stopped: Vec<String>,
 }
 
 /// An edge.
@@ -286,6 +294,13 @@ pub struct GenConfig {
     /// invariants, clock bounds, updates and queries). Off by default, so
     /// that the seeds of the other campaigns keep their cases.
     pub parameters: bool,
+    /// Whether locations may stop clocks (stopwatches). Off by default,
+    /// like [`GenConfig::parameters`], so that other campaigns keep their
+    /// cases; drawn after the rest of the network.
+    pub stopwatches: bool,
+    /// Whether channels and templates get priority levels. Off by default
+    /// for the same reason; drawn after the rest of the network.
+    pub priorities: bool,
 }
 
 impl Default for GenConfig {
@@ -296,6 +311,8 @@ impl Default for GenConfig {
             queries: 4,
             query_depth: 3,
             parameters: false,
+            stopwatches: false,
+            priorities: false,
         }
     }
 }
@@ -305,6 +322,22 @@ impl GenConfig {
     pub fn with_parameters() -> Self {
         GenConfig {
             parameters: true,
+            ..GenConfig::default()
+        }
+    }
+
+    /// The default configuration with stopwatches.
+    pub fn with_stopwatches() -> Self {
+        GenConfig {
+            stopwatches: true,
+            ..GenConfig::default()
+        }
+    }
+
+    /// The default configuration with channel and process priorities.
+    pub fn with_priorities() -> Self {
+        GenConfig {
+            priorities: true,
             ..GenConfig::default()
         }
     }

@@ -443,21 +443,16 @@ fn scalars_are_integers_from_zero() {
 fn unsupported_constructs_are_named_with_their_lines() {
     let guard = |g: &str| format!("<label kind=\"guard\">{g}</label>");
     let cases: Vec<(String, &str, &str)> = vec![
-        (plain("", "clock x;", &guard("x' == 0")), "x'", "stopwatch"),
+        (plain("", "clock x;", &guard("x' == 0")), "x'", "clock rate"),
         (
             plain("clock x, y;", "", &guard("x - y &lt;= 2")),
             "x - y",
             "diagonal",
         ),
         (
-            plain("chan a, b;\nchan priority a &lt; b;", "", ""),
+            plain("chan a;", "chan priority a &lt; default;", ""),
             "chan priority",
-            "channel priorities",
-        ),
-        (
-            skeleton("", "", "", "Q = P();\nsystem P &lt; Q;", "E&lt;&gt; P.B"),
-            "system P &lt;",
-            "process priorities",
+            "channel priorities in a template",
         ),
         (
             plain(
@@ -506,13 +501,9 @@ fn unsupported_constructs_are_named_with_their_lines() {
         (
             plain("", "", "<label kind=\"probability\">2</label>"),
             "probability",
-            "probabilistic",
+            "`probability` label",
         ),
-        (
-            plain("", "", "").replace("<init ref", "<branchpoint id=\"bp\"/>\n<init ref"),
-            "branchpoint",
-            "probabilistic",
-        ),
+        (plain("hybrid clock h;", "", ""), "hybrid", "hybrid clocks"),
         (
             plain("", "", "").replace(
                 "<name>P</name>",
@@ -1558,5 +1549,323 @@ fn function_local_arrays_are_locals_per_element() {
         let fault = verdict(&m.network, "E<> P.L1").unwrap_err();
         // `buf2[]`: `fill`'s `buf[]` has another length.
         assert!(fault.contains("out of bounds for `buf2[]`"), "{fault}");
+    }
+}
+
+/// A template `P` with locations `A` (initial) and `B` and one edge `A -> B`,
+/// each given its labels.
+fn two_locations(global: &str, a: &str, b: &str, edge: &str, system: &str) -> String {
+    format!(
+        "<?xml version=\"1.0\"?>\n<nta>\n<declaration>\n{global}\n</declaration>\n<template>\n<name>P</name>\n\
+         <location id=\"a\"><name>A</name>{a}</location>\n\
+         <location id=\"b\"><name>B</name>{b}</location>\n<init ref=\"a\"/>\n<transition>\n\
+         <source ref=\"a\"/><target ref=\"b\"/>\n{edge}\n</transition>\n</template>\n\
+         <system>\n{system}\n</system>\n</nta>\n"
+    )
+}
+
+fn invariant(text: &str) -> String {
+    format!("<label kind=\"invariant\">{text}</label>")
+}
+
+/// `x' == 0` stops `x` in `A`: it stays 0 for the three ticks `y` needs to
+/// reach 3, then both run in `B` (where `x' == 1` is the normal rate).
+#[test]
+fn stopwatches_stop_their_clock_where_the_invariant_says() {
+    let xml = two_locations(
+        "clock x, y;",
+        &invariant("y &lt;= 3 &amp;&amp; x' == 0"),
+        &invariant("x' == 1 &amp;&amp; x &lt;= 2"),
+        "<label kind=\"guard\">y == 3</label>",
+        "system P;",
+    );
+    let m = uppaal::import(&xml).unwrap_or_else(|e| panic!("{e}"));
+    let a = &m.network.processes()[0].locations[0];
+    assert_eq!(a.stopped.len(), 1);
+    assert!(m.network.processes()[0].locations[1].stopped.is_empty());
+    let (_, verdicts) = answers(
+        &m.network,
+        &[
+            "A[] (P.A imply x == 0)",
+            "E<> P.B && y == 3 && x == 0",
+            "E<> P.B && x == 2 && y == 5",
+            "E<> P.B && x == 1 && y == 1",
+            "E<> P.A && x > 0",
+        ],
+    );
+    assert_eq!(verdicts, [true, true, true, false, false]);
+}
+
+/// Another process's location stops a clock too: `x` runs only while `Q`
+/// is away from `S`, so `x` lags `y` by the time `Q` spent in `S` (2).
+#[test]
+fn a_stopwatch_stops_the_clock_for_every_process() {
+    let xml = "<?xml version=\"1.0\"?>\n<nta>\n<declaration>clock x, y;</declaration>\n\
+        <template><name>P</name><location id=\"a\"><name>A</name></location><init ref=\"a\"/></template>\n\
+        <template><name>Q</name>\n\
+        <location id=\"s\"><name>S</name><label kind=\"invariant\">x' == 0 &amp;&amp; y &lt;= 2</label></location>\n\
+        <location id=\"t\"><name>T</name></location><init ref=\"s\"/>\n\
+        <transition><source ref=\"s\"/><target ref=\"t\"/><label kind=\"guard\">y == 2</label></transition>\n\
+        </template>\n<system>system P, Q;</system>\n</nta>\n";
+    let m = uppaal::import(xml).unwrap_or_else(|e| panic!("{e}"));
+    let (_, verdicts) = answers(
+        &m.network,
+        &[
+            "A[] (Q.S imply x == 0)",
+            "E<> Q.T && y == 4 && x == 2",
+            "E<> x == 1 && y == 1",
+        ],
+    );
+    assert_eq!(verdicts, [true, true, false]);
+}
+
+#[test]
+fn other_clock_rates_are_rejected_with_their_lines() {
+    let cases = [
+        ("x' == 2", "the clock rate `x' == 2`"),
+        ("x' == n", "the clock rate `x' == n`"),
+        ("x' == 0 || x &lt;= 1", "other than an invariant conjunct"),
+        ("x' &lt;= 1", "other than an invariant conjunct"),
+    ];
+    for (inv, construct) in cases {
+        let xml = two_locations(
+            "clock x;\nint n;",
+            "",
+            &format!("\n{}", invariant(inv)),
+            "",
+            "system P;",
+        );
+        match import_error(&xml) {
+            ImportError::Unsupported {
+                line, construct: c, ..
+            } => {
+                assert!(c.contains(construct), "`{c}` should name {construct}");
+                assert_eq!(line, line_of(&xml, "x'"), "{inv}");
+            }
+            e => panic!("{inv}: {e}"),
+        }
+    }
+    // Text that is not ASCII is an error, not a split inside a character.
+    let xml = two_locations(
+        "clock x;",
+        "",
+        &format!("\n{}", invariant("x' == 0 &amp;&amp; é &lt;= 1")),
+        "",
+        "system P;",
+    );
+    assert!(uppaal::import(&xml).is_err());
+    // A rate on a name that is no clock is an unknown clock, on its line.
+    let xml = two_locations(
+        "int n;",
+        "",
+        &format!("\n{}", invariant("n' == 0")),
+        "",
+        "system P;",
+    );
+    match import_error(&xml) {
+        ImportError::Model { line, error } => {
+            assert_eq!(line, line_of(&xml, "n'"));
+            assert!(error.to_string().contains("unknown clock `n`"), "{error}");
+        }
+        e => panic!("{e}"),
+    }
+}
+
+#[test]
+fn stopwatches_round_trip() {
+    let xml = two_locations(
+        "clock x, y;",
+        &invariant("y &lt;= 3 &amp;&amp; x' == 0"),
+        "",
+        "<label kind=\"guard\">y == 3</label>",
+        "system P;",
+    );
+    let m = uppaal::import(&xml).unwrap_or_else(|e| panic!("{e}"));
+    let out = round_trip(
+        &m.network,
+        &["E<> P.B && x == 0 && y == 3", "E<> P.A && x > 0"],
+    );
+    assert!(out.contains("x&apos; == 0"), "{out}");
+}
+
+/// A statistical model's branchpoint: `A -> bp` (guard `x >= 1`, sync `go!`,
+/// update `n = 1`) with branches `bp -> B` (weight 3, `n += 1`) and
+/// `bp -> C` (weight 1, `n = 0`) becomes the edges `A -> B` and `A -> C`,
+/// each with the guard and sync and the two updates in order: B is reached
+/// with n == 2, C with n == 0, never B with another value.
+fn branching(extra_branch: &str) -> String {
+    format!(
+        "<?xml version=\"1.0\"?>\n<nta>\n<declaration>int[0,3] n; chan go;</declaration>\n\
+         <template><name>P</name><declaration>clock x;</declaration>\n\
+         <location id=\"a\"><name>A</name></location>\n\
+         <location id=\"b\"><name>B</name></location>\n\
+         <location id=\"c\"><name>C</name><label kind=\"exponentialrate\">2</label></location>\n\
+         <branchpoint id=\"bp\"/>\n<init ref=\"a\"/>\n\
+         <transition><source ref=\"a\"/><target ref=\"bp\"/>\
+         <label kind=\"guard\">x &gt;= 1</label><label kind=\"synchronisation\">go!</label>\
+         <label kind=\"assignment\">n = 1</label></transition>\n\
+         <transition><source ref=\"bp\"/><target ref=\"b\"/>\
+         <label kind=\"assignment\">n += 1</label><label kind=\"probability\">3</label></transition>\n\
+         <transition><source ref=\"bp\"/><target ref=\"c\"/>\
+         <label kind=\"assignment\">n = 0</label><label kind=\"probability\">1</label>{extra_branch}</transition>\n\
+         </template>\n\
+         <template><name>R</name><location id=\"r\"><name>R0</name></location><init ref=\"r\"/>\
+         <transition><source ref=\"r\"/><target ref=\"r\"/><label kind=\"synchronisation\">go?</label></transition></template>\n\
+         <system>system P, R;</system>\n</nta>\n"
+    )
+}
+
+#[test]
+fn branchpoints_are_a_nondeterministic_choice() {
+    let m = uppaal::import(&branching("")).unwrap_or_else(|e| panic!("{e}"));
+    let p = &m.network.processes()[0];
+    assert_eq!(p.edges.len(), 2);
+    let (_, verdicts) = answers(
+        &m.network,
+        &[
+            "E<> P.B",
+            "E<> P.C",
+            "A[] (P.B imply n == 2)",
+            "A[] (P.C imply n == 0)",
+            "A[] (P.A imply n == 0)",
+            "E<> P.B && P.x < 1",
+            "A<> (P.B || P.C)",
+        ],
+    );
+    // A<> fails: P may wait in A forever (A has no invariant).
+    assert_eq!(verdicts, [true, true, true, true, true, false, false]);
+}
+
+#[test]
+fn a_branch_with_a_guard_is_rejected_with_its_line() {
+    let xml = branching("<label kind=\"guard\">n == 1</label>");
+    match import_error(&xml) {
+        ImportError::Unsupported {
+            line, construct, ..
+        } => {
+            assert!(construct.contains("leaving a branchpoint"), "{construct}");
+            assert_eq!(
+                line,
+                line_of(&xml, "<transition><source ref=\"bp\"/><target ref=\"c\"")
+            );
+        }
+        e => panic!("{e}"),
+    }
+}
+
+/// `P` may send on `a` (to `B`), send on `b` once `x >= 2` (to `C`), or
+/// take an internal edge, to `D` while `x < 2` and to `E` from then on;
+/// `R` receives on both channels at any time. Priorities do not force a
+/// transition (time may still pass), they only block lower ones.
+fn prioritised(chan_priority: &str, system: &str) -> String {
+    format!(
+        "<?xml version=\"1.0\"?>\n<nta>\n<declaration>chan a, b;\n{chan_priority}</declaration>\n\
+         <template><name>P</name><declaration>clock x;</declaration>\n\
+         <location id=\"a\"><name>A</name></location><location id=\"b\"><name>B</name></location>\n\
+         <location id=\"c\"><name>C</name></location><location id=\"d\"><name>D</name></location>\
+         <location id=\"e\"><name>E</name></location>\n\
+         <init ref=\"a\"/>\n\
+         <transition><source ref=\"a\"/><target ref=\"b\"/><label kind=\"synchronisation\">a!</label></transition>\n\
+         <transition><source ref=\"a\"/><target ref=\"c\"/><label kind=\"guard\">x &gt;= 2</label>\
+         <label kind=\"synchronisation\">b!</label></transition>\n\
+         <transition><source ref=\"a\"/><target ref=\"d\"/><label kind=\"guard\">x &lt; 2</label></transition>\n\
+         <transition><source ref=\"a\"/><target ref=\"e\"/><label kind=\"guard\">x &gt;= 2</label></transition>\n\
+         </template>\n\
+         <template><name>R</name><location id=\"r\"><name>R0</name></location><init ref=\"r\"/>\n\
+         <transition><source ref=\"r\"/><target ref=\"r\"/><label kind=\"synchronisation\">a?</label></transition>\n\
+         <transition><source ref=\"r\"/><target ref=\"r\"/><label kind=\"synchronisation\">b?</label></transition>\n\
+         </template>\n<system>{system}</system>\n</nta>\n"
+    )
+}
+
+const PRIORITY_QUERIES: [&str; 4] = ["E<> P.B", "E<> P.C", "E<> P.D", "E<> P.E"];
+
+#[test]
+fn channel_priorities_block_lower_transitions() {
+    let verdicts = |decl: &str| {
+        let m = uppaal::import(&prioritised(decl, "system P, R;"))
+            .unwrap_or_else(|e| panic!("{decl}: {e}"));
+        answers(&m.network, &PRIORITY_QUERIES).1
+    };
+    // No priorities: everything.
+    assert_eq!(verdicts(""), [true, true, true, true]);
+    // `a` below the internal edges' default level: never taken, since one
+    // internal edge is enabled in A at any time.
+    assert_eq!(
+        verdicts("chan priority a &lt; default;"),
+        [false, true, true, true]
+    );
+    // `b` above the default too: from x == 2 on it blocks the internal
+    // edge to E.
+    assert_eq!(
+        verdicts("chan priority a &lt; default &lt; b;"),
+        [false, true, true, false]
+    );
+    // Without `default`, unnamed channels and internal edges share the
+    // lowest group's level, here `a`'s: `a` and the internal edges tie.
+    assert_eq!(
+        verdicts("chan priority a &lt; b;"),
+        [true, true, true, false]
+    );
+    // `,` puts channels at one level: `a`, always enabled, blocks both
+    // internal edges.
+    assert_eq!(
+        verdicts("chan priority default &lt; a, b;"),
+        [true, true, false, false]
+    );
+}
+
+#[test]
+fn process_priorities_take_the_highest_participant() {
+    // `P < R`: a synchronisation has R's level, the internal edges P's
+    // lower one: they are blocked, since `a` is always enabled.
+    let m = uppaal::import(&prioritised("", "system P &lt; R;")).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(
+        answers(&m.network, &PRIORITY_QUERIES).1,
+        [true, true, false, false]
+    );
+    // `R < P`: every transition of P has P's level; nothing is blocked.
+    let m = uppaal::import(&prioritised("", "system R &lt; P;")).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(
+        answers(&m.network, &PRIORITY_QUERIES).1,
+        [true, true, true, true]
+    );
+    // Channels first, then processes: with `R < P` and `b` above the
+    // default, `b` blocks everything else from x == 2 on.
+    let m = uppaal::import(&prioritised(
+        "chan priority default &lt; b;",
+        "system R &lt; P;",
+    ))
+    .unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(
+        answers(&m.network, &PRIORITY_QUERIES).1,
+        [true, true, true, false]
+    );
+}
+
+#[test]
+fn priorities_round_trip_and_unknown_channels_are_errors() {
+    let m = uppaal::import(&prioritised(
+        "chan priority a &lt; default &lt; b;",
+        "system P &lt; R;",
+    ))
+    .unwrap_or_else(|e| panic!("{e}"));
+    let out = round_trip(&m.network, &PRIORITY_QUERIES);
+    assert!(
+        out.contains("chan priority a &lt; default &lt; b;"),
+        "{out}"
+    );
+    // (`R` is renamed: the exporter avoids names UPPAAL reserves.)
+    assert!(out.contains("system P &lt; R"), "{out}");
+    let xml = prioritised("chan priority a &lt; nope;", "system P, R;");
+    match import_error(&xml) {
+        ImportError::Model { line, error } => {
+            assert_eq!(line, line_of(&xml, "chan priority"));
+            assert!(
+                error.to_string().contains("unknown channel `nope`"),
+                "{error}"
+            );
+        }
+        e => panic!("{e}"),
     }
 }

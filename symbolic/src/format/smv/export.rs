@@ -28,6 +28,11 @@ fn unsupported(what: impl Into<String>) -> ExportError {
 /// Writes `net` in NuSMV's SMV language with one `SPEC` per query, then
 /// `SPEC AG !err`. See the [module docs](super).
 pub fn export(net: &Network, queries: &[&str]) -> Result<String, ExportError> {
+    if net.has_priorities() {
+        return Err(unsupported(
+            "channel or process priorities (the SMV export writes no priority rule)",
+        ));
+    }
     let mut formulas = Vec::new();
     for q in queries {
         if crate::syntax::is_value_query(q) {
@@ -168,17 +173,32 @@ impl<'n> Writer<'n> {
         }
     }
 
-    /// The environment after `k` ticks (clocks capped).
+    /// The environment after `k` ticks (clocks capped, stopwatches
+    /// stopped where the locations stop them: ticks do not move them).
     fn shifted_env(&self, k: i64) -> Env {
         let mut env = self.base_env();
         if k > 0 {
+            let mut stopped = vec![FALSE.to_string(); env.clocks.len()];
+            for p in self.net.process_ids() {
+                for (li, l) in self.net.process(p).locations.iter().enumerate() {
+                    for c in &l.stopped {
+                        let at = format!("({} = {li})", env.locs[p.index()]);
+                        stopped[c.index()] = or(&stopped[c.index()], &at);
+                    }
+                }
+            }
             for (i, c) in env.clocks.iter_mut().enumerate() {
                 let cap = self.caps[i];
-                *c = case(
+                let moved = case(
                     &format!("{c} + {k} > {cap}"),
                     &cap.to_string(),
                     &format!("({c} + {k})"),
                 );
+                *c = if stopped[i] == FALSE {
+                    moved
+                } else {
+                    case(&stopped[i], &c.clone(), &moved)
+                };
             }
         }
         env

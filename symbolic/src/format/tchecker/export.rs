@@ -29,6 +29,11 @@ fn unsupported(what: impl Into<String>) -> ExportError {
 /// A network with parameters is an error (see [`crate::format::export`]).
 pub fn export(net: &Network, queries: &[&str]) -> Result<String, ExportError> {
     crate::format::single_initial_state(net, crate::format::Format::TChecker)?;
+    if net.has_priorities() {
+        return Err(unsupported(
+            "channel or process priorities (TChecker has no priorities)",
+        ));
+    }
     let names = Names::new(net)?;
     let mut w = Writer {
         net,
@@ -420,6 +425,12 @@ impl Writer<'_> {
                     LocationKind::Committed => attrs.push("committed:".into()),
                     LocationKind::Urgent => attrs.push("urgent:".into()),
                     LocationKind::Normal => {}
+                }
+                if !l.stopped.is_empty() {
+                    return Err(unsupported(format!(
+                        "location {}.{}: it stops a clock (a stopwatch), which TChecker's clocks cannot do",
+                        proc.name, l.name
+                    )));
                 }
                 if let Some(inv) = &l.invariant {
                     let r = Render {

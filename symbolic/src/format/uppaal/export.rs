@@ -27,6 +27,26 @@ const FORMAT: &str = "UPPAAL";
 
 type Result<T, E = ExportError> = std::result::Result<T, E>;
 
+/// The processes, by priority level (`system A < B, C;`) when they have
+/// levels of their own.
+fn system_line(entries: &[(&str, i32)]) -> String {
+    let mut levels: Vec<i32> = entries.iter().map(|(_, l)| *l).collect();
+    levels.sort_unstable();
+    levels.dedup();
+    let groups: Vec<String> = levels
+        .iter()
+        .map(|&l| {
+            let members: Vec<&str> = entries
+                .iter()
+                .filter(|(_, level)| *level == l)
+                .map(|(n, _)| *n)
+                .collect();
+            members.join(", ")
+        })
+        .collect();
+    groups.join(" < ")
+}
+
 fn unsupported(what: impl Into<String>) -> ExportError {
     ExportError::Unsupported {
         format: FORMAT,
@@ -190,7 +210,7 @@ pub fn export(net: &Network, queries: &[&str]) -> Result<String> {
     out.push_str("<nta>\n");
     let globals = w.declarations(None)?;
     writeln!(out, "\t<declaration>{}</declaration>", escape(&globals)).ok();
-    let mut system: Vec<&str> = Vec::new();
+    let mut system: Vec<(&str, i32)> = Vec::new();
     let mut grouped = HashMap::new();
     let mut pids = net.process_ids().peekable();
     while let Some(pid) = pids.next() {
@@ -198,7 +218,7 @@ pub fn export(net: &Network, queries: &[&str]) -> Result<String> {
         if let Some(g) = group {
             if let Some(text) = w.group_template(g)? {
                 out.push_str(&text);
-                system.push(&g.template);
+                system.push((&g.template, net.process(pid).priority));
                 for m in &g.members {
                     grouped.insert(*m, g.template.clone());
                 }
@@ -208,10 +228,15 @@ pub fn export(net: &Network, queries: &[&str]) -> Result<String> {
             }
         }
         out.push_str(&w.template(pid)?);
-        system.push(&names.processes[pid.index()]);
+        system.push((&names.processes[pid.index()], net.process(pid).priority));
     }
     w.grouped = grouped;
-    writeln!(out, "\t<system>system {};</system>", system.join(", ")).ok();
+    writeln!(
+        out,
+        "\t<system>system {};</system>",
+        escape(&system_line(&system))
+    )
+    .ok();
     out.push_str("\t<queries>\n");
     for q in queries {
         let text = w.query(q)?;
@@ -618,6 +643,58 @@ impl Writer<'_> {
         found
     }
 
+    /// `chan priority …;` for the channels with a level of their own, the
+    /// others at `default`.
+    fn channel_priorities(&self) -> Result<String> {
+        let (net, n) = (self.net, self.names);
+        let mut levels: Vec<i32> = net.channels().iter().map(|c| c.priority).collect();
+        levels.push(0);
+        levels.sort_unstable();
+        levels.dedup();
+        let name = |i: usize| -> Result<String> {
+            if !n.channels[i].is_empty() {
+                if n.channel_owner[i].is_some() {
+                    return Err(unsupported(format!(
+                        "a priority on the template-local channel `{}` (UPPAAL's `chan priority` is global)",
+                        net.channels()[i].name
+                    )));
+                }
+                return Ok(n.channels[i].clone());
+            }
+            for (k, a) in net.channel_arrays().iter().enumerate() {
+                let first = a.first.index();
+                if (first..first + a.len as usize).contains(&i) {
+                    if n.channel_array_owner[k].is_some() {
+                        return Err(unsupported(format!(
+                            "a priority on the template-local channel `{}` (UPPAAL's `chan priority` is global)",
+                            net.channels()[i].name
+                        )));
+                    }
+                    return Ok(format!("{}[{}]", n.channel_arrays[k], i - first));
+                }
+            }
+            Err(unsupported(format!(
+                "the channel `{}`",
+                net.channels()[i].name
+            )))
+        };
+        let mut groups = Vec::new();
+        for l in levels {
+            let mut members = Vec::new();
+            if l == 0 {
+                members.push("default".to_string());
+            } else {
+                for (i, c) in net.channels().iter().enumerate() {
+                    if c.priority == l {
+                        members.push(name(i)?);
+                    }
+                }
+            }
+            groups.push(members.join(", "));
+        }
+        Ok(format!("chan priority {};\n", groups.join(" < ")))
+    }
+
     /// A guard or invariant: a conjunction whose clock constraints are
     /// conjuncts of their own, as UPPAAL requires.
     fn constraint(&self, e: &Expr, frame: &Frame, what: &str, invariant: bool) -> Result<String> {
@@ -934,6 +1011,9 @@ impl Writer<'_> {
                 writeln!(out, "{} {}[{}];", kind(k), n.channel_arrays[i], a.len).ok();
             }
         }
+        if owner.is_none() && net.channels().iter().any(|c| c.priority != 0) {
+            out.push_str(&self.channel_priorities()?);
+        }
         for (i, f) in net.functions().iter().enumerate() {
             if n.function_owner[i] == owner {
                 self.no_clock_tests(&f.body, &format!("function `{}`", f.name))?;
@@ -989,16 +1069,18 @@ impl Writer<'_> {
         let empty = Frame::default();
         let mut locations = Vec::new();
         for (k, l) in p.locations.iter().enumerate() {
-            let invariant = match &l.invariant {
-                Some(inv) => {
-                    let what = format!("the invariant of {}.{}", p.name, l.name);
-                    Some(self.constraint(inv, &empty, &what, true)?)
-                }
-                None => None,
-            };
+            let mut conjuncts = Vec::new();
+            if let Some(inv) = &l.invariant {
+                let what = format!("the invariant of {}.{}", p.name, l.name);
+                conjuncts.push(self.constraint(inv, &empty, &what, true)?);
+            }
+            // A stopwatch is UPPAAL's rate conjunct `x' == 0`.
+            for c in &l.stopped {
+                conjuncts.push(format!("{}' == 0", self.names.clocks[c.index()]));
+            }
             locations.push(LocationText {
                 name: n.locations[pid.index()][k].clone(),
-                invariant,
+                invariant: (!conjuncts.is_empty()).then(|| conjuncts.join(" && ")),
                 kind: l.kind,
             });
         }
@@ -1531,6 +1613,7 @@ fn groups(net: &Network) -> Vec<Group> {
             while j < procs.len()
                 && procs[j].template == p.template
                 && procs[j].args.len() == p.args.len()
+                && procs[j].priority == p.priority
                 && auto_named(&procs[j])
             {
                 j += 1;

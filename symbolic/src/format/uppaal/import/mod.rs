@@ -15,11 +15,13 @@
 //!   lowered to clocksmith's syntax trees and builder declarations.
 //! - `shape`: structs, multi-dimensional arrays and clock arrays, flattened
 //!   into the model's scalars and one-dimensional arrays.
+//! - `rates`: clock rates in invariants (stopwatches, `x' == 0`).
 //! - `position`: where a label's text stands in the file, and the errors
 //!   that point there, builder errors mapped back to lines included.
 
 mod lower;
 mod position;
+mod rates;
 mod shape;
 mod xml;
 
@@ -178,7 +180,8 @@ struct TemplateDef {
     params_line: usize,
     actions: Vec<Action>,
     decl_lines: HashMap<String, usize>,
-    locations: Vec<(String, LocationKind, Option<ast::Expr>)>,
+    /// Name, kind, invariant and the clocks it stops.
+    locations: Vec<(String, LocationKind, Option<ast::Expr>, Vec<String>)>,
     invariant_lines: HashMap<String, usize>,
     initial: Option<String>,
     edges: Vec<EdgeDef>,
@@ -216,6 +219,8 @@ struct Importer<'d, 'i> {
     doc: &'d roxmltree::Document<'i>,
     scopes: Scopes,
     lines: Lines,
+    /// The groups of the `chan priority` declaration, lowest first.
+    channel_priorities: Option<Vec<Vec<String>>>,
     /// The functions with reference parameters, inlined where called.
     inline: Vec<InlineFunction<'d>>,
     /// The ones being inlined now, innermost last (recursion is an error).

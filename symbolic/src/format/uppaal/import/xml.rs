@@ -10,7 +10,7 @@ use crate::format::uppaal::declarations::{self as decl, Text};
 use crate::format::{FileQuery, ImportError, Model};
 use crate::model::{Direction, LocationKind, ModelError, NetworkBuilder};
 use crate::syntax::{self, ast};
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 
 /// The most processes one template of the system line may make.
 const MAX_VALUATIONS: i64 = 4096;
@@ -79,6 +79,7 @@ pub fn import(xml: &str) -> Result<Model> {
         inline: Vec::new(),
         inlining: Vec::new(),
         local_tables: Vec::new(),
+        channel_priorities: None,
     };
     let mut globals = Vec::new();
     let mut global_lines = HashMap::new();
@@ -146,6 +147,14 @@ pub fn import(xml: &str) -> Result<Model> {
         insts.extend(s.instantiations.iter().map(|i| (i, *label)));
     }
     imp.system(&mut b, &section, sys_label, &insts, &defs, &templates)?;
+    if let Some(groups) = &imp.channel_priorities {
+        let groups: Vec<Vec<&str>> = groups
+            .iter()
+            .map(|g| g.iter().map(String::as_str).collect())
+            .collect();
+        let groups: Vec<&[&str]> = groups.iter().map(Vec::as_slice).collect();
+        b.channel_priorities(&groups);
+    }
     let net = b.build().map_err(|e| imp.locate(e, &defs))?;
 
     let mut out = Vec::new();
@@ -173,9 +182,12 @@ fn emit(b: &mut NetworkBuilder, d: &TemplateDef, name: &str, consts: &[(String, 
         t.constant(c, v.clone());
     }
     apply_actions!(t, &d.actions);
-    for (lname, kind, inv) in &d.locations {
+    for (lname, kind, inv, stopped) in &d.locations {
         let l = t.location(lname);
         l.kind(*kind);
+        for c in stopped {
+            l.stop(c);
+        }
         if let Some(inv) = inv {
             l.invariant(inv.clone());
         }
@@ -274,6 +286,7 @@ impl<'d, 'i> Importer<'d, 'i> {
             def.decl_lines = lines;
         }
         let mut names: HashMap<String, String> = HashMap::new();
+        let mut branchpoints: HashSet<String> = HashSet::new();
         for n in node.children().filter(|c| c.is_element()) {
             match n.tag_name().name() {
                 "location" => {
@@ -290,15 +303,14 @@ impl<'d, 'i> Importer<'d, 'i> {
                         LocationKind::Normal
                     };
                     let mut invariant = None;
+                    let mut stopped = Vec::new();
                     for l in n.children().filter(|c| c.has_tag_name("label")) {
                         let label = self.label(l);
                         match l.attribute("kind") {
                             Some("invariant") if !label.text.trim().is_empty() => {
-                                let t = Text {
-                                    text: label.text.to_string(),
-                                    at: 0,
-                                };
+                                let (t, stops) = self.invariant_rates(label, label.text)?;
                                 invariant = Some(self.expr(label, &t)?);
+                                stopped = stops;
                                 def.invariant_lines.insert(lname.clone(), label.line);
                             }
                             Some("invariant") => {}
@@ -307,15 +319,10 @@ impl<'d, 'i> Importer<'d, 'i> {
                         }
                     }
                     names.insert(id, lname.clone());
-                    def.locations.push((lname, kind, invariant));
+                    def.locations.push((lname, kind, invariant, stopped));
                 }
                 "branchpoint" => {
-                    return Err(unsupported_at(
-                        self.doc,
-                        n,
-                        "probabilistic branches (`branchpoint`)",
-                        "clocksmith checks non-probabilistic timed automata",
-                    ))
+                    branchpoints.insert(n.attribute("id").unwrap_or_default().to_string());
                 }
                 _ => {}
             }
@@ -327,9 +334,84 @@ impl<'d, 'i> Importer<'d, 'i> {
             };
             def.initial = Some(l.clone());
         }
+        if branchpoints.is_empty() {
+            for t in node.children().filter(|c| c.has_tag_name("transition")) {
+                let e = self.transition(t, &names, false)?;
+                def.edges.push(e);
+            }
+        } else {
+            self.branching_transitions(node, &names, &branchpoints, def)?;
+        }
+        Ok(())
+    }
+
+    /// The transitions of a template with `<branchpoint>`s (statistical
+    /// models): an edge into a branchpoint and each edge out of it become
+    /// one edge, a nondeterministic choice among the branches (what
+    /// UPPAAL's symbolic verifier makes of them). The combined edge has the
+    /// select, guard and synchronisation of the edge into the branchpoint,
+    /// and its update followed by the branch's; `probability` weights are
+    /// ignored.
+    fn branching_transitions(
+        &mut self,
+        node: roxmltree::Node<'d, 'i>,
+        names: &HashMap<String, String>,
+        branchpoints: &HashSet<String>,
+        def: &mut TemplateDef,
+    ) -> Result<()> {
+        let end = |t: roxmltree::Node<'_, '_>, tag: &str| {
+            t.children()
+                .find(|c| c.has_tag_name(tag))
+                .and_then(|n| n.attribute("ref"))
+                .filter(|r| branchpoints.contains(*r))
+                .map(str::to_string)
+        };
+        // Branchpoint ids stand for themselves while the edges are read.
+        let mut with_points = names.clone();
+        for b in branchpoints {
+            with_points.insert(b.clone(), b.clone());
+        }
+        let mut into = Vec::new();
+        let mut out_of = Vec::new();
         for t in node.children().filter(|c| c.has_tag_name("transition")) {
-            let e = self.transition(t, &names)?;
-            def.edges.push(e);
+            match (end(t, "source"), end(t, "target")) {
+                (None, None) => {
+                    let e = self.transition(t, names, false)?;
+                    def.edges.push(e);
+                }
+                (None, Some(b)) => into.push((b, self.transition(t, &with_points, false)?)),
+                (Some(b), None) => {
+                    let e = self.transition(t, &with_points, true)?;
+                    if e.guard.is_some() || e.sync.is_some() || !e.selects.is_empty() {
+                        return Err(unsupported_at(
+                            self.doc,
+                            t,
+                            "a select, guard or synchronisation on an edge leaving a branchpoint",
+                            "a branch carries only its `probability` and its update; the edge into the branchpoint carries the rest",
+                        ));
+                    }
+                    out_of.push((b, e));
+                }
+                (Some(_), Some(_)) => {
+                    return Err(unsupported_at(
+                        self.doc,
+                        t,
+                        "an edge from a branchpoint to a branchpoint",
+                        "each branch of a branchpoint leads to a location",
+                    ))
+                }
+            }
+        }
+        for (b, incoming) in &into {
+            for (_, branch) in out_of.iter().filter(|(c, _)| c == b) {
+                let mut e = incoming.clone();
+                e.target = branch.target.clone();
+                e.update.extend(branch.update.iter().cloned());
+                if e.lines.update.is_none() {
+                    e.lines.update = branch.lines.update;
+                }
+                def.edges.push(e);
+            }
         }
         Ok(())
     }
@@ -351,8 +433,8 @@ impl<'d, 'i> Importer<'d, 'i> {
             "probability" => Err(unsupported_at(
                 self.doc,
                 l,
-                "probabilistic branches (`probability` labels)",
-                "clocksmith checks non-probabilistic timed automata",
+                "a `probability` label on an edge that does not leave a branchpoint",
+                "UPPAAL weighs only the branches of a `<branchpoint>`",
             )),
             // Comments and test code do not change the semantics, nor do
             // exponential rates (used only by UPPAAL's statistical checker).
@@ -360,10 +442,13 @@ impl<'d, 'i> Importer<'d, 'i> {
         }
     }
 
+    /// One `<transition>`; `branch` for an edge leaving a branchpoint,
+    /// whose `probability` label is read (and ignored).
     fn transition(
         &mut self,
         t: roxmltree::Node<'d, 'i>,
         names: &HashMap<String, String>,
+        branch: bool,
     ) -> Result<EdgeDef> {
         let mut e = EdgeDef::default();
         e.lines.line = self.node_line(t);
@@ -392,7 +477,8 @@ impl<'d, 'i> Importer<'d, 'i> {
         };
         for l in &labels {
             if let Some(k) = l.attribute("kind") {
-                if !matches!(k, "select" | "guard" | "synchronisation" | "assignment") {
+                let weight = branch && k == "probability";
+                if !weight && !matches!(k, "select" | "guard" | "synchronisation" | "assignment") {
                     self.other_label(*l, k)?;
                 }
             }
@@ -494,12 +580,14 @@ impl<'d, 'i> Importer<'d, 'i> {
         defs: &[TemplateDef],
         nodes: &[roxmltree::Node<'d, 'i>],
     ) -> Result<()> {
-        if let Some(at) = section.priority_at {
-            return Err(label.unsupported(
-                at,
-                "process priorities (`<` in `system`)",
-                "clocksmith has no priorities; every enabled transition may fire",
-            ));
+        if section.priority_at.is_some() {
+            let top = section.levels.iter().copied().max().unwrap_or(0);
+            let mut groups: Vec<Vec<&str>> = vec![Vec::new(); top + 1];
+            for ((name, _), level) in section.system.iter().zip(&section.levels) {
+                groups[*level].push(name);
+            }
+            let groups: Vec<&[&str]> = groups.iter().map(Vec::as_slice).collect();
+            b.process_priorities(&groups);
         }
         let template = |name: &str| defs.iter().position(|d| d.name == name);
         for (name, at) in &section.system {
