@@ -254,6 +254,7 @@ fn counts_do_not_depend_on_earlier_queries() {
                 name: "L0".into(),
                 kind: Default::default(),
                 invariant: None,
+                also_initial: false,
             }],
             edges: vec![],
         }],

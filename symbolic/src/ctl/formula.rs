@@ -154,11 +154,13 @@ impl Formula {
     /// asked before, so neither a verdict nor a count does. Pass them to
     /// [`replay`](crate::trace::replay) to replay a trace of this formula.
     pub fn clock_caps(&self, net: &Network) -> Vec<i64> {
-        Semantics::model_caps(net)
+        let raised = Semantics::model_caps(net)
             .into_iter()
             .zip(self.clock_constants(net))
             .map(|(cap, c)| cap.max(c.saturating_add(1)))
-            .collect()
+            .collect();
+        // A copy `x = y + d` is exact only with equal caps for `x` and `y`.
+        net.unify_copy_caps(raised)
     }
 }
 

@@ -494,6 +494,23 @@ impl Exec {
                     let slot = ev.enc.layout.clock_slot[clock.index()];
                     self.write(ev, slot, &g, capped)?;
                 }
+                Stmt::CopyClock {
+                    clock,
+                    source,
+                    offset,
+                } => {
+                    let (d, fd) = ev.eval_int(offset, &self.env, frame, depth)?;
+                    self.add_fault(m, &g, &fd)?;
+                    let negative = bits::lt(m, &d, &SymInt::constant(m, 0))?;
+                    self.add_fault(m, &g, &negative)?;
+                    let from =
+                        ev.slot_value(&self.env, ev.enc.layout.clock_slot[source.index()])?;
+                    let sum = bits::add(m, &from, &d)?;
+                    let cap = ev.enc.layout.caps[clock.index()];
+                    let capped = bits::min(m, &sum, &SymInt::constant(m, cap))?;
+                    let slot = ev.enc.layout.clock_slot[clock.index()];
+                    self.write(ev, slot, &g, capped)?;
+                }
                 Stmt::If {
                     cond,
                     then,

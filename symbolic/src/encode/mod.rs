@@ -150,6 +150,8 @@ impl Layout {
     /// The layout of `net` with the given clock caps (one per clock) and
     /// order hint.
     pub(crate) fn new(net: &Network, caps: &[i64], hint: &OrderHint) -> Layout {
+        // As the explicit semantics does: clocks joined by copies share a cap.
+        let caps = &net.unify_copy_caps(caps.to_vec())[..];
         let order = order::slot_order(net, hint);
         debug_assert_eq!(
             order

@@ -56,6 +56,10 @@ impl Touched {
                 Stmt::Reset { clock, .. } => {
                     self.clocks.insert(*clock);
                 }
+                Stmt::CopyClock { clock, source, .. } => {
+                    self.clocks.insert(*clock);
+                    self.clocks.insert(*source);
+                }
                 Stmt::If {
                     then, otherwise, ..
                 } => {

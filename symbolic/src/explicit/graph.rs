@@ -87,6 +87,8 @@ pub(crate) struct Graph {
     pub(crate) timelock: Bits,
     /// The breadth-first tree: the state each was discovered from.
     parent: Vec<u32>,
+    /// The number of initial states: they are the states `0..roots`.
+    pub(crate) roots: u32,
 }
 
 impl Graph {
@@ -110,9 +112,16 @@ impl Graph {
             limit: Limit::States(options.limits.max_states.unwrap_or(stored)),
             progress: format!("stored {stored} states"),
         };
-        layout.pack(&sem.initial(), &mut buf);
-        store.intern(&buf).ok_or_else(|| full(0))?;
-        let mut parent = vec![NONE];
+        // The initial states first (several when a process has several
+        // initial locations), so that they are `0..roots`.
+        let mut parent = Vec::new();
+        for s in sem.initial_states() {
+            layout.pack(&s, &mut buf);
+            if store.intern(&buf).ok_or_else(|| full(0))?.1 {
+                parent.push(NONE);
+            }
+        }
+        let roots = parent.len() as u32;
         let mut succ_start = vec![0usize];
         let mut succ = Vec::new();
         let mut tick = Vec::new();
@@ -176,6 +185,7 @@ impl Graph {
             has_action: Bits::from_fn(n, |k| has_action[k]),
             timelock: Bits::from_fn(n, |k| timelock[k]),
             parent,
+            roots,
         })
     }
 
@@ -209,7 +219,7 @@ impl Graph {
         self.layout.unpack_into(self.store.get(id), s)
     }
 
-    /// A shortest path from the initial state to `id` (both included).
+    /// A shortest path from an initial state to `id` (both included).
     pub(crate) fn path_from_initial(&self, id: u32) -> Vec<u32> {
         tree_path(&self.parent, id)
     }

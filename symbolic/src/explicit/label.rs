@@ -43,6 +43,8 @@ pub(crate) struct Labeller<'a, 'o> {
     fair_states: Option<Bits>,
     /// States labelled so far (a state counted once per operator).
     pub(crate) labelled: u64,
+    /// The initial state evidence starts from.
+    pub(crate) start: u32,
 }
 
 impl<'a, 'o> Labeller<'a, 'o> {
@@ -61,6 +63,7 @@ impl<'a, 'o> Labeller<'a, 'o> {
             cache: HashMap::new(),
             fair_states: None,
             labelled: 0,
+            start: 0,
         }
     }
 

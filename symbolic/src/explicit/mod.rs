@@ -401,7 +401,12 @@ impl ExplicitChecker {
         let mut budget = Budget::new(&options);
         let (net, graph) = self.graph(key, &mut budget)?;
         let mut labeller = Labeller::new(net, graph, options.time_divergence, &mut budget);
-        let holds = labeller.label(f)?.contains(0);
+        // It holds when it holds in every initial state; a counterexample
+        // starts in one where it fails.
+        let sat = labeller.label(f)?;
+        let failing = (0..graph.roots).find(|&r| !sat.contains(r as usize));
+        let holds = failing.is_none();
+        labeller.start = failing.unwrap_or(0);
         let evidence = labeller.evidence(f, holds)?;
         let iterations = labeller.labelled;
         let trace = match evidence {

@@ -69,13 +69,17 @@ impl Labeller<'_, '_> {
             }
             (Formula::Ef(a), true) => {
                 let q = self.label(a)?.and(&self.fair_set()?);
-                finite(Witness, self.path(0, &Bits::full(n), &q), "witness")?
+                finite(
+                    Witness,
+                    self.path(self.start, &Bits::full(n), &q),
+                    "witness",
+                )?
             }
             (Formula::Ag(a), false) => {
                 let bad = self.label(a)?.not().and(&self.fair_set()?);
                 finite(
                     Counterexample,
-                    self.path(0, &Bits::full(n), &bad),
+                    self.path(self.start, &Bits::full(n), &bad),
                     "counterexample",
                 )?
             }
@@ -90,32 +94,32 @@ impl Labeller<'_, '_> {
             (Formula::Eu(a, b), true) => {
                 let p = self.label(a)?;
                 let q = self.label(b)?.and(&self.fair_set()?);
-                finite(Witness, self.path(0, &p, &q), "witness")?
+                finite(Witness, self.path(self.start, &p, &q), "witness")?
             }
             (Formula::Au(a, b), false) => {
                 let not_q = self.label(b)?.not();
                 let stuck = self.label(a)?.not().and(&not_q).and(&self.fair_set()?);
-                match self.path(0, &not_q, &stuck) {
+                match self.path(self.start, &not_q, &stuck) {
                     Some(ids) => Evidence {
                         kind: Counterexample,
                         ids,
                         loop_start: None,
                     },
-                    None => self.lasso(0, &not_q, Counterexample)?,
+                    None => self.lasso(self.start, &not_q, Counterexample)?,
                 }
             }
             (Formula::Eg(a), true) => {
                 let z = self.label(a)?;
-                self.lasso(0, &z, Witness)?
+                self.lasso(self.start, &z, Witness)?
             }
             (Formula::Af(a), false) => {
                 let z = self.label(a)?.not();
-                self.lasso(0, &z, Counterexample)?
+                self.lasso(self.start, &z, Counterexample)?
             }
             (Formula::LeadsTo(a, b), false) => {
                 let at = self.leads_to_fails_at(a, b)?;
                 let prefix = self
-                    .path(0, &Bits::full(n), &at)
+                    .path(self.start, &Bits::full(n), &at)
                     .ok_or_else(|| missing("counterexample"))?;
                 let start = prefix.len() - 1;
                 let not_q = self.label(b)?.not();
@@ -132,14 +136,15 @@ impl Labeller<'_, '_> {
         }))
     }
 
-    /// `[initial, s]` for the first successor `s` of the initial state in `target`.
+    /// `[initial, s]` for the first successor `s` of the initial state
+    /// evidence starts from in `target`.
     fn next(&self, target: &Bits) -> Option<Vec<u32>> {
         let s = self
             .g
-            .succ(0)
+            .succ(self.start)
             .iter()
             .find(|&&s| target.contains(s as usize))?;
-        Some(vec![0, *s])
+        Some(vec![self.start, *s])
     }
 
     /// A shortest path from `from` to a state of `target` whose states

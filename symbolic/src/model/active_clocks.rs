@@ -14,9 +14,10 @@
 //!   channel indices and updates, and the functions they call) and not by the
 //!   query can be dead — any other process could read it at any time;
 //! - an edge *reads* the clock when its guard or channel index mentions it,
-//!   or an update statement mentions it before a top-level reset of it;
+//!   or an update statement mentions it (a copy `x = c + d` reads `c`)
+//!   before a top-level reset of it;
 //! - an edge *resets* it when a top-level statement of its update resets it
-//!   before any mention;
+//!   (or copies another clock into it) before any mention;
 //! - a location reads it when its invariant mentions it.
 //!
 //! Liveness is the least solution of `live(l) = reads(l) ∨ ⋁_{e: l → l'}
@@ -176,11 +177,21 @@ fn liveness(net: &Network, p: ProcessId, c: ClockId, fn_clocks: &[BTreeSet<Clock
 /// it (at top level, before any mention).
 fn update_effect(update: &[Stmt], c: ClockId, fn_clocks: &[BTreeSet<ClockId>]) -> (bool, bool) {
     for s in update {
-        if let Stmt::Reset { clock, value } = s {
-            if *clock == c {
+        match s {
+            Stmt::Reset { clock, value } if *clock == c => {
                 let reads = expr_clocks(value, fn_clocks).contains(&c);
                 return (reads, !reads);
             }
+            // `c = y + d` overwrites `c` (a read when `y` is `c` itself).
+            Stmt::CopyClock {
+                clock,
+                source,
+                offset,
+            } if *clock == c => {
+                let reads = *source == c || expr_clocks(offset, fn_clocks).contains(&c);
+                return (reads, !reads);
+            }
+            _ => {}
         }
         if stmt_clocks(s, fn_clocks).contains(&c) {
             return (true, false);
@@ -231,12 +242,16 @@ fn collect_stmt(s: &Stmt, fn_clocks: &[BTreeSet<ClockId>], out: &mut BTreeSet<Cl
     collect_effects(s, fn_clocks, out);
 }
 
-/// The clocks reset by `s` and its nested statements, and those the
+/// The clocks reset or copied (both sides) by `s` and its nested statements, and those the
 /// functions it calls for their effect mention.
 fn collect_effects(s: &Stmt, fn_clocks: &[BTreeSet<ClockId>], out: &mut BTreeSet<ClockId>) {
     match s {
         Stmt::Reset { clock, .. } => {
             out.insert(*clock);
+        }
+        Stmt::CopyClock { clock, source, .. } => {
+            out.insert(*clock);
+            out.insert(*source);
         }
         Stmt::Call { function, .. } => {
             if let Some(cs) = fn_clocks.get(function.index()) {

@@ -210,7 +210,8 @@ pub struct Clock {
     pub name: String,
     /// The process owning it, `None` for a global.
     pub owner: Option<ProcessId>,
-    /// The largest constant the model compares it with (0 if never compared).
+    /// The largest constant the model compares it with (0 if never
+    /// compared), or any clock joined to it by copies `x = y + d` is.
     /// Its value is capped at `max_constant + 1` (queries may raise the cap).
     pub max_constant: i64,
 }
@@ -372,6 +373,19 @@ pub enum Stmt {
         /// The value.
         value: Expr,
     },
+    /// Set a clock to another clock's value plus an offset,
+    /// `clock = source + offset` (capped): TChecker's `x = y` and `x = c + y`.
+    /// The offset is clock-free; a negative offset is a fault (a copy of a
+    /// capped clock minus something is not known exactly). The builder gives
+    /// clocks joined by copies one cap (see [`Network::unify_copy_caps`]).
+    CopyClock {
+        /// The clock written.
+        clock: ClockId,
+        /// The clock read.
+        source: ClockId,
+        /// What is added to `source` (`Const(0)` for a plain copy).
+        offset: Expr,
+    },
     /// Conditional.
     If {
         /// Condition.
@@ -518,8 +532,10 @@ pub struct Process {
     pub args: Vec<i64>,
     /// Its locations.
     pub locations: Vec<Location>,
-    /// The initial location.
-    pub initial: LocationId,
+    /// The initial locations, in location order, at least one: the process
+    /// starts in any of them (one initial state each). UPPAAL's processes
+    /// have one; TChecker's may have several.
+    pub initial: Vec<LocationId>,
     /// Its edges.
     pub edges: Vec<Edge>,
 }
@@ -536,6 +552,17 @@ impl Process {
     /// The location `id`.
     pub fn location(&self, id: LocationId) -> &Location {
         &self.locations[id.index()]
+    }
+
+    /// The first initial location (the only one, unless the process has
+    /// several).
+    pub fn first_initial(&self) -> LocationId {
+        self.initial.first().copied().unwrap_or(LocationId(0))
+    }
+
+    /// Whether `l` is an initial location.
+    pub fn is_initial(&self, l: LocationId) -> bool {
+        self.initial.contains(&l)
     }
 }
 
@@ -604,6 +631,14 @@ impl Network {
             .iter()
             .map(|p| (p.hi - p.lo + 1) as u128)
             .product()
+    }
+    /// The number of initial states: one per valuation and choice of an
+    /// initial location for each process.
+    pub fn initial_state_count(&self) -> u128 {
+        self.processes
+            .iter()
+            .map(|p| p.initial.len() as u128)
+            .fold(self.valuation_count(), u128::saturating_mul)
     }
     /// Whether `v` gives each parameter a value within its range.
     pub fn is_valuation(&self, v: &Valuation) -> bool {
@@ -766,6 +801,64 @@ impl Network {
             .map(|i| ClockId(i as u32))
     }
 
+    /// Clock caps (indexed by clock) made equal within each group of clocks
+    /// joined by copies (`x = y + d`): each becomes the largest cap of its
+    /// group. Copying is exact only so: a capped source stands for every
+    /// value from its cap up, and `min(y + d, cap)` is the same for all of
+    /// them exactly when the target's cap is at most the source's (with
+    /// `d >= 0`). Every engine applies this to the caps it is given, so
+    /// they all use the same caps.
+    pub fn unify_copy_caps(&self, mut caps: Vec<i64>) -> Vec<i64> {
+        let groups = self.clock_copy_groups();
+        let mut top = vec![i64::MIN; self.clocks.len()];
+        for (c, &g) in groups.iter().enumerate() {
+            if let Some(&cap) = caps.get(c) {
+                top[g] = top[g].max(cap);
+            }
+        }
+        for (c, cap) in caps.iter_mut().enumerate() {
+            if let Some(&g) = groups.get(c) {
+                *cap = (*cap).max(top[g]);
+            }
+        }
+        caps
+    }
+
+    /// For each clock, the least clock index of its group of clocks joined
+    /// by copies (`x = y + d` in an update or a function).
+    pub(crate) fn clock_copy_groups(&self) -> Vec<usize> {
+        let mut parent: Vec<usize> = (0..self.clocks.len()).collect();
+        fn root(parent: &mut [usize], mut c: usize) -> usize {
+            while parent[c] != c {
+                parent[c] = parent[parent[c]];
+                c = parent[c];
+            }
+            c
+        }
+        let mut join = |a: ClockId, b: ClockId| {
+            let (ra, rb) = (root(&mut parent, a.index()), root(&mut parent, b.index()));
+            parent[ra.max(rb)] = ra.min(rb);
+        };
+        let mut visit = |stmts: &[Stmt]| {
+            for s in stmts {
+                s.visit_stmts(&mut |s| {
+                    if let Stmt::CopyClock { clock, source, .. } = s {
+                        join(*clock, *source);
+                    }
+                });
+            }
+        };
+        for p in &self.processes {
+            for e in &p.edges {
+                visit(&e.update);
+            }
+        }
+        for f in &self.functions {
+            visit(&f.body);
+        }
+        (0..parent.len()).map(|c| root(&mut parent, c)).collect()
+    }
+
     /// The clock constraints of the model written with a strict comparison
     /// (`<`, `>`) or `!=`: where they exist, digital clocks decide the model in
     /// integer time only (see the crate docs). Each item names where it is.
@@ -838,6 +931,23 @@ impl Expr {
 }
 
 impl Stmt {
+    /// Calls `f` on this statement and every nested statement, outermost
+    /// first (not descending into called functions).
+    pub fn visit_stmts(&self, f: &mut impl FnMut(&Stmt)) {
+        f(self);
+        match self {
+            Stmt::If {
+                then, otherwise, ..
+            } => then.iter().chain(otherwise).for_each(|s| s.visit_stmts(f)),
+            Stmt::For { body, .. } => body.iter().for_each(|s| s.visit_stmts(f)),
+            Stmt::Assign { .. }
+            | Stmt::Reset { .. }
+            | Stmt::CopyClock { .. }
+            | Stmt::Call { .. }
+            | Stmt::Return(_) => {}
+        }
+    }
+
     /// Calls `f` on every expression of this statement and its sub-statements
     /// (not descending into called functions).
     pub fn visit_exprs(&self, f: &mut impl FnMut(&Expr)) {
@@ -849,6 +959,7 @@ impl Stmt {
                 value.visit(f);
             }
             Stmt::Reset { value, .. } => value.visit(f),
+            Stmt::CopyClock { offset, .. } => offset.visit(f),
             Stmt::If {
                 cond,
                 then,

@@ -825,6 +825,29 @@ impl<'a> Resolver<'a> {
                 });
             }
             self.note_write()?;
+            // `x = y`, `x = y + d`, `x = d + y`: a copy of clock `y`.
+            let copy = match &rhs {
+                ast::Expr::Name(_) => self.clock_of(&rhs).map(|y| (y, None)),
+                ast::Expr::Binary(ast::BinOp::Add, a, b) => {
+                    match (self.clock_of(a), self.clock_of(b)) {
+                        (Some(y), None) => Some((y, Some(&**b))),
+                        (None, Some(y)) => Some((y, Some(&**a))),
+                        _ => None,
+                    }
+                }
+                _ => None,
+            };
+            if let Some((source, offset)) = copy {
+                let offset = match offset {
+                    Some(d) => self.integer(d)?,
+                    None => Expr::Const(0),
+                };
+                return Ok(Stmt::CopyClock {
+                    clock,
+                    source,
+                    offset,
+                });
+            }
             let value = self.integer(&rhs)?;
             return Ok(Stmt::Reset { clock, value });
         }

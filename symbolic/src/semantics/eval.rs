@@ -295,6 +295,25 @@ impl<'a> Evaluator<'a> {
                 let cap = self.caps.get(clock.index()).copied().unwrap_or(i64::MAX);
                 store.set_clock(*clock, x.min(cap));
             }
+            Stmt::CopyClock {
+                clock,
+                source,
+                offset,
+            } => {
+                let d = self.eval(offset, store.state(), frame)?;
+                if d < 0 {
+                    return Err(FaultKind::NegativeClockOffset {
+                        clock: *clock,
+                        name: self.net.clock(*clock).name.clone(),
+                        offset: d,
+                    });
+                }
+                let from = store.state().clocks[source.index()];
+                // Saturating: the sum is capped anyway, and no cap is `i64::MAX`.
+                let x = from.saturating_add(d);
+                let cap = self.caps.get(clock.index()).copied().unwrap_or(i64::MAX);
+                store.set_clock(*clock, x.min(cap));
+            }
             Stmt::If {
                 cond,
                 then,

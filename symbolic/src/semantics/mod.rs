@@ -6,9 +6,12 @@
 //!
 //! A state assigns each process a location, each variable a value in its
 //! range and each clock a value in `0..=cap`, where `cap` is the clock's
-//! largest compared constant + 1. The initial state puts every process in its
-//! initial location, every variable at its initial value, every clock at 0
-//! (invariants are not checked in the initial state).
+//! largest compared constant + 1 (clocks joined by a copy `x = y + d`
+//! share the largest cap of their group, which makes copying exact). An
+//! initial state puts every process in one of its initial locations (a
+//! process may have several: one initial state per choice), every
+//! variable at its initial value, every clock at 0 (invariants are not
+//! checked in the initial states).
 //!
 //! **Action transitions.** For each process, each edge leaving its current
 //! location and each valuation of the edge's `select` locals, the guard is
@@ -46,7 +49,8 @@
 //! evaluating the invariants of a kept transition, or evaluating the
 //! invariants after a tick when time may pass, can fault: an assignment out
 //! of a variable's range, division by zero, an index out of bounds, an
-//! arithmetic overflow, a negative clock reset, a function ending without
+//! arithmetic overflow, a negative clock reset, a clock copy `x = y + d`
+//! with `d < 0`, a function ending without
 //! its `return`. A reachable fault is a model error; checkers report the one
 //! closest to the initial state (fewest transitions), with its trace.
 //!
@@ -157,6 +161,17 @@ pub enum FaultKind {
         name: String,
         /// The value.
         value: i64,
+    },
+    /// A clock set to another clock plus a negative offset (`x = y + d`,
+    /// `d < 0`): the source may be capped, so the result is not known.
+    #[error("clock `{name}` set to another clock plus negative offset {offset}")]
+    NegativeClockOffset {
+        /// The clock written.
+        clock: ClockId,
+        /// Its name.
+        name: String,
+        /// The offset.
+        offset: i64,
     },
     /// A function with a result ended without `return`.
     #[error("function `{name}` ended without returning a value")]

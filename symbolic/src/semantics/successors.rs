@@ -64,13 +64,15 @@ impl<'n> Semantics<'n> {
     /// The semantics of `net` with clock caps `caps` (indexed by clock).
     /// Each cap is raised to at least the model's own (`max_constant + 1`,
     /// below which capping would not be exact); a missing entry takes the
-    /// model's cap and extra entries are ignored.
+    /// model's cap and extra entries are ignored. Clocks joined by copies
+    /// then share their largest cap ([`Network::unify_copy_caps`]).
     pub fn with_caps(net: &'n Network, caps: &[i64]) -> Self {
         let caps = Self::model_caps(net)
             .into_iter()
             .enumerate()
             .map(|(i, own)| caps.get(i).map_or(own, |&c| c.max(own)))
             .collect();
+        let caps = net.unify_copy_caps(caps);
         let outgoing = net
             .processes()
             .iter()
@@ -111,13 +113,19 @@ impl<'n> Semantics<'n> {
         Evaluator::new(self.net, &self.caps)
     }
 
-    /// The initial state: every process in its initial location, every
-    /// variable at its initial value, every clock at 0. Invariants are not
-    /// checked in it. With parameters, this is the initial state of their
-    /// least values; see [`Semantics::initial_states`].
+    /// The initial state: every process in its (first) initial location,
+    /// every variable at its initial value, every clock at 0. Invariants
+    /// are not checked in it. With parameters, this is the initial state of
+    /// their least values, and with processes of several initial locations
+    /// that of their first ones; see [`Semantics::initial_states`].
     pub fn initial(&self) -> State {
         State {
-            locations: self.net.processes().iter().map(|p| p.initial).collect(),
+            locations: self
+                .net
+                .processes()
+                .iter()
+                .map(|p| p.first_initial())
+                .collect(),
             vars: self.net.vars().iter().map(|v| v.init).collect(),
             clocks: vec![0; self.net.clocks().len()],
         }
@@ -134,23 +142,52 @@ impl<'n> Semantics<'n> {
         s
     }
 
-    /// The initial states, one per parameter valuation in the order of
-    /// [`Network::valuations`] (just [`Semantics::initial`] without parameters).
+    /// The initial states: one per parameter valuation (in the order of
+    /// [`Network::valuations`]) and choice of an initial location for each
+    /// process (in location order, the last process varying fastest); just
+    /// [`Semantics::initial`] without parameters and with one initial
+    /// location per process.
     pub fn initial_states(&self) -> Vec<State> {
-        self.net
-            .valuations()
-            .iter()
-            .map(|v| self.initial_at(v))
-            .collect()
+        let mut choices: Vec<Vec<LocationId>> = vec![Vec::new()];
+        for p in self.net.processes() {
+            choices = choices
+                .into_iter()
+                .flat_map(|prefix| {
+                    p.initial.iter().map(move |&l| {
+                        let mut next = prefix.clone();
+                        next.push(l);
+                        next
+                    })
+                })
+                .collect();
+        }
+        let mut out = Vec::new();
+        for v in self.net.valuations() {
+            let s = self.initial_at(&v);
+            for locations in &choices {
+                out.push(State {
+                    locations: locations.clone(),
+                    ..s.clone()
+                });
+            }
+        }
+        out
     }
 
     /// Whether `s` is an initial state: [`Semantics::initial`] except that
-    /// each parameter may have any value of its range.
+    /// each parameter may have any value of its range and each process be
+    /// at any of its initial locations.
     pub fn is_initial(&self, s: &State) -> bool {
         let mut expected = self.initial();
         for p in self.net.parameters() {
             match s.vars.get(p.var.index()) {
                 Some(&x) if (p.lo..=p.hi).contains(&x) => expected.vars[p.var.index()] = x,
+                _ => return false,
+            }
+        }
+        for (i, p) in self.net.processes().iter().enumerate() {
+            match s.locations.get(i) {
+                Some(&l) if p.is_initial(l) => expected.locations[i] = l,
                 _ => return false,
             }
         }

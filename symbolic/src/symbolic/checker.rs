@@ -308,8 +308,9 @@ impl SymbolicChecker {
         let result = (|| -> Result<_, Fail> {
             let init = StateSet::from_bdd(model.rel.initial.clone());
             // The shortcuts of `holds_initially` assume one initial state;
-            // a parametric network has one per valuation.
-            let one_start = net.valuation_count() == 1;
+            // a parametric network has one per valuation, and a process may
+            // have several initial locations.
+            let one_start = net.initial_state_count() == 1;
             let (sat, holds) = if want != Want::Set && one_start {
                 let holds = holds_initially(&mut fx, &ev, &mut model.memo, f, &init)?;
                 (None, holds)

@@ -173,17 +173,25 @@ impl SymbolicChecker {
         result.map_err(|e| work_error(m, e))
     }
 
-    /// The valuations whose initial state lies in `sat` (a set of the
-    /// space `key`).
+    /// The valuations whose initial states (one per choice of initial
+    /// locations) all lie in `sat` (a set of the space `key`).
     fn initially_in(&self, key: &SpaceKey, sat: &StateSet) -> Result<Vec<Valuation>, CheckError> {
         let model = self.model(key)?;
         let (m, sem) = (&model.enc.manager, Semantics::new(&self.net));
         let bdd = |e: crate::bdd::BddError| CheckError::Internal(e.to_string());
         let inside = m.and(&model.rel.initial, sat.bdd()).map_err(bdd)?;
+        let valuations = self.net.valuations();
+        // `initial_states` lists each valuation's states together.
+        let starts = sem.initial_states();
+        let per = (starts.len() / valuations.len().max(1)).max(1);
         let mut out = Vec::new();
-        for v in self.net.valuations() {
-            let init = model.enc.state_bdd(&sem.initial_at(&v)).map_err(bdd)?;
-            if !m.and(&init, &inside).map_err(bdd)?.is_false() {
+        for (v, states) in valuations.into_iter().zip(starts.chunks(per)) {
+            let mut all = true;
+            for s in states {
+                let init = model.enc.state_bdd(s).map_err(bdd)?;
+                all &= !m.and(&init, &inside).map_err(bdd)?.is_false();
+            }
+            if all {
                 out.push(v);
             }
         }

@@ -474,10 +474,11 @@ fn fault_trace_ok<T>(
         })
 }
 
-/// The initial state of `net` as the semantics defines it.
+/// The initial state of `net` as the semantics defines it (each process
+/// at its first initial location, each parameter at its least value).
 pub fn initial_state(net: &Network) -> State {
     State {
-        locations: net.processes().iter().map(|p| p.initial).collect(),
+        locations: net.processes().iter().map(|p| p.first_initial()).collect(),
         vars: net.vars().iter().map(|v| v.init).collect(),
         clocks: vec![0; net.clocks().len()],
     }
@@ -540,11 +541,18 @@ pub fn check_trace(
         })
         .collect();
     let caps = &bound[..];
-    // With parameters, any valuation's initial state.
+    // With parameters, any valuation's initial state; with several initial
+    // locations, any of them.
     let mut init = initial_state(net);
     for p in net.parameters() {
         match trace.initial.vars.get(p.var.index()) {
             Some(&x) if (p.lo..=p.hi).contains(&x) => init.vars[p.var.index()] = x,
+            _ => {}
+        }
+    }
+    for (i, p) in net.processes().iter().enumerate() {
+        match trace.initial.locations.get(i) {
+            Some(&l) if p.is_initial(l) => init.locations[i] = l,
             _ => {}
         }
     }

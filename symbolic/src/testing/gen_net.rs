@@ -522,6 +522,20 @@ impl Gen<'_> {
                 };
                 vec![assign(b, AssignOp::Set, value)]
             }
+            3 if self.chance(0.2) => {
+                // A clock copy `x = y + d` (a negative `d` is a fault).
+                let (c, from) = (name(&self.pick(&s.clocks)), name(&self.pick(&s.clocks)));
+                let value = match self.int(0, 3) {
+                    0 => from,
+                    1 => bin(BinOp::Add, from, int(self.int(1, 2))),
+                    2 => bin(BinOp::Add, int(1), from),
+                    _ => match self.risk(0.5).then(|| self.state_leaf(s)).flatten() {
+                        Some(v) => bin(BinOp::Add, from, bin(BinOp::Sub, v, int(1))),
+                        None => from,
+                    },
+                };
+                vec![assign(c, AssignOp::Set, value)]
+            }
             3 => {
                 let c = name(&self.pick(&s.clocks));
                 let value = match self.risk(0.3).then(|| self.state_leaf(s)).flatten() {
@@ -935,6 +949,7 @@ fn template(name: &str, params: Vec<(String, i64, i64)>, locations: usize) -> Te
                 name: format!("L{i}"),
                 kind: LocationKind::Normal,
                 invariant: None,
+                also_initial: false,
             })
             .collect(),
         edges: vec![],
@@ -1032,6 +1047,8 @@ fn locations(g: &mut Gen<'_>, s: &Scope, t: &mut TemplateDesc) {
             LocationKind::Urgent,
             LocationKind::Committed,
         ][g.weighted(weights)];
+        // Now and then a second initial location (several initial states).
+        l.also_initial = i > 0 && g.chance(0.06);
         if s.clocks.is_empty() || !g.chance(0.45) {
             continue;
         }

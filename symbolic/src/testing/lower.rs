@@ -126,6 +126,8 @@ impl NetDesc {
                 spec.kind(l.kind);
                 if i == 0 {
                     spec.initial();
+                } else if l.also_initial {
+                    spec.also_initial();
                 }
                 if let Some(inv) = &l.invariant {
                     in_form!(form, inv, expr_text, |e| spec.invariant(e));

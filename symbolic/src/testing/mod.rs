@@ -209,7 +209,8 @@ pub struct TemplateDesc {
     pub params: Vec<(String, i64, i64)>,
     /// Local declarations.
     pub decls: Vec<DeclDesc>,
-    /// Locations; the first one is the initial location.
+    /// Locations; the first one is the initial location (others may be
+    /// initial too, [`LocationDesc::also_initial`]).
     pub locations: Vec<LocationDesc>,
     /// Edges.
     pub edges: Vec<EdgeDesc>,
@@ -224,6 +225,9 @@ pub struct LocationDesc {
     pub kind: LocationKind,
     /// Invariant, if any.
     pub invariant: Option<ast::Expr>,
+    /// One more initial location (not the first), so that the network has
+    /// several initial states.
+    pub also_initial: bool,
 }
 
 /// An edge.

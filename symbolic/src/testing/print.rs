@@ -291,6 +291,8 @@ impl fmt::Display for NetDesc {
                 let _ = write!(out, "t.location({:?})", l.name);
                 if i == 0 {
                     out.push_str(".initial()");
+                } else if l.also_initial {
+                    out.push_str(".also_initial()");
                 }
                 match l.kind {
                     LocationKind::Normal => {}

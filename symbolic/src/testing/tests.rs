@@ -65,6 +65,9 @@ fn features(net: &Network, desc: &NetDesc, out: &mut HashSet<String>) {
         }
         for l in &p.locations {
             note(&format!("{:?} location", l.kind));
+            if p.initial.len() > 1 {
+                note("several initial locations");
+            }
             if l.invariant.is_some() {
                 note("invariant");
             }
@@ -93,6 +96,7 @@ fn features(net: &Network, desc: &NetDesc, out: &mut HashSet<String>) {
                 match s {
                     crate::model::Stmt::If { .. } => note("if"),
                     crate::model::Stmt::Reset { .. } => note("clock reset"),
+                    crate::model::Stmt::CopyClock { .. } => note("clock copy"),
                     crate::model::Stmt::Call { .. } => note("effect call"),
                     crate::model::Stmt::For { .. } => note("for"),
                     _ => {}
@@ -188,6 +192,8 @@ fn generated_cases_use_every_feature() {
         "if",
         "for",
         "clock reset",
+        "clock copy",
+        "several initial locations",
         "effect call",
         "function call",
         "table lookup",

@@ -78,7 +78,11 @@ fn renamed(queries: &[String], from: &Network, to: &Network) -> Vec<String> {
 
 /// Checks the round trip of `net`; `Ok(false)` if TChecker cannot express it.
 fn round_trip(net: &Network) -> Result<bool, String> {
-    let queries = location_queries(net);
+    let mut queries = location_queries(net);
+    if net.initial_state_count() > 1 {
+        // `tck-reach` cannot say `E<>` from every initial state.
+        queries.retain(|q| q.starts_with("A[]"));
+    }
     let refs: Vec<&str> = queries.iter().map(String::as_str).collect();
     let text = match export(net, &refs) {
         Ok(t) => t,
@@ -124,11 +128,12 @@ fn round_trip(net: &Network) -> Result<bool, String> {
             }
             disjuncts.push(format!("({})", conj.join(" and ")));
         }
+        // What `tck-reach` answers: a path from some initial state.
         let reach = if disjuncts.is_empty() {
             false
         } else {
-            let text = format!("E<> ({})", disjuncts.join(" or "));
-            answers(back, &[text]).map_err(|e| e.to_string())?.1[0]
+            let text = format!("A[] not ({})", disjuncts.join(" or "));
+            !answers(back, &[text]).map_err(|e| e.to_string())?.1[0]
         };
         let holds = if q.starts_with("A[]") { !reach } else { reach };
         if holds != original.1[i] {
@@ -353,17 +358,7 @@ fn unsupported_constructs_name_their_line() {
             14,
             "while",
         ),
-        (
-            "edge:P:l0:l1:a{do: x = y}\n",
-            14,
-            "clock from another clock",
-        ),
-        (
-            "edge:P:l0:l1:a{do: x = y + 1}\n",
-            14,
-            "clock from another clock",
-        ),
-        ("location:P:l2{initial:}\n", 14, "second initial"),
+        ("edge:P:l0:l1:a{do: x = -1 + y}\n", 14, "negative offset"),
         (
             "\nedge:Q:l0:l0:b{provided: i == 1}\nsync:P@a:Q@b?\n",
             15,
@@ -494,4 +489,135 @@ fn attributes_may_run_over_several_lines() {
         "{HEADER}edge:P:l0:l1:a{{provided: i == 0 &&\n j == 1}}\n"
     ));
     assert_eq!(line_of(&e), 15, "{e}");
+}
+
+/// Imports `text` (a whole file), failing the test on an error.
+fn imported(text: &str) -> Network {
+    import(text)
+        .unwrap_or_else(|e| panic!("{e}\n{text}"))
+        .network
+}
+
+#[test]
+fn clock_copies_read_the_source_clock() {
+    // Both clocks run together until `x` is reset at 2..=5; `l1` is
+    // committed, so `x = 2 + y` runs at once: `x` is `y + 2` in `l2`.
+    let net = imported(
+        "system:copy_sum\nevent:a\nevent:b\nclock:1:x\nclock:1:y\nprocess:P\n\
+         location:P:l0{initial: : invariant: x <= 5}\nlocation:P:l1{committed:}\n\
+         location:P:l2\nedge:P:l0:l1:a{provided: x >= 2 : do: x = 0}\n\
+         edge:P:l1:l2:b{do: x = 2 + y}\n",
+    );
+    expect(
+        &net,
+        &[
+            ("E<> (P.l2 and x == 4)", true),
+            ("E<> (P.l2 and x <= 3)", false),
+            ("A[] (P.l2 imply x >= 4)", true),
+            ("E<> (P.l2 and y == 2 and x == 4)", true),
+            ("E<> (P.l2 and y == 3 and x == 4)", false),
+            ("E<> (P.l2 and y == 5 and x == 7)", true),
+            ("E<> (P.l2 and y == 6 and x == 7)", false),
+        ],
+    );
+    // `x = y` with the sum written the other way round, and a plain copy.
+    let net = imported(
+        "system:copy\nevent:a\nclock:1:x\nclock:1:y\nprocess:P\n\
+         location:P:l0{initial:}\nlocation:P:l1\n\
+         edge:P:l0:l1:a{provided: x >= 1 : do: x = 0; y = x}\n\
+         edge:P:l1:l0:a{provided: x >= 3 : do: x = y + 1}\n",
+    );
+    expect(
+        &net,
+        &[
+            ("E<> (P.l1 and x == 3 and y == 3)", true),
+            ("E<> (P.l1 and x == 3 and y == 2)", false),
+            ("E<> (P.l0 and x == 4 and y == 3)", true),
+            ("E<> (P.l0 and x == 5 and y == 4)", true),
+            // Back in `l0`, `x` is `y + 1`: never 3 with `y` at 2.
+            ("E<> (P.l0 and x == 3 and y == 2)", false),
+        ],
+    );
+}
+
+#[test]
+fn a_copied_clock_keeps_its_value_above_its_own_cap() {
+    // `y` is compared with nothing, so alone it would be capped at 1; it
+    // shares `x`'s cap because `x = y` copies it, so `x` is 7 after the copy.
+    let net = imported(
+        "system:copy_caps\nevent:a\nclock:1:x\nclock:1:y\nprocess:P\n\
+         location:P:l0{initial: : invariant: x <= 7}\nlocation:P:l1\n\
+         edge:P:l0:l1:a{provided: x >= 7 : do: x = y}\n",
+    );
+    assert_eq!(net.clocks()[1].max_constant, 7);
+    expect(
+        &net,
+        &[
+            ("E<> (P.l1 and x == 7)", true),
+            ("A[] (P.l1 imply x >= 7)", true),
+            // A query constant raises both caps together.
+            ("E<> (P.l1 and y == 12 and x == 12)", true),
+        ],
+    );
+}
+
+#[test]
+fn a_negative_clock_offset_is_a_model_error() {
+    let net = imported(
+        "system:copy_neg\nevent:a\nint:1:-1:1:0:d\nclock:1:x\nclock:1:y\nprocess:P\n\
+         location:P:l0{initial:}\nlocation:P:l1\n\
+         edge:P:l0:l1:a{do: d = -1; x = d + y}\n",
+    );
+    let q = "E<> P.l1";
+    assert!(matches!(
+        ExplicitChecker::new(&net).unwrap().check(q),
+        Err(CheckError::Fault(_))
+    ));
+    assert!(matches!(
+        SymbolicChecker::new(&net).unwrap().check(q),
+        Err(CheckError::Fault(_))
+    ));
+}
+
+#[test]
+fn several_initial_locations_give_several_initial_states() {
+    // `P` starts in `l0` or `l1`, `Q` in `m0` or `m1`: four initial states;
+    // `P` then moves to `l2`, setting `i` to 1 or 2 after its start.
+    let text = "system:starts\nevent:a\nint:1:0:5:0:i\nprocess:P\n\
+         location:P:l0{initial:}\nlocation:P:l1{initial:}\nlocation:P:l2\n\
+         edge:P:l0:l2:a{do: i = 1}\nedge:P:l1:l2:a{do: i = 2}\n\
+         process:Q\nlocation:Q:m0{initial:}\nlocation:Q:m1{initial:}\n";
+    let net = imported(text);
+    assert_eq!(net.initial_state_count(), 4);
+    let n = expect(
+        &net,
+        &[
+            ("E<> P.l2", true),
+            // A query holds when it holds in every initial state.
+            ("E<> (P.l2 and i == 1)", false),
+            ("E<> (P.l2 and i == 1) or E<> (P.l2 and i == 2)", true),
+            ("A[] (P.l2 imply i >= 1)", true),
+            ("P.l0 or P.l1", true),
+            ("P.l0", false),
+            ("Q.m0", false),
+            ("A[] (Q.m0 or Q.m1)", true),
+            ("E<> (Q.m0 and P.l2 and i == 2)", false),
+        ],
+    );
+    // (l0 | l1 | l2 with i = 1 | l2 with i = 2) times (m0 | m1).
+    assert_eq!(n, BigUint::from(8u32));
+    // A counterexample starts in an initial state where the query fails.
+    let v = ExplicitChecker::new(&net)
+        .unwrap()
+        .check("E<> i == 1")
+        .unwrap();
+    assert!(!v.holds);
+    let v = SymbolicChecker::new(&net).unwrap().check("P.l0").unwrap();
+    assert!(!v.holds);
+    // TChecker writes both initial locations; UPPAAL has one per template.
+    assert_eq!(round_trip(&net), Ok(true));
+    let e = clocksmith_symbolic::format::uppaal::export(&net, &[]).unwrap_err();
+    assert!(e.to_string().contains("several initial locations"), "{e}");
+    let e = export(&net, &["E<> P.l2"]).unwrap_err();
+    assert!(e.to_string().contains("several initial states"), "{e}");
 }

@@ -900,7 +900,7 @@ fn random_networks_round_trip() {
             let locations: Vec<_> = n
                 .processes()
                 .iter()
-                .map(|p| (p.locations.len(), p.initial, p.edges.len()))
+                .map(|p| (p.locations.len(), p.initial.clone(), p.edges.len()))
                 .collect();
             (vars, clocks, locations)
         };

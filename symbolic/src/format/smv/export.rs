@@ -40,6 +40,8 @@ pub fn export(net: &Network, queries: &[&str]) -> Result<String, ExportError> {
             *cap = (*cap).max(k.saturating_add(1));
         }
     }
+    // Clocks joined by copies share one cap, as in the checkers.
+    let caps = net.unify_copy_caps(caps);
     let w = Writer::new(net, caps)?;
     let text = w.render(queries, &formulas)?;
     if text.len() > MAX_TEXT {
@@ -543,6 +545,17 @@ impl<'n> Writer<'n> {
                     let cap = self.caps[clock.index()];
                     env.clocks[clock.index()] = case(&format!("{v} > {cap}"), &cap.to_string(), &v);
                 }
+                Stmt::CopyClock {
+                    clock,
+                    source,
+                    offset,
+                } => {
+                    let (d, fd) = self.int(offset, env)?;
+                    *fault = or(fault, &and(path, &or(&fd, &format!("({d} < 0)"))));
+                    let v = format!("({} + {d})", env.clocks[source.index()]);
+                    let cap = self.caps[clock.index()];
+                    env.clocks[clock.index()] = case(&format!("{v} > {cap}"), &cap.to_string(), &v);
+                }
                 Stmt::If {
                     cond,
                     then,
@@ -766,7 +779,14 @@ impl<'n> Writer<'n> {
 
         let mut init = vec!["!err".to_string()];
         for (i, p) in net.processes().iter().enumerate() {
-            init.push(format!("l_{i} = {}", p.initial.index()));
+            // Several initial locations: several initial states, and a
+            // `SPEC` holds when it holds in all of them, as in clocksmith.
+            let at: Vec<String> = p
+                .initial
+                .iter()
+                .map(|l| format!("l_{i} = {}", l.index()))
+                .collect();
+            init.push(format!("({})", at.join(" | ")));
         }
         for (i, v) in net.vars().iter().enumerate() {
             // A parameter takes every value of its declared range initially:

@@ -413,7 +413,7 @@ impl Writer<'_> {
             let _ = writeln!(out, "\nprocess:{pn}");
             for (li, l) in proc.locations.iter().enumerate() {
                 let mut attrs = Vec::new();
-                if proc.initial.index() == li {
+                if proc.is_initial(LocationId(li as u32)) {
                     attrs.push("initial:".to_string());
                 }
                 match l.kind {
@@ -459,12 +459,17 @@ impl Writer<'_> {
                 );
             }
             for e in self.edges.iter().filter(|e| e.process == p) {
+                // A synchronisation that can never happen is written as an
+                // internal edge that can never fire (TChecker would take it
+                // alone): its clock constraints still count for the caps, so
+                // the imported model has the same states.
+                let never = e.sync.is_some_and(|(c, d)| {
+                    !live.contains(&(p, c, d)) && !(d == Direction::Send && alone.contains(&(p, c)))
+                });
                 let event = match e.sync {
                     None => "tau".to_string(),
                     Some((c, Direction::Send)) if alone.contains(&(p, c)) => "tau".to_string(),
-                    // A synchronisation that can never happen is left out:
-                    // TChecker would take it alone.
-                    Some((c, d)) if !live.contains(&(p, c, d)) => continue,
+                    Some(_) if never => "tau".to_string(),
                     Some((c, Direction::Send)) => format!("{}_snd", names.channels[c.index()]),
                     Some((c, Direction::Receive)) => format!("{}_rcv", names.channels[c.index()]),
                 };
@@ -473,6 +478,10 @@ impl Writer<'_> {
                 update.extend(e.update.iter().cloned());
                 for conj in &e.guard {
                     let mut attrs = Vec::new();
+                    let mut conj = conj.clone();
+                    if never {
+                        conj.insert(0, "1==0".to_string());
+                    }
                     if !conj.is_empty() {
                         attrs.push(format!("provided:{}", conj.join(" && ")));
                     }
@@ -688,6 +697,10 @@ fn effects(net: &Network, stmts: &[Stmt], reads: &mut BTreeSet<Item>, writes: &m
                 LValue::Local(_) => {}
             },
             Stmt::Reset { clock, .. } => {
+                writes.insert(Item::Clock(*clock));
+            }
+            Stmt::CopyClock { clock, source, .. } => {
+                reads.insert(Item::Clock(*source));
                 writes.insert(Item::Clock(*clock));
             }
             Stmt::If {
@@ -968,6 +981,21 @@ impl Render<'_, '_> {
                         self.term(value)?
                     ));
                 }
+                Stmt::CopyClock {
+                    clock,
+                    source,
+                    offset,
+                } => {
+                    let (x, y) = (
+                        &self.w.names.clocks[clock.index()],
+                        &self.w.names.clocks[source.index()],
+                    );
+                    // TChecker's sum is written integer term first: `x=d+y`.
+                    out.push(match offset {
+                        Expr::Const(0) => format!("{x}={y}"),
+                        d => format!("{x}={}+{y}", self.term(d)?),
+                    });
+                }
                 Stmt::If {
                     cond,
                     then,
@@ -1038,6 +1066,15 @@ fn query_labels(net: &Network, queries: &[&str]) -> Result<Vec<QueryLabels>, Exp
             .map_err(|e| bad(&e.to_string()))?
             .normalized();
         let (negate, p) = match parsed {
+            // `tck-reach` asks for a path from some initial state; `E<> p`
+            // asks for one from every initial state.
+            ast::Query::Ef(_) if net.initial_state_count() > 1 => {
+                return Err(bad(
+                    "with several initial states, `E<> p` asks that `p` be reachable from \
+                     each of them, and `tck-reach` answers whether it is reachable from some \
+                     (`A[] p` is exported)",
+                ))
+            }
             ast::Query::Ef(p) => (false, *p),
             ast::Query::Ag(p) => (true, *p),
             _ => {

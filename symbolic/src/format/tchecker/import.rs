@@ -461,29 +461,21 @@ impl Reader {
         let mut labels: BTreeMap<String, (usize, Vec<String>)> = BTreeMap::new();
         for (pi, p) in self.processes.iter().enumerate() {
             let a = self.builder.automaton(&p.name);
-            let initials: Vec<&LocationDecl> = p.locations.iter().filter(|l| l.initial).collect();
-            match initials.as_slice() {
-                [] => {
-                    return Err(model_error(
-                        p.line,
-                        ModelError::NoInitialLocation {
-                            template: p.name.clone(),
-                        },
-                    ))
-                }
-                [_] => {}
-                [_, second, ..] => {
-                    return Err(unsupported(
-                        second.line,
-                        "a second initial location",
-                        "clocksmith's processes start in one location",
-                    ))
-                }
-            }
-            for l in &p.locations {
+            // Several initial locations give several initial states.
+            let Some(first) = p.locations.iter().position(|l| l.initial) else {
+                return Err(model_error(
+                    p.line,
+                    ModelError::NoInitialLocation {
+                        template: p.name.clone(),
+                    },
+                ));
+            };
+            for (li, l) in p.locations.iter().enumerate() {
                 let spec = a.location(&l.name);
-                if l.initial {
+                if li == first {
                     spec.initial();
+                } else if l.initial {
+                    spec.also_initial();
                 }
                 if l.committed {
                     spec.committed();
@@ -839,21 +831,35 @@ impl Reader {
                     let value_text = value_pair.as_str().to_string();
                     let target = self.primary(target_pair, locals)?;
                     let value = self.expr(value_pair, locals)?;
-                    let target = match target {
-                        Typed::Int(t) => t,
-                        Typed::Clock(c) => {
-                            if matches!(value, Typed::Clock(_) | Typed::ClockSum) {
+                    let (target, value) = match (target, value) {
+                        (Typed::Int(t), value) => (t, value.into_int(line, &value_text)?),
+                        // Clock copies `x = y` and `x = d + y` (clocksmith's `CopyClock`).
+                        (Typed::Clock(c), Typed::Clock(y)) => {
+                            (ast::Expr::name(c), ast::Expr::name(y))
+                        }
+                        (Typed::Clock(c), Typed::ClockSum(y, d)) => {
+                            let negative = match &d {
+                                ast::Expr::Int(k) => *k < 0,
+                                ast::Expr::Unary(UnOp::Neg, k) => {
+                                    matches!(**k, ast::Expr::Int(k) if k > 0)
+                                }
+                                _ => false,
+                            };
+                            if negative {
                                 return Err(unsupported(
                                     line,
-                                    "assigning a clock from another clock",
-                                    "clocksmith resets clocks to integers only",
+                                    "a clock copy with a negative offset",
+                                    "clocksmith copies `x = d + y` with `d >= 0` only (a capped \
+                                     `y` minus a constant is not known)",
                                 ));
                             }
-                            ast::Expr::name(c)
+                            (ast::Expr::name(c), ast::Expr::name(y).binary(BinOp::Add, d))
+                        }
+                        (Typed::Clock(c), value) => {
+                            (ast::Expr::name(c), value.into_int(line, &value_text)?)
                         }
                         _ => unreachable!("an lvalue is a variable or a clock"),
                     };
-                    let value = value.into_int(line, &value_text)?;
                     out.push(ast::Stmt::Assign {
                         target,
                         op: ast::AssignOp::Set,
@@ -903,8 +909,9 @@ enum Typed {
     Clock(String),
     /// A difference of clocks (only to be rejected, with its reason).
     ClockDiff,
-    /// A clock plus a term (TChecker's `x = y + d`; only to be rejected).
-    ClockSum,
+    /// A clock plus an integer term (TChecker's `d + y`, also read as
+    /// `y + d`): the value of a clock copy `x = d + y`, nothing else.
+    ClockSum(String, ast::Expr),
 }
 
 impl Typed {
@@ -1076,7 +1083,11 @@ fn combine(op: &Pair<Rule>, lhs: Typed, rhs: Typed) -> Result<Typed, ImportError
         op => match (lhs, rhs) {
             (Typed::Int(a), Typed::Int(b)) => Typed::Int(a.binary(op, b)),
             (Typed::Clock(_), Typed::Clock(_)) if op == BinOp::Sub => Typed::ClockDiff,
-            (Typed::Clock(_), Typed::Int(_)) if op == BinOp::Add => Typed::ClockSum,
+            (Typed::Clock(y), Typed::Int(d)) | (Typed::Int(d), Typed::Clock(y))
+                if op == BinOp::Add =>
+            {
+                Typed::ClockSum(y, d)
+            }
             (Typed::Clock(x), _) | (_, Typed::Clock(x)) => {
                 return Err(model_error(line, clock_as_int(&x)))
             }

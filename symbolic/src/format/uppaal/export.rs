@@ -665,6 +665,14 @@ impl Writer<'_> {
                     )
                     .ok();
                 }
+                Stmt::CopyClock { clock, source, .. } => {
+                    return Err(unsupported(format!(
+                        "the clock copy `{} = {} + ...`: the UPPAAL export writes clock \
+                         resets to integer values only",
+                        self.names.clocks[clock.index()],
+                        self.names.clocks[source.index()]
+                    )));
+                }
                 Stmt::If {
                     cond,
                     then,
@@ -971,7 +979,23 @@ impl Writer<'_> {
             }
             body.push_str("\t\t</location>\n");
         }
-        writeln!(body, "\t\t<init ref=\"id{}_{}\"/>", pid.0, p.initial.0).ok();
+        if let [_, second, ..] = p.initial[..] {
+            return Err(unsupported(format!(
+                "the process {} has several initial locations (`{}` and `{}`); UPPAAL's \
+                 templates have one (a committed location choosing among them would add \
+                 a state and a step to every run)",
+                p.name,
+                p.location(p.first_initial()).name,
+                p.location(second).name
+            )));
+        }
+        writeln!(
+            body,
+            "\t\t<init ref=\"id{}_{}\"/>",
+            pid.0,
+            p.first_initial().0
+        )
+        .ok();
         for (k, e) in p.edges.iter().enumerate() {
             let what = format!(
                 "edge {k} of {} ({} -> {})",

@@ -1,5 +1,6 @@
 //! Clock caps: each clock's `max_constant`, the largest constant it is
-//! compared with (a clock's values are capped one above it).
+//! compared with (a clock's values are capped one above it), the same for
+//! clocks joined by copies `x = y + d`.
 
 use crate::model::error::ModelError;
 use crate::model::{Expr, Interval, Network};
@@ -78,6 +79,8 @@ pub(super) fn compute_clock_caps(net: &mut Network) -> Result<(), ModelError> {
         }
         res?;
     }
+    // Clocks joined by copies share one cap (see `Network::unify_copy_caps`).
+    let caps = net.unify_copy_caps(caps);
     for (c, cap) in net.clocks.iter_mut().zip(caps) {
         c.max_constant = cap.max(0);
     }

@@ -358,12 +358,16 @@ pub(super) fn skeleton(
             template: t.name.clone(),
         });
     };
+    let initial = (0..t.locations.len())
+        .filter(|&i| i == init || t.locations[i].also_initial)
+        .map(|i| LocationId(i as u32))
+        .collect();
     Ok(Process {
         name: name.to_string(),
         template: t.name.clone(),
         args: args.to_vec(),
         locations,
-        initial: LocationId(init as u32),
+        initial,
         edges: Vec::new(),
     })
 }

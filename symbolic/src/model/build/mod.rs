@@ -322,6 +322,7 @@ pub struct LocationSpec {
     name: String,
     kind: LocationKind,
     initial: bool,
+    also_initial: bool,
     invariant: Option<ExprSource>,
 }
 
@@ -329,6 +330,13 @@ impl LocationSpec {
     /// Marks it as the initial location.
     pub fn initial(&mut self) -> &mut Self {
         self.initial = true;
+        self
+    }
+    /// Marks it as one more initial location, besides the one marked
+    /// [`initial`](Self::initial): the process starts in any of them, so
+    /// the network has one initial state per choice (as TChecker allows).
+    pub fn also_initial(&mut self) -> &mut Self {
+        self.also_initial = true;
         self
     }
     /// Marks it urgent.
@@ -426,6 +434,7 @@ impl TemplateBuilder {
             name: name.into(),
             kind: LocationKind::Normal,
             initial: false,
+            also_initial: false,
             invariant: None,
         });
         let last = self.locations.len() - 1;
