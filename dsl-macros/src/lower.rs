@@ -204,7 +204,7 @@ impl Lower<'_> {
             Decl::Clock(_) => quote!(clock(#n)),
             Decl::Chan(c) => {
                 let (broadcast, urgent) = (c.kind.broadcast, c.kind.urgent);
-                let kind = quote!(#p::ChannelKind { broadcast: #broadcast, urgent: #urgent });
+                let kind = quote!(#p::ChannelKind { broadcast: #broadcast, urgent: #urgent, rendezvous: false });
                 match &c.len {
                     None => quote!(channel(#n, #kind)),
                     Some(len) => {

@@ -223,6 +223,12 @@ pub struct ChannelKind {
     pub broadcast: bool,
     /// An urgent channel: time cannot pass while a synchronisation on it is enabled.
     pub urgent: bool,
+    /// A rendezvous channel (TChecker's sync vectors of three or more
+    /// processes): one sender and one receiving edge of *every* other
+    /// process that may receive on it ([`Network::may_receive`]) move at
+    /// once; while one of them has no ready receiving edge, the sender
+    /// cannot send. `broadcast` is then ignored.
+    pub rendezvous: bool,
 }
 
 impl ChannelKind {
@@ -230,21 +236,31 @@ impl ChannelKind {
     pub const BINARY: ChannelKind = ChannelKind {
         broadcast: false,
         urgent: false,
+        rendezvous: false,
     };
     /// A broadcast, non-urgent channel.
     pub const BROADCAST: ChannelKind = ChannelKind {
         broadcast: true,
         urgent: false,
+        rendezvous: false,
     };
     /// A binary urgent channel.
     pub const URGENT: ChannelKind = ChannelKind {
         broadcast: false,
         urgent: true,
+        rendezvous: false,
     };
     /// A broadcast urgent channel.
     pub const URGENT_BROADCAST: ChannelKind = ChannelKind {
         broadcast: true,
         urgent: true,
+        rendezvous: false,
+    };
+    /// A rendezvous, non-urgent channel.
+    pub const RENDEZVOUS: ChannelKind = ChannelKind {
+        broadcast: false,
+        urgent: false,
+        rendezvous: true,
     };
 }
 
@@ -792,6 +808,26 @@ impl Network {
             .iter()
             .position(|v| v.name == name)
             .map(|i| VarId(i as u32))
+    }
+    /// Whether process `p` has an edge that may receive on channel `c`:
+    /// one receiving on `c` itself or on an element of the channel array
+    /// holding `c` (whatever its index). These processes take part in every
+    /// synchronisation on a rendezvous channel `c` (but the sender).
+    pub fn may_receive(&self, p: ProcessId, c: ChannelId) -> bool {
+        let in_array = |a: ChannelArrayId| {
+            let arr = self.channel_array(a);
+            (arr.first.0..arr.first.0 + arr.len).contains(&c.0)
+        };
+        self.process(p).edges.iter().any(|e| match &e.sync {
+            Some(Sync {
+                channel,
+                direction: Direction::Receive,
+            }) => match channel {
+                ChannelRef::Fixed(d) => *d == c,
+                ChannelRef::Indexed { array, .. } => in_array(*array),
+            },
+            _ => false,
+        })
     }
     /// The clock named `name` (qualified, as in [`Clock::name`]).
     pub fn clock_named(&self, name: &str) -> Option<ClockId> {

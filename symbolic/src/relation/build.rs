@@ -254,7 +254,7 @@ pub(super) fn build_clustered(
         if senders.is_empty() {
             continue;
         }
-        if !chan.kind.broadcast {
+        if !chan.kind.broadcast && !chan.kind.rendezvous {
             for (s, sc) in &senders {
                 for (r, rc) in &receivers {
                     if s.participant.process == r.participant.process {
@@ -267,31 +267,38 @@ pub(super) fn build_clustered(
             continue;
         }
         for (s, sc) in &senders {
-            // Per other process: the ways it takes part ("none" first).
+            // Per other process: the ways it takes part ("none" first, for
+            // a broadcast; a rendezvous needs every process that may receive).
             let mut options: Vec<Vec<(Option<&EdgeInstance>, Bdd)>> = Vec::new();
             for q in net.process_ids() {
                 if q == s.participant.process {
+                    continue;
+                }
+                if chan.kind.rendezvous && !net.may_receive(q, c) {
                     continue;
                 }
                 let mine: Vec<&(&EdgeInstance, &Bdd)> = receivers
                     .iter()
                     .filter(|(r, _)| r.participant.process == q)
                     .collect();
-                if mine.is_empty() {
+                if mine.is_empty() && !chan.kind.rendezvous {
                     continue;
                 }
-                let mut any = m.ff();
-                for (_, rc) in &mine {
-                    any = m.or(&any, rc)?;
+                let mut opts = Vec::new();
+                if !chan.kind.rendezvous {
+                    let mut any = m.ff();
+                    for (_, rc) in &mine {
+                        any = m.or(&any, rc)?;
+                    }
+                    opts.push((None, m.not(&any)?));
                 }
-                let mut opts = vec![(None, m.not(&any)?)];
                 opts.extend(mine.iter().map(|(r, rc)| (Some(*r), (*rc).clone())));
                 options.push(opts);
             }
             let count: u128 = options.iter().map(|o| o.len() as u128).product();
             if count > MAX_COMBINATIONS {
                 return Err(EncodeError::TooManyPartitions {
-                    what: format!("broadcast channel {}", chan.name),
+                    what: format!("broadcast or rendezvous channel {}", chan.name),
                     count,
                     limit: MAX_COMBINATIONS,
                 });

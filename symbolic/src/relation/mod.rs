@@ -14,6 +14,9 @@
 //!   other process, of one of its receiving edge instances *or none*; the
 //!   choice "none" is guarded by "no receiving edge of that process is ready",
 //!   which is the rule that a process that can receive must;
+//! - one per rendezvous channel, sending edge instance, and choice, for
+//!   every other process that may receive on the channel, of one of its
+//!   receiving edge instances (no "none": all take part);
 //! - one for the tick.
 //!
 //! Edge instances on channel arrays are split by the channel element their

@@ -24,7 +24,14 @@
 //! - a ready `c!` edge of p on a broadcast channel forms broadcast
 //!   transitions together with, for every other process that has ready `c?`
 //!   edges on `c`, exactly one of them (one transition per combination; a
-//!   process with no ready `c?` edge does not take part).
+//!   process with no ready `c?` edge does not take part);
+//! - a ready `c!` edge of p on a rendezvous channel forms rendezvous
+//!   transitions together with exactly one ready `c?` edge of every other
+//!   process that may receive on `c` (has an edge receiving on `c`, or on
+//!   the channel array holding it): one transition per combination, and
+//!   none while one of those processes has no ready `c?` edge. All move at
+//!   once, as in a binary synchronisation (TChecker's sync vectors of three
+//!   or more processes).
 //!
 //! While some process is in a committed location, only transitions with a
 //! participant in a committed location are kept. The updates of a kept

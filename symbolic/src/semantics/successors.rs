@@ -148,6 +148,17 @@ impl<'n> Semantics<'n> {
     /// [`Semantics::initial`] without parameters and with one initial
     /// location per process.
     pub fn initial_states(&self) -> Vec<State> {
+        self.net
+            .valuations()
+            .iter()
+            .flat_map(|v| self.initial_states_at(v))
+            .collect()
+    }
+
+    /// The initial states of valuation `v` (as [`Semantics::initial_at`]):
+    /// one per choice of an initial location for each process, in the
+    /// order of [`Semantics::initial_states`].
+    pub fn initial_states_at(&self, v: &crate::model::Valuation) -> Vec<State> {
         let mut choices: Vec<Vec<LocationId>> = vec![Vec::new()];
         for p in self.net.processes() {
             choices = choices
@@ -161,17 +172,14 @@ impl<'n> Semantics<'n> {
                 })
                 .collect();
         }
-        let mut out = Vec::new();
-        for v in self.net.valuations() {
-            let s = self.initial_at(&v);
-            for locations in &choices {
-                out.push(State {
-                    locations: locations.clone(),
-                    ..s.clone()
-                });
-            }
-        }
-        out
+        let s = self.initial_at(v);
+        choices
+            .into_iter()
+            .map(|locations| State {
+                locations,
+                ..s.clone()
+            })
+            .collect()
     }
 
     /// Whether `s` is an initial state: [`Semantics::initial`] except that
@@ -427,7 +435,9 @@ impl<'n> Semantics<'n> {
     /// From the ready edges: each internal edge alone; each binary `c!` with
     /// each `c?` of another process; each broadcast `c!` with, for every
     /// other process having ready `c?` edges, one of them (all
-    /// combinations, receivers in process order). While a process is
+    /// combinations, receivers in process order); each rendezvous `c!`
+    /// with one ready `c?` of every other process that may receive on `c`
+    /// (all combinations; none if one of them has no ready `c?`). While a process is
     /// committed only transitions with a committed participant are kept.
     /// A kept transition runs its updates in order (sender first) on a copy
     /// of `s`, moves its participants, and exists only if every invariant
@@ -467,11 +477,19 @@ impl<'n> Semantics<'n> {
                         })
                     };
                     let others = self.net.process_ids().filter(|&q| q != sender);
-                    if self.net.channel(c).kind.broadcast {
+                    let kind = self.net.channel(c).kind;
+                    if kind.rendezvous || kind.broadcast {
+                        // Broadcast: every process with a ready receiving
+                        // edge; rendezvous: every process that may receive,
+                        // each with a ready receiving edge, or no transition.
                         let groups: Vec<Vec<&Ready>> = others
+                            .filter(|&q| !kind.rendezvous || self.net.may_receive(q, c))
                             .map(|q| receivers(q).collect::<Vec<_>>())
-                            .filter(|g| !g.is_empty())
+                            .filter(|g| kind.rendezvous || !g.is_empty())
                             .collect();
+                        if groups.iter().any(|g| g.is_empty()) {
+                            continue;
+                        }
                         let mut pick = vec![0usize; groups.len()];
                         loop {
                             let mut parts = vec![r.participant.clone()];

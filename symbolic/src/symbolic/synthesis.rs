@@ -86,7 +86,9 @@ impl SymbolicChecker {
             let sem = Semantics::new(net);
             let mut init = m.ff();
             for v in valuations {
-                init = m.or(&init, &enc.state_bdd(&sem.initial_at(v))?)?;
+                for s in sem.initial_states_at(v) {
+                    init = m.or(&init, &enc.state_bdd(&s)?)?;
+                }
             }
             let init = StateSet::from_bdd(init);
             let search = Search {
@@ -180,14 +182,10 @@ impl SymbolicChecker {
         let (m, sem) = (&model.enc.manager, Semantics::new(&self.net));
         let bdd = |e: crate::bdd::BddError| CheckError::Internal(e.to_string());
         let inside = m.and(&model.rel.initial, sat.bdd()).map_err(bdd)?;
-        let valuations = self.net.valuations();
-        // `initial_states` lists each valuation's states together.
-        let starts = sem.initial_states();
-        let per = (starts.len() / valuations.len().max(1)).max(1);
         let mut out = Vec::new();
-        for (v, states) in valuations.into_iter().zip(starts.chunks(per)) {
+        for v in self.net.valuations() {
             let mut all = true;
-            for s in states {
+            for s in &sem.initial_states_at(&v) {
                 let init = model.enc.state_bdd(s).map_err(bdd)?;
                 all &= !m.and(&init, &inside).map_err(bdd)?.is_false();
             }

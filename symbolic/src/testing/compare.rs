@@ -669,7 +669,8 @@ pub fn check_trace(
                     }
                 }
                 if let Some(ch) = channel {
-                    if !net.channel(*ch).kind.broadcast && participants.len() != 2 {
+                    let kind = net.channel(*ch).kind;
+                    if !kind.broadcast && !kind.rendezvous && participants.len() != 2 {
                         return Err(format!(
                             "step {step}: a binary synchronisation with {} participants",
                             participants.len()

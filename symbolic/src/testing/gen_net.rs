@@ -27,6 +27,9 @@ pub(crate) struct Gen<'r> {
     pub(crate) rng: &'r mut StdRng,
     /// Whether risky (possibly faulting) statements may be generated.
     pub(crate) risky: bool,
+    /// Whether clock copies, several initial locations and rendezvous
+    /// channels may be generated ([`GenConfig::beyond_uppaal`]).
+    pub(crate) beyond_uppaal: bool,
 }
 
 impl Gen<'_> {
@@ -522,7 +525,7 @@ impl Gen<'_> {
                 };
                 vec![assign(b, AssignOp::Set, value)]
             }
-            3 if self.chance(0.2) => {
+            3 if self.beyond_uppaal && self.chance(0.2) => {
                 // A clock copy `x = y + d` (a negative `d` is a fault).
                 let (c, from) = (name(&self.pick(&s.clocks)), name(&self.pick(&s.clocks)));
                 let value = match self.int(0, 3) {
@@ -628,7 +631,11 @@ const INT_RANGES: [(i64, i64); 5] = [(0, 3), (-2, 2), (0, 2), (0, 1), (1, 3)];
 /// Generates a random network (see the module docs of [`crate::testing`]).
 pub fn gen_network(rng: &mut StdRng, config: &GenConfig) -> NetDesc {
     let risky = rng.random_bool(config.fault_probability.clamp(0.0, 1.0));
-    let mut g = Gen { rng, risky };
+    let mut g = Gen {
+        rng,
+        risky,
+        beyond_uppaal: config.beyond_uppaal,
+    };
     let mut net = NetDesc::default();
 
     // Processes: 1–3, possibly two or three instances of a template `P(pid)`.
@@ -806,7 +813,11 @@ pub fn gen_network(rng: &mut StdRng, config: &GenConfig) -> NetDesc {
         ("bc", ChannelKind::BROADCAST, 0.4),
         ("uc", ChannelKind::URGENT, 0.3),
         ("ubc", ChannelKind::URGENT_BROADCAST, 0.15),
+        ("rc", ChannelKind::RENDEZVOUS, 0.2),
     ] {
+        if kind.rendezvous && !g.beyond_uppaal {
+            continue;
+        }
         if g.chance(p) {
             net.decls.push(DeclDesc::Channel {
                 name: name.into(),
@@ -893,7 +904,14 @@ pub fn gen_network(rng: &mut StdRng, config: &GenConfig) -> NetDesc {
     if !channels.is_empty() {
         for _ in 0..g.int(1, 3) {
             let (ch, kind, len) = g.pick(&channels);
-            let receivers = if kind.broadcast { g.int(0, 2) } else { 1 };
+            // A rendezvous of two or three (every process with a `rc?` edge).
+            let receivers = if kind.rendezvous {
+                g.int(1, 2)
+            } else if kind.broadcast {
+                g.int(0, 2)
+            } else {
+                1
+            };
             let sender = g.int(0, drafts.len() as i64 - 1) as usize;
             let mut parties = vec![(sender, Direction::Send)];
             for _ in 0..receivers {
@@ -1048,7 +1066,7 @@ fn locations(g: &mut Gen<'_>, s: &Scope, t: &mut TemplateDesc) {
             LocationKind::Committed,
         ][g.weighted(weights)];
         // Now and then a second initial location (several initial states).
-        l.also_initial = i > 0 && g.chance(0.06);
+        l.also_initial = i > 0 && g.beyond_uppaal && g.chance(0.03);
         if s.clocks.is_empty() || !g.chance(0.45) {
             continue;
         }

@@ -290,6 +290,11 @@ pub struct GenConfig {
     /// invariants, clock bounds, updates and queries). Off by default, so
     /// that the seeds of the other campaigns keep their cases.
     pub parameters: bool,
+    /// Whether networks may use what TChecker can say and UPPAAL cannot:
+    /// clock copies `x = y + d`, several initial locations, rendezvous
+    /// channels. On by default; off, the generator draws exactly the
+    /// networks it drew before it knew them (for UPPAAL round trips).
+    pub beyond_uppaal: bool,
 }
 
 impl Default for GenConfig {
@@ -300,6 +305,7 @@ impl Default for GenConfig {
             queries: 4,
             query_depth: 3,
             parameters: false,
+            beyond_uppaal: true,
         }
     }
 }

@@ -210,6 +210,9 @@ fn write_query(out: &mut String, q: &Query) {
 }
 
 fn kind_text(k: ChannelKind) -> &'static str {
+    if k.rendezvous {
+        return "ChannelKind::RENDEZVOUS";
+    }
     match (k.broadcast, k.urgent) {
         (false, false) => "ChannelKind::BINARY",
         (true, false) => "ChannelKind::BROADCAST",

@@ -217,9 +217,16 @@ fn generated_cases_use_every_feature() {
     .iter()
     .map(|s| s.to_string())
     .collect();
-    for kind in ["BINARY", "BROADCAST", "URGENT", "URGENT_BROADCAST"] {
+    for kind in [
+        "BINARY",
+        "BROADCAST",
+        "URGENT",
+        "URGENT_BROADCAST",
+        "RENDEZVOUS",
+    ] {
         let k = match kind {
             "BINARY" => crate::model::ChannelKind::BINARY,
+            "RENDEZVOUS" => crate::model::ChannelKind::RENDEZVOUS,
             "BROADCAST" => crate::model::ChannelKind::BROADCAST,
             "URGENT" => crate::model::ChannelKind::URGENT,
             _ => crate::model::ChannelKind::URGENT_BROADCAST,

@@ -349,9 +349,8 @@ fn malformed_input_is_a_syntax_error_with_its_line() {
 #[test]
 fn unsupported_constructs_name_their_line() {
     for (tail, line, construct) in [
-        ("sync:P@a:Q@a:R@a\n", 14, "more than two strong"),
         ("sync:P@a?:Q@a?\n", 14, "weak constraints only"),
-        ("sync:P@a:Q@a:R@b?\n", 14, "more than two strong"),
+        ("sync:P@a:Q@a:R@b?\n", 14, "strong constraints and weak"),
         ("edge:P:l0:l1:a{provided: x - y <= 1}\n", 14, "diagonal"),
         (
             "edge:P:l0:l1:a{do: while i < 3 do i = i + 1 end}\n",
@@ -620,4 +619,50 @@ fn several_initial_locations_give_several_initial_states() {
     assert!(e.to_string().contains("several initial locations"), "{e}");
     let e = export(&net, &["E<> P.l2"]).unwrap_err();
     assert!(e.to_string().contains("several initial states"), "{e}");
+}
+
+/// Three processes meeting on `a`: `R` must first take its internal `b`.
+/// Updates run in process order (`n` = 1, then 12, then 123).
+fn rendezvous_text(q_guard: &str) -> String {
+    format!(
+        "system:meet\nevent:a\nevent:b\nint:1:0:999:0:n\n\
+         process:P\nlocation:P:p0{{initial:}}\nlocation:P:p1\n\
+         edge:P:p0:p1:a{{do: n = 1}}\n\
+         process:Q\nlocation:Q:q0{{initial:}}\nlocation:Q:q1\n\
+         edge:Q:q0:q1:a{{provided: {q_guard} : do: n = 10*n + 2}}\n\
+         process:R\nlocation:R:r0{{initial:}}\nlocation:R:r1\nlocation:R:r2\n\
+         edge:R:r0:r1:b\nedge:R:r1:r2:a{{do: n = 10*n + 3}}\n\
+         sync:P@a:Q@a:R@a\n"
+    )
+}
+
+#[test]
+fn sync_vectors_of_three_move_all_at_once() {
+    let net = imported(&rendezvous_text("n == 0"));
+    let n = expect(
+        &net,
+        &[
+            ("E<> (P.p1 and Q.q1 and R.r2 and n == 123)", true),
+            ("A[] (P.p1 imply (Q.q1 and R.r2))", true),
+            ("A[] (P.p0 imply (Q.q0 and n == 0))", true),
+            // Nobody moves before `R` is ready, and no step is half done.
+            ("E<> (P.p1 and R.r0)", false),
+            ("E<> (n == 1 or n == 12)", false),
+            ("E<> deadlock", true),
+        ],
+    );
+    // (p0, q0, r0), (p0, q0, r1), (p1, q1, r2): no intermediate state.
+    assert_eq!(n, BigUint::from(3u32));
+    assert_eq!(round_trip(&net), Ok(true));
+    let text = export(&net, &[]).expect("exports");
+    assert!(
+        text.contains("sync:P@sync1_snd:Q@sync1_rcv:R@sync1_rcv"),
+        "{text}"
+    );
+    let e = clocksmith_symbolic::format::uppaal::export(&net, &[]).unwrap_err();
+    assert!(e.to_string().contains("rendezvous"), "{e}");
+    // One participant whose guard is false blocks the others.
+    let net = imported(&rendezvous_text("n == 5"));
+    let n = expect(&net, &[("E<> P.p1", false), ("E<> R.r1", true)]);
+    assert_eq!(n, BigUint::from(2u32));
 }

@@ -866,7 +866,12 @@ fn random_networks_round_trip() {
     use clocksmith_symbolic::ctl::Formula;
     use clocksmith_symbolic::format::ExportError;
     use clocksmith_symbolic::testing::{gen_case, GenConfig};
-    let config = GenConfig::without_faults();
+    // Without clock copies, several initial locations and rendezvous,
+    // which UPPAAL cannot say.
+    let config = GenConfig {
+        beyond_uppaal: false,
+        ..GenConfig::without_faults()
+    };
     let (mut exported, mut refused) = (0, 0);
     for seed in 0..250 {
         let case = gen_case(seed, &config);
@@ -876,8 +881,14 @@ fn random_networks_round_trip() {
             Err(ExportError::Unsupported { what, .. }) => {
                 // Clock constraints outside conjuncts, `!=` or lower bounds
                 // on clocks where UPPAAL forbids them, clock guards on urgent
-                // channels: the generator makes them, UPPAAL has no syntax.
-                assert!(what.contains("clock"), "seed {seed}: {what}");
+                // channels, clock copies, several initial locations,
+                // rendezvous: the generator makes them, UPPAAL has no syntax.
+                assert!(
+                    what.contains("clock")
+                        || what.contains("several initial locations")
+                        || what.contains("rendezvous"),
+                    "seed {seed}: {what}"
+                );
                 refused += 1;
                 continue;
             }

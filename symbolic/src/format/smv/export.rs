@@ -258,7 +258,35 @@ impl<'n> Writer<'n> {
                     };
                     let others: Vec<ProcessId> =
                         net.process_ids().filter(|&q| q != u.process).collect();
-                    if net.channel(c).kind.broadcast {
+                    if net.channel(c).kind.rendezvous {
+                        // Every other process that may receive takes part.
+                        let mut combos: Vec<Vec<usize>> = vec![vec![i]];
+                        for &q in others.iter().filter(|&&q| net.may_receive(q, c)) {
+                            let rs = receivers(q);
+                            let mut next = Vec::new();
+                            for parts in &combos {
+                                for &r in &rs {
+                                    let mut p = parts.clone();
+                                    p.push(r);
+                                    next.push(p);
+                                }
+                            }
+                            combos = next;
+                            if combos.len() > MAX_TRANSITIONS {
+                                return Err(unsupported(format!(
+                                    "the rendezvous `{}`: too many sender/receiver combinations",
+                                    net.channel(c).name
+                                )));
+                            }
+                        }
+                        for parts in combos {
+                            self.transitions.push(Transition {
+                                parts,
+                                channel: Some(c),
+                                absent: Vec::new(),
+                            });
+                        }
+                    } else if net.channel(c).kind.broadcast {
                         // Per other process: one of its receiving edges, or none.
                         let mut combos: Vec<(Vec<usize>, Vec<ProcessId>)> =
                             vec![(vec![i], Vec::new())];

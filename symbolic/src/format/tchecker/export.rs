@@ -374,8 +374,21 @@ impl Writer<'_> {
         for (&c, ss) in &senders {
             let empty = BTreeSet::new();
             let rs = receivers.get(&c).unwrap_or(&empty);
-            let broadcast = net.channel(c).kind.broadcast;
+            let kind = net.channel(c).kind;
+            let broadcast = kind.broadcast && !kind.rendezvous;
             let cn = &names.channels[c.index()];
+            if kind.rendezvous
+                && net
+                    .channel_arrays()
+                    .iter()
+                    .any(|a| (a.first.0..a.first.0 + a.len).contains(&c.0))
+            {
+                return Err(unsupported(format!(
+                    "the rendezvous channel `{}` in an array: every process that may receive \
+                     on the array takes part, which a sync vector per element cannot say",
+                    net.channel(c).name
+                )));
+            }
             for &s in ss {
                 let others: Vec<ProcessId> = rs.iter().copied().filter(|&r| r != s).collect();
                 for &r in others.iter().filter(|&&r| r < s) {
@@ -389,6 +402,19 @@ impl Writer<'_> {
                     let mut line = format!("sync:{}@{cn}_snd", names.processes[s.index()]);
                     for &r in &others {
                         let _ = write!(line, ":{}@{cn}_rcv?", names.processes[r.index()]);
+                        live.insert((r, c, Direction::Receive));
+                    }
+                    live.insert((s, c, Direction::Send));
+                    syncs.push(line);
+                } else if kind.rendezvous {
+                    // Every other process that may receive takes part.
+                    if others.is_empty() {
+                        alone.insert((s, c));
+                        continue;
+                    }
+                    let mut line = format!("sync:{}@{cn}_snd", names.processes[s.index()]);
+                    for &r in &others {
+                        let _ = write!(line, ":{}@{cn}_rcv", names.processes[r.index()]);
                         live.insert((r, c, Direction::Receive));
                     }
                     live.insert((s, c, Direction::Send));
@@ -464,7 +490,8 @@ impl Writer<'_> {
                 // alone): its clock constraints still count for the caps, so
                 // the imported model has the same states.
                 let never = e.sync.is_some_and(|(c, d)| {
-                    !live.contains(&(p, c, d)) && !(d == Direction::Send && alone.contains(&(p, c)))
+                    let sends_alone = d == Direction::Send && alone.contains(&(p, c));
+                    !(live.contains(&(p, c, d)) || sends_alone)
                 });
                 let event = match e.sync {
                     None => "tau".to_string(),
@@ -480,7 +507,9 @@ impl Writer<'_> {
                     let mut attrs = Vec::new();
                     let mut conj = conj.clone();
                     if never {
-                        conj.insert(0, "1==0".to_string());
+                        // Last, so that the guard's clock constraints stay
+                        // (a known false left operand would fold them away).
+                        conj.push("1==0".to_string());
                     }
                     if !conj.is_empty() {
                         attrs.push(format!("provided:{}", conj.join(" && ")));
@@ -520,7 +549,9 @@ impl Writer<'_> {
         let mut by_place: BTreeMap<(ChannelId, LocationId), Vec<&TckEdge>> = BTreeMap::new();
         for e in self.edges.iter().filter(|e| e.process == p) {
             if let Some((c, Direction::Receive)) = e.sync {
-                if self.net.channel(c).kind.broadcast && live.contains(&(p, c, Direction::Receive))
+                if self.net.channel(c).kind.broadcast
+                    && !self.net.channel(c).kind.rendezvous
+                    && live.contains(&(p, c, Direction::Receive))
                 {
                     by_place.entry((c, e.source)).or_default().push(e);
                 }

@@ -449,12 +449,7 @@ impl Reader {
                 name.insert(0, '_');
             }
             taken.insert(name.clone());
-            let kind = if channel.broadcast {
-                ChannelKind::BROADCAST
-            } else {
-                ChannelKind::BINARY
-            };
-            self.builder.channel(&name, kind);
+            self.builder.channel(&name, channel.kind);
             channel_names.push(name);
         }
         let mut queries = Vec::new();
@@ -545,9 +540,22 @@ impl Reader {
                         // order (sender first) is TChecker's (process order).
                         let (a, b) = if a.0 < b.0 { (a, b) } else { (b, a) };
                         VectorChannel {
-                            broadcast: false,
+                            kind: ChannelKind::BINARY,
                             sender: (a.0, a.1.clone()),
                             receivers: vec![(b.0, b.1.clone())],
+                        }
+                    }
+                    (strong, 0) if strong.len() > 2 => {
+                        // An n-way rendezvous; the lowest process sends, the
+                        // others receive in process order: TChecker's order.
+                        let mut parts: Vec<(usize, String)> =
+                            strong.iter().map(|c| (c.0, c.1.clone())).collect();
+                        parts.sort();
+                        let sender = parts.remove(0);
+                        VectorChannel {
+                            kind: ChannelKind::RENDEZVOUS,
+                            sender,
+                            receivers: parts,
                         }
                     }
                     ([a], _) => {
@@ -560,7 +568,7 @@ impl Reader {
                             }
                         }
                         VectorChannel {
-                            broadcast: true,
+                            kind: ChannelKind::BROADCAST,
                             sender: (a.0, a.1.clone()),
                             receivers,
                         }
@@ -571,14 +579,15 @@ impl Reader {
                         "it fires as soon as any one process can take part; clocksmith's channels \
                          need a sender",
                     )),
-                    _ => return Err(unsupported(
-                        s.line,
-                        "a sync vector with more than two strong constraints, or two strong and \
-                         a weak one",
-                        "clocksmith's channels are binary (two processes) or broadcast (one \
-                         sender, receivers that take part when they can); an n-way rendezvous \
-                         has no exact encoding with them",
-                    )),
+                    _ => {
+                        return Err(unsupported(
+                            s.line,
+                            "a sync vector with two or more strong constraints and weak ones",
+                            "clocksmith's channels are binary, broadcast (one sender, receivers \
+                         that take part when they can) or rendezvous (all take part), not a \
+                         rendezvous that others join when they can",
+                        ))
+                    }
                 };
             out.push(channel);
         }
@@ -874,10 +883,12 @@ impl Reader {
 }
 
 /// How a sync vector becomes a channel: a binary channel from the first
-/// strong process to the second, or a broadcast from the strong one to the
+/// strong process to the second, a rendezvous from the first strong process
+/// to the others (three or more), or a broadcast from the strong one to the
 /// weak ones.
 struct VectorChannel {
-    broadcast: bool,
+    /// Binary, broadcast or rendezvous.
+    kind: ChannelKind,
     sender: (usize, String),
     receivers: Vec<(usize, String)>,
 }

@@ -10,7 +10,8 @@
 
 use crate::format::ExportError;
 use crate::model::{
-    Builtin, ChannelRef, Direction, Expr, LValue, LocationKind, Network, ProcessId, Stmt, Type,
+    Builtin, ChannelId, ChannelRef, Direction, Expr, LValue, LocationKind, Network, ProcessId,
+    Stmt, Type,
 };
 use crate::syntax::ast::{BinOp, UnOp};
 use crate::syntax::{self, ast};
@@ -880,6 +881,13 @@ impl Writer<'_> {
             (true, true) => "urgent broadcast chan",
         };
         for (i, c) in net.channels().iter().enumerate() {
+            // An unused one is a plain `chan` (nothing synchronises on it).
+            if c.kind.rendezvous && synchronises_on(net, ChannelId(i as u32)) {
+                return Err(unsupported(format!(
+                    "the rendezvous channel `{}`: UPPAAL's channels are binary or broadcast",
+                    c.name
+                )));
+            }
             if n.channel_owner[i] == owner && !n.channels[i].is_empty() {
                 writeln!(out, "{} {};", kind(c.kind), n.channels[i]).ok();
             }
@@ -1306,4 +1314,22 @@ mod level {
             _ => CMP,
         }
     }
+}
+
+/// Whether some edge may synchronise on `c` (directly or through the
+/// channel array holding it).
+fn synchronises_on(net: &Network, c: ChannelId) -> bool {
+    net.processes()
+        .iter()
+        .flat_map(|p| &p.edges)
+        .any(|e| match &e.sync {
+            Some(s) => match &s.channel {
+                ChannelRef::Fixed(d) => *d == c,
+                ChannelRef::Indexed { array, .. } => {
+                    let a = net.channel_array(*array);
+                    (a.first.0..a.first.0 + a.len).contains(&c.0)
+                }
+            },
+            None => false,
+        })
 }

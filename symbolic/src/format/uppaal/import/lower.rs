@@ -307,6 +307,7 @@ impl<'d, 'i> Importer<'d, 'i> {
                 Base::Clock => Scalar::Clock,
                 Base::Void => Scalar::Void,
                 Base::Chan => Scalar::Chan(ChannelKind {
+                    rendezvous: false,
                     broadcast: ty.has("broadcast"),
                     urgent: ty.has("urgent"),
                 }),
