@@ -292,6 +292,7 @@ fn counts_do_not_depend_on_earlier_queries() {
                 kind: Default::default(),
                 invariant: None,
                 stopped: vec![],
+                also_initial: false,
             }],
             edges: vec![],
         }],

@@ -6,9 +6,12 @@
 //!
 //! A state assigns each process a location, each variable a value in its
 //! range and each clock a value in `0..=cap`, where `cap` is the clock's
-//! largest compared constant + 1. The initial state puts every process in its
-//! initial location, every variable at its initial value, every clock at 0
-//! (invariants are not checked in the initial state).
+//! largest compared constant + 1 (clocks joined by a copy `x = y + d`
+//! share the largest cap of their group, which makes copying exact). An
+//! initial state puts every process in one of its initial locations (a
+//! process may have several: one initial state per choice), every
+//! variable at its initial value, every clock at 0 (invariants are not
+//! checked in the initial states).
 //!
 //! **Action transitions.** For each process, each edge leaving its current
 //! location and each valuation of the edge's `select` locals, the guard is
@@ -21,7 +24,14 @@
 //! - a ready `c!` edge of p on a broadcast channel forms broadcast
 //!   transitions together with, for every other process that has ready `c?`
 //!   edges on `c`, exactly one of them (one transition per combination; a
-//!   process with no ready `c?` edge does not take part).
+//!   process with no ready `c?` edge does not take part);
+//! - a ready `c!` edge of p on a rendezvous channel forms rendezvous
+//!   transitions together with exactly one ready `c?` edge of every other
+//!   process that may receive on `c` (has an edge receiving on `c`, or on
+//!   the channel array holding it): one transition per combination, and
+//!   none while one of those processes has no ready `c?` edge. All move at
+//!   once, as in a binary synchronisation (TChecker's sync vectors of three
+//!   or more processes).
 //!
 //! While some process is in a committed location, only transitions with a
 //! participant in a committed location are kept. The updates of a kept
@@ -59,7 +69,8 @@
 //! evaluating the invariants of a kept transition, or evaluating the
 //! invariants after a tick when time may pass, can fault: an assignment out
 //! of a variable's range, division by zero, an index out of bounds, an
-//! arithmetic overflow, a negative clock reset, a function ending without
+//! arithmetic overflow, a negative clock reset, a clock copy `x = y + d`
+//! with `d < 0`, a function ending without
 //! its `return`. A reachable fault is a model error; checkers report the one
 //! closest to the initial state (fewest transitions), with its trace.
 //!
@@ -170,6 +181,17 @@ pub enum FaultKind {
         name: String,
         /// The value.
         value: i64,
+    },
+    /// A clock set to another clock plus a negative offset (`x = y + d`,
+    /// `d < 0`): the source may be capped, so the result is not known.
+    #[error("clock `{name}` set to another clock plus negative offset {offset}")]
+    NegativeClockOffset {
+        /// The clock written.
+        clock: ClockId,
+        /// Its name.
+        name: String,
+        /// The offset.
+        offset: i64,
     },
     /// A function with a result ended without `return`.
     #[error("function `{name}` ended without returning a value")]

@@ -312,8 +312,9 @@ impl SymbolicChecker {
         let result = (|| -> Result<_, Fail> {
             let init = StateSet::from_bdd(model.rel.initial.clone());
             // The shortcuts of `holds_initially` assume one initial state;
-            // a parametric network has one per valuation.
-            let one_start = net.valuation_count() == 1;
+            // a parametric network has one per valuation, and a process may
+            // have several initial locations.
+            let one_start = net.initial_state_count() == 1;
             let (sat, holds) = if matches!(want, Want::Holds | Want::Trace) && one_start {
                 let holds = holds_initially(&mut fx, &ev, &mut model.memo, f, &init)?;
                 (None, holds)

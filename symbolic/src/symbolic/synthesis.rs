@@ -86,7 +86,9 @@ impl SymbolicChecker {
             let sem = Semantics::new(net);
             let mut init = m.ff();
             for v in valuations {
-                init = m.or(&init, &enc.state_bdd(&sem.initial_at(v))?)?;
+                for s in sem.initial_states_at(v) {
+                    init = m.or(&init, &enc.state_bdd(&s)?)?;
+                }
             }
             let init = StateSet::from_bdd(init);
             let search = Search {
@@ -173,8 +175,8 @@ impl SymbolicChecker {
         result.map_err(|e| work_error(m, e))
     }
 
-    /// The valuations whose initial state lies in `sat` (a set of the
-    /// space `key`).
+    /// The valuations whose initial states (one per choice of initial
+    /// locations) all lie in `sat` (a set of the space `key`).
     fn initially_in(&self, key: &SpaceKey, sat: &StateSet) -> Result<Vec<Valuation>, CheckError> {
         let model = self.model(key)?;
         let (m, sem) = (&model.enc.manager, Semantics::new(&self.net));
@@ -182,8 +184,12 @@ impl SymbolicChecker {
         let inside = m.and(&model.rel.initial, sat.bdd()).map_err(bdd)?;
         let mut out = Vec::new();
         for v in self.net.valuations() {
-            let init = model.enc.state_bdd(&sem.initial_at(&v)).map_err(bdd)?;
-            if !m.and(&init, &inside).map_err(bdd)?.is_false() {
+            let mut all = true;
+            for s in &sem.initial_states_at(&v) {
+                let init = model.enc.state_bdd(s).map_err(bdd)?;
+                all &= !m.and(&init, &inside).map_err(bdd)?.is_false();
+            }
+            if all {
                 out.push(v);
             }
         }

@@ -477,10 +477,11 @@ fn fault_trace_ok<T>(
         })
 }
 
-/// The initial state of `net` as the semantics defines it.
+/// The initial state of `net` as the semantics defines it (each process
+/// at its first initial location, each parameter at its least value).
 pub fn initial_state(net: &Network) -> State {
     State {
-        locations: net.processes().iter().map(|p| p.initial).collect(),
+        locations: net.processes().iter().map(|p| p.first_initial()).collect(),
         vars: net.vars().iter().map(|v| v.init).collect(),
         clocks: vec![0; net.clocks().len()],
     }
@@ -543,11 +544,18 @@ pub fn check_trace(
         })
         .collect();
     let caps = &bound[..];
-    // With parameters, any valuation's initial state.
+    // With parameters, any valuation's initial state; with several initial
+    // locations, any of them.
     let mut init = initial_state(net);
     for p in net.parameters() {
         match trace.initial.vars.get(p.var.index()) {
             Some(&x) if (p.lo..=p.hi).contains(&x) => init.vars[p.var.index()] = x,
+            _ => {}
+        }
+    }
+    for (i, p) in net.processes().iter().enumerate() {
+        match trace.initial.locations.get(i) {
+            Some(&l) if p.is_initial(l) => init.locations[i] = l,
             _ => {}
         }
     }
@@ -672,7 +680,8 @@ pub fn check_trace(
                     }
                 }
                 if let Some(ch) = channel {
-                    if !net.channel(*ch).kind.broadcast && participants.len() != 2 {
+                    let kind = net.channel(*ch).kind;
+                    if !kind.broadcast && !kind.rendezvous && participants.len() != 2 {
                         return Err(format!(
                             "step {step}: a binary synchronisation with {} participants",
                             participants.len()

@@ -215,7 +215,8 @@ pub struct TemplateDesc {
     pub params: Vec<(String, i64, i64)>,
     /// Local declarations.
     pub decls: Vec<DeclDesc>,
-    /// Locations; the first one is the initial location.
+    /// Locations; the first one is the initial location (others may be
+    /// initial too, [`LocationDesc::also_initial`]).
     pub locations: Vec<LocationDesc>,
     /// Edges.
     pub edges: Vec<EdgeDesc>,
@@ -232,6 +233,9 @@ pub struct LocationDesc {
     pub invariant: Option<ast::Expr>,
     /// Clocks stopped here (stopwatches).
     pub stopped: Vec<String>,
+    /// One more initial location (not the first), so that the network has
+    /// several initial states.
+    pub also_initial: bool,
 }
 
 /// An edge.
@@ -301,6 +305,11 @@ pub struct GenConfig {
     /// Whether channels and templates get priority levels. Off by default
     /// for the same reason; drawn after the rest of the network.
     pub priorities: bool,
+    /// Whether networks may use what TChecker can say and UPPAAL cannot:
+    /// clock copies `x = y + d`, several initial locations, rendezvous
+    /// channels. On by default; off, the generator draws exactly the
+    /// networks it drew before it knew them (for UPPAAL round trips).
+    pub beyond_uppaal: bool,
 }
 
 impl Default for GenConfig {
@@ -313,6 +322,7 @@ impl Default for GenConfig {
             parameters: false,
             stopwatches: false,
             priorities: false,
+            beyond_uppaal: true,
         }
     }
 }

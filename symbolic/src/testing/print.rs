@@ -210,6 +210,9 @@ fn write_query(out: &mut String, q: &Query) {
 }
 
 fn kind_text(k: ChannelKind) -> &'static str {
+    if k.rendezvous {
+        return "ChannelKind::RENDEZVOUS";
+    }
     match (k.broadcast, k.urgent) {
         (false, false) => "ChannelKind::BINARY",
         (true, false) => "ChannelKind::BROADCAST",
@@ -291,6 +294,8 @@ impl fmt::Display for NetDesc {
                 let _ = write!(out, "t.location({:?})", l.name);
                 if i == 0 {
                     out.push_str(".initial()");
+                } else if l.also_initial {
+                    out.push_str(".also_initial()");
                 }
                 match l.kind {
                     LocationKind::Normal => {}

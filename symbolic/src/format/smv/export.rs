@@ -50,6 +50,8 @@ pub fn export(net: &Network, queries: &[&str]) -> Result<String, ExportError> {
             *cap = (*cap).max(k.saturating_add(1));
         }
     }
+    // Clocks joined by copies share one cap, as in the checkers.
+    let caps = net.unify_copy_caps(caps);
     let w = Writer::new(net, caps)?;
     let text = w.render(queries, &formulas)?;
     if text.len() > MAX_TEXT {
@@ -281,7 +283,35 @@ impl<'n> Writer<'n> {
                     };
                     let others: Vec<ProcessId> =
                         net.process_ids().filter(|&q| q != u.process).collect();
-                    if net.channel(c).kind.broadcast {
+                    if net.channel(c).kind.rendezvous {
+                        // Every other process that may receive takes part.
+                        let mut combos: Vec<Vec<usize>> = vec![vec![i]];
+                        for &q in others.iter().filter(|&&q| net.may_receive(q, c)) {
+                            let rs = receivers(q);
+                            let mut next = Vec::new();
+                            for parts in &combos {
+                                for &r in &rs {
+                                    let mut p = parts.clone();
+                                    p.push(r);
+                                    next.push(p);
+                                }
+                            }
+                            combos = next;
+                            if combos.len() > MAX_TRANSITIONS {
+                                return Err(unsupported(format!(
+                                    "the rendezvous `{}`: too many sender/receiver combinations",
+                                    net.channel(c).name
+                                )));
+                            }
+                        }
+                        for parts in combos {
+                            self.transitions.push(Transition {
+                                parts,
+                                channel: Some(c),
+                                absent: Vec::new(),
+                            });
+                        }
+                    } else if net.channel(c).kind.broadcast {
                         // Per other process: one of its receiving edges, or none.
                         let mut combos: Vec<(Vec<usize>, Vec<ProcessId>)> =
                             vec![(vec![i], Vec::new())];
@@ -568,6 +598,17 @@ impl<'n> Writer<'n> {
                     let cap = self.caps[clock.index()];
                     env.clocks[clock.index()] = case(&format!("{v} > {cap}"), &cap.to_string(), &v);
                 }
+                Stmt::CopyClock {
+                    clock,
+                    source,
+                    offset,
+                } => {
+                    let (d, fd) = self.int(offset, env)?;
+                    *fault = or(fault, &and(path, &or(&fd, &format!("({d} < 0)"))));
+                    let v = format!("({} + {d})", env.clocks[source.index()]);
+                    let cap = self.caps[clock.index()];
+                    env.clocks[clock.index()] = case(&format!("{v} > {cap}"), &cap.to_string(), &v);
+                }
                 Stmt::If {
                     cond,
                     then,
@@ -791,7 +832,14 @@ impl<'n> Writer<'n> {
 
         let mut init = vec!["!err".to_string()];
         for (i, p) in net.processes().iter().enumerate() {
-            init.push(format!("l_{i} = {}", p.initial.index()));
+            // Several initial locations: several initial states, and a
+            // `SPEC` holds when it holds in all of them, as in clocksmith.
+            let at: Vec<String> = p
+                .initial
+                .iter()
+                .map(|l| format!("l_{i} = {}", l.index()))
+                .collect();
+            init.push(format!("({})", at.join(" | ")));
         }
         for (i, v) in net.vars().iter().enumerate() {
             // A parameter takes every value of its declared range initially:

@@ -379,8 +379,21 @@ impl Writer<'_> {
         for (&c, ss) in &senders {
             let empty = BTreeSet::new();
             let rs = receivers.get(&c).unwrap_or(&empty);
-            let broadcast = net.channel(c).kind.broadcast;
+            let kind = net.channel(c).kind;
+            let broadcast = kind.broadcast && !kind.rendezvous;
             let cn = &names.channels[c.index()];
+            if kind.rendezvous
+                && net
+                    .channel_arrays()
+                    .iter()
+                    .any(|a| (a.first.0..a.first.0 + a.len).contains(&c.0))
+            {
+                return Err(unsupported(format!(
+                    "the rendezvous channel `{}` in an array: every process that may receive \
+                     on the array takes part, which a sync vector per element cannot say",
+                    net.channel(c).name
+                )));
+            }
             for &s in ss {
                 let others: Vec<ProcessId> = rs.iter().copied().filter(|&r| r != s).collect();
                 for &r in others.iter().filter(|&&r| r < s) {
@@ -394,6 +407,19 @@ impl Writer<'_> {
                     let mut line = format!("sync:{}@{cn}_snd", names.processes[s.index()]);
                     for &r in &others {
                         let _ = write!(line, ":{}@{cn}_rcv?", names.processes[r.index()]);
+                        live.insert((r, c, Direction::Receive));
+                    }
+                    live.insert((s, c, Direction::Send));
+                    syncs.push(line);
+                } else if kind.rendezvous {
+                    // Every other process that may receive takes part.
+                    if others.is_empty() {
+                        alone.insert((s, c));
+                        continue;
+                    }
+                    let mut line = format!("sync:{}@{cn}_snd", names.processes[s.index()]);
+                    for &r in &others {
+                        let _ = write!(line, ":{}@{cn}_rcv", names.processes[r.index()]);
                         live.insert((r, c, Direction::Receive));
                     }
                     live.insert((s, c, Direction::Send));
@@ -418,7 +444,7 @@ impl Writer<'_> {
             let _ = writeln!(out, "\nprocess:{pn}");
             for (li, l) in proc.locations.iter().enumerate() {
                 let mut attrs = Vec::new();
-                if proc.initial.index() == li {
+                if proc.is_initial(LocationId(li as u32)) {
                     attrs.push("initial:".to_string());
                 }
                 match l.kind {
@@ -470,12 +496,18 @@ impl Writer<'_> {
                 );
             }
             for e in self.edges.iter().filter(|e| e.process == p) {
+                // A synchronisation that can never happen is written as an
+                // internal edge that can never fire (TChecker would take it
+                // alone): its clock constraints still count for the caps, so
+                // the imported model has the same states.
+                let never = e.sync.is_some_and(|(c, d)| {
+                    let sends_alone = d == Direction::Send && alone.contains(&(p, c));
+                    !(live.contains(&(p, c, d)) || sends_alone)
+                });
                 let event = match e.sync {
                     None => "tau".to_string(),
                     Some((c, Direction::Send)) if alone.contains(&(p, c)) => "tau".to_string(),
-                    // A synchronisation that can never happen is left out:
-                    // TChecker would take it alone.
-                    Some((c, d)) if !live.contains(&(p, c, d)) => continue,
+                    Some(_) if never => "tau".to_string(),
                     Some((c, Direction::Send)) => format!("{}_snd", names.channels[c.index()]),
                     Some((c, Direction::Receive)) => format!("{}_rcv", names.channels[c.index()]),
                 };
@@ -484,6 +516,12 @@ impl Writer<'_> {
                 update.extend(e.update.iter().cloned());
                 for conj in &e.guard {
                     let mut attrs = Vec::new();
+                    let mut conj = conj.clone();
+                    if never {
+                        // Last, so that the guard's clock constraints stay
+                        // (a known false left operand would fold them away).
+                        conj.push("1==0".to_string());
+                    }
                     if !conj.is_empty() {
                         attrs.push(format!("provided:{}", conj.join(" && ")));
                     }
@@ -522,7 +560,9 @@ impl Writer<'_> {
         let mut by_place: BTreeMap<(ChannelId, LocationId), Vec<&TckEdge>> = BTreeMap::new();
         for e in self.edges.iter().filter(|e| e.process == p) {
             if let Some((c, Direction::Receive)) = e.sync {
-                if self.net.channel(c).kind.broadcast && live.contains(&(p, c, Direction::Receive))
+                if self.net.channel(c).kind.broadcast
+                    && !self.net.channel(c).kind.rendezvous
+                    && live.contains(&(p, c, Direction::Receive))
                 {
                     by_place.entry((c, e.source)).or_default().push(e);
                 }
@@ -699,6 +739,10 @@ fn effects(net: &Network, stmts: &[Stmt], reads: &mut BTreeSet<Item>, writes: &m
                 LValue::Local(_) => {}
             },
             Stmt::Reset { clock, .. } => {
+                writes.insert(Item::Clock(*clock));
+            }
+            Stmt::CopyClock { clock, source, .. } => {
+                reads.insert(Item::Clock(*source));
                 writes.insert(Item::Clock(*clock));
             }
             Stmt::If {
@@ -979,6 +1023,21 @@ impl Render<'_, '_> {
                         self.term(value)?
                     ));
                 }
+                Stmt::CopyClock {
+                    clock,
+                    source,
+                    offset,
+                } => {
+                    let (x, y) = (
+                        &self.w.names.clocks[clock.index()],
+                        &self.w.names.clocks[source.index()],
+                    );
+                    // TChecker's sum is written integer term first: `x=d+y`.
+                    out.push(match offset {
+                        Expr::Const(0) => format!("{x}={y}"),
+                        d => format!("{x}={}+{y}", self.term(d)?),
+                    });
+                }
                 Stmt::If {
                     cond,
                     then,
@@ -1054,6 +1113,15 @@ fn query_labels(net: &Network, queries: &[&str]) -> Result<Vec<QueryLabels>, Exp
             .map_err(|e| bad(&e.to_string()))?
             .normalized();
         let (negate, p) = match parsed {
+            // `tck-reach` asks for a path from some initial state; `E<> p`
+            // asks for one from every initial state.
+            ast::Query::Ef(_) if net.initial_state_count() > 1 => {
+                return Err(bad(
+                    "with several initial states, `E<> p` asks that `p` be reachable from \
+                     each of them, and `tck-reach` answers whether it is reachable from some \
+                     (`A[] p` is exported)",
+                ))
+            }
             ast::Query::Ef(p) => (false, *p),
             ast::Query::Ag(p) => (true, *p),
             _ => {

@@ -16,7 +16,8 @@
 
 use crate::format::ExportError;
 use crate::model::{
-    Builtin, ChannelRef, Direction, Expr, LValue, LocationKind, Network, ProcessId, Stmt, Type,
+    Builtin, ChannelId, ChannelRef, Direction, Expr, LValue, LocationKind, Network, ProcessId,
+    Stmt, Type,
 };
 use crate::syntax::ast::{BinOp, UnOp};
 use crate::syntax::{self, ast};
@@ -794,6 +795,14 @@ impl Writer<'_> {
                     )
                     .ok();
                 }
+                Stmt::CopyClock { clock, source, .. } => {
+                    return Err(unsupported(format!(
+                        "the clock copy `{} = {} + ...`: the UPPAAL export writes clock \
+                         resets to integer values only",
+                        self.names.clocks[clock.index()],
+                        self.names.clocks[source.index()]
+                    )));
+                }
                 Stmt::If {
                     cond,
                     then,
@@ -1001,6 +1010,13 @@ impl Writer<'_> {
             (true, true) => "urgent broadcast chan",
         };
         for (i, c) in net.channels().iter().enumerate() {
+            // An unused one is a plain `chan` (nothing synchronises on it).
+            if c.kind.rendezvous && synchronises_on(net, ChannelId(i as u32)) {
+                return Err(unsupported(format!(
+                    "the rendezvous channel `{}`: UPPAAL's channels are binary or broadcast",
+                    c.name
+                )));
+            }
             if n.channel_owner[i] == owner && !n.channels[i].is_empty() {
                 writeln!(out, "{} {};", kind(c.kind), n.channels[i]).ok();
             }
@@ -1065,6 +1081,16 @@ impl Writer<'_> {
         let net = self.net;
         let p = net.process(pid);
         let n = self.names;
+        if let [_, second, ..] = p.initial[..] {
+            return Err(unsupported(format!(
+                "the process {} has several initial locations (`{}` and `{}`); UPPAAL's \
+                 templates have one (a committed location choosing among them would add \
+                 a state and a step to every run)",
+                p.name,
+                p.location(p.first_initial()).name,
+                p.location(second).name
+            )));
+        }
         let decls = self.declarations(Some(pid))?;
         let empty = Frame::default();
         let mut locations = Vec::new();
@@ -1187,7 +1213,7 @@ impl Writer<'_> {
         Ok(TemplateText {
             decls,
             locations,
-            initial: p.initial.0,
+            initial: p.first_initial().0,
             edges,
         })
     }
@@ -1721,4 +1747,22 @@ mod level {
             _ => CMP,
         }
     }
+}
+
+/// Whether some edge may synchronise on `c` (directly or through the
+/// channel array holding it).
+fn synchronises_on(net: &Network, c: ChannelId) -> bool {
+    net.processes()
+        .iter()
+        .flat_map(|p| &p.edges)
+        .any(|e| match &e.sync {
+            Some(s) => match &s.channel {
+                ChannelRef::Fixed(d) => *d == c,
+                ChannelRef::Indexed { array, .. } => {
+                    let a = net.channel_array(*array);
+                    (a.first.0..a.first.0 + a.len).contains(&c.0)
+                }
+            },
+            None => false,
+        })
 }
