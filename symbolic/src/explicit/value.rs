@@ -30,13 +30,16 @@ impl ExplicitChecker {
         let iterations = labeller.labelled;
         let ev = Evaluator::new(net, &graph.caps);
         let mut best: Vec<Option<i64>> = vec![None; q.exprs.len()];
+        // The first state (in breadth-first order: a closest one to an
+        // initial state) with the best value so far, for the witness.
+        let mut at: Vec<u32> = vec![0; q.exprs.len()];
         let mut s = graph.state(0);
         // Ids are in breadth-first order: the first fault met is one
         // closest to the initial state.
         for id in inside.iter() {
             budget.step(|| "(evaluating a value query)".into())?;
             graph.state_into(id as u32, &mut s);
-            for (e, best) in q.exprs.iter().zip(&mut best) {
+            for ((e, best), at) in q.exprs.iter().zip(&mut best).zip(&mut at) {
                 let v = match e {
                     ValueExpr::Clock(c) => s.clocks[c.index()],
                     ValueExpr::Int(e) => match ev.eval(e, &s, &[]) {
@@ -52,31 +55,46 @@ impl ExplicitChecker {
                         }
                     },
                 };
-                *best = Some(match (*best, q.extremum) {
-                    (None, _) => v,
-                    (Some(b), Extremum::Sup) => b.max(v),
-                    (Some(b), Extremum::Inf) => b.min(v),
-                });
+                let better = match (*best, q.extremum) {
+                    (None, _) => true,
+                    (Some(b), Extremum::Sup) => v > b,
+                    (Some(b), Extremum::Inf) => v < b,
+                };
+                if better {
+                    *best = Some(v);
+                    *at = id as u32;
+                }
             }
         }
         let count = BigUint::from(graph.len());
         let caps = graph.caps.clone();
+        // A run to the state found, from whichever initial state it is
+        // reached: the value is the extremum over all of them.
+        let mut witnesses = Vec::with_capacity(q.exprs.len());
+        for (best, at) in best.iter().zip(&at) {
+            let Some(_) = best else {
+                witnesses.push(None);
+                continue;
+            };
+            let trace = graph.trace(net, &graph.path_from_initial(*at), None)?;
+            crate::trace::replay(net, &graph.caps, &trace).map_err(|err| {
+                CheckError::Internal(format!(
+                    "explicit checker: a witness for `{text}` does not replay: {err}"
+                ))
+            })?;
+            witnesses.push(Some(trace));
+        }
         let mut values = Vec::with_capacity(q.exprs.len());
-        for (i, best) in best.into_iter().enumerate() {
+        for (i, (best, witness)) in best.into_iter().zip(witnesses).enumerate() {
             let expr = q.expr_text(&self.net, i);
             let Some(v) = best else {
                 values.push(ExprValue::new(&self.net, expr, None, None));
                 continue;
             };
-            let witness = match q.reaching(i, v) {
-                Some(f) => self.verdict(key, text, &f)?.trace.map(|(_, t)| t),
+            let witness = match witness {
+                Some(t) => Some(key.lift(&self.net, t)?),
                 None => None,
             };
-            if witness.is_none() {
-                return Err(CheckError::Internal(format!(
-                    "explicit checker: no run reaches {expr} = {v} for `{text}`"
-                )));
-            }
             let bound = ValueBound::of(&q.exprs[i], v, &caps);
             values.push(ExprValue::new(&self.net, expr, Some(bound), witness));
         }
