@@ -31,7 +31,9 @@
 //! guard (the states in which the statement runs). An assignment under
 //! guard `g` sets the slot to `ite(g, new, old)`; `if c` runs its branches
 //! under `g ∧ c` and `g ∧ ¬c` one after the other (the guards are disjoint,
-//! so no merge is needed); `for` is unrolled; `return v` records
+//! so no merge is needed); `for` is unrolled; `while` is unrolled until no
+//! state is still in the loop (or the iteration bound faults the rest, see
+//! `while_loop`); `return v` records
 //! `ite(g, v, result)` and adds `g` to the *returned* set, which is removed
 //! from the guard of every later statement of the function. Faults met under
 //! the guard are added to the executor's fault set: besides the expression
@@ -43,7 +45,9 @@ use super::bits::{self, SymInt};
 use super::EncodeError;
 use super::{Encoding, SlotId};
 use crate::bdd::{Bdd, Manager};
-use crate::model::{Builtin, Expr, FunctionId, Interval, LValue, Network, Stmt, Type};
+use crate::model::{
+    Builtin, Expr, FunctionId, Interval, LValue, Network, Stmt, Type, MAX_LOOP_ITERATIONS,
+};
 use crate::syntax::ast::{BinOp, UnOp};
 use std::collections::HashMap;
 
@@ -520,6 +524,11 @@ impl Exec {
                         self.block(ev, body, &gi, frame, ret, depth + 1)?;
                     }
                 }
+                Stmt::While {
+                    cond,
+                    body,
+                    do_while,
+                } => self.while_loop(ev, cond, body, *do_while, &g, frame, ret, depth)?,
                 Stmt::Call { function, args } => {
                     self.call(ev, *function, args, &g, frame, depth + 1)?;
                 }
@@ -537,6 +546,60 @@ impl Exec {
             }
         }
         Ok(())
+    }
+
+    /// A `while` loop under `guard`, unrolled while some state is still in
+    /// it: iteration `k` runs the body under the states that have neither
+    /// left the loop, nor returned, nor faulted. The states about to start
+    /// iteration [`MAX_LOOP_ITERATIONS`]` + 1` fault. An iteration that
+    /// changes nothing (same values, same returned and faulting states)
+    /// would repeat forever, so its states fault at once: the bound is
+    /// reached only by loops that keep changing their state.
+    #[allow(clippy::too_many_arguments)]
+    fn while_loop(
+        &mut self,
+        ev: &Evaluator<'_>,
+        cond: &Expr,
+        body: &[Stmt],
+        do_while: bool,
+        guard: &Bdd,
+        frame: &mut Frame,
+        ret: &mut Ret,
+        depth: usize,
+    ) -> Result<(), EncodeError> {
+        let m = ev.m();
+        let mut done = 0u32;
+        if do_while {
+            self.block(ev, body, guard, frame, ret, depth + 1)?;
+            done = 1;
+        }
+        let mut looping = guard.clone();
+        loop {
+            looping = m.diff(&m.diff(&looping, &ret.returned)?, &self.fault)?;
+            if looping.is_false() {
+                return Ok(());
+            }
+            let (c, fc) = ev.eval_b(cond, &self.env, frame, depth)?;
+            self.add_fault(m, &looping, &fc)?;
+            looping = m.diff(&m.and(&looping, &c)?, &fc)?;
+            if looping.is_false() {
+                return Ok(());
+            }
+            if done >= MAX_LOOP_ITERATIONS {
+                return self.add_fault(m, &looping, &m.tt());
+            }
+            let before = (self.env.clone(), frame.clone(), ret.returned.clone());
+            let fault_before = self.fault.clone();
+            self.block(ev, body, &looping, frame, ret, depth + 1)?;
+            done += 1;
+            let unchanged = self.fault == fault_before
+                && ret.returned == before.2
+                && same_env(&self.env, &before.0)
+                && same_frame(frame, &before.1);
+            if unchanged {
+                return self.add_fault(m, &looping, &m.tt());
+            }
+        }
     }
 
     fn write(
@@ -614,6 +677,28 @@ impl Exec {
         }
         Ok(())
     }
+}
+
+/// Whether two symbolic integers are the same bits (so the same function).
+fn same_int(a: &SymInt, b: &SymInt) -> bool {
+    a.bits == b.bits
+}
+
+fn same_env(a: &Env, b: &Env) -> bool {
+    a.written.len() == b.written.len()
+        && a.written
+            .iter()
+            .all(|(k, v)| b.written.get(k).is_some_and(|w| same_int(v, w)))
+}
+
+fn same_frame(a: &Frame, b: &Frame) -> bool {
+    a.len() == b.len()
+        && a.iter().zip(b).all(|(x, y)| match (x, y) {
+            (None, None) => true,
+            (Some(SymVal::Bool(p)), Some(SymVal::Bool(q))) => p == q,
+            (Some(SymVal::Int(p)), Some(SymVal::Int(q))) => same_int(p, q),
+            _ => false,
+        })
 }
 
 fn merge(m: &Manager, g: &Bdd, new: &SymVal, old: &SymVal) -> Result<SymVal, EncodeError> {

@@ -62,7 +62,7 @@ impl Touched {
                     self.stmts(net, then, depth);
                     self.stmts(net, otherwise, depth);
                 }
-                Stmt::For { body, .. } => self.stmts(net, body, depth),
+                Stmt::For { body, .. } | Stmt::While { body, .. } => self.stmts(net, body, depth),
                 Stmt::Call { function, .. } if depth < 16 => {
                     let body = net.function(*function).body.clone();
                     self.stmts(net, &body, depth + 1);
@@ -168,6 +168,16 @@ pub(crate) fn data_inputs(net: &Network) -> BTreeMap<VarId, BTreeSet<VarId>> {
                     stmts(net, otherwise, &inner, guarded, data);
                 }
                 Stmt::For { body, .. } => stmts(net, body, conds, guarded, data),
+                // Like an `if` around the body: what the body assigns
+                // depends on the condition.
+                Stmt::While { cond, body, .. } => {
+                    let mut reads = Touched::default();
+                    reads.expr(net, cond, 0);
+                    let mut inner = conds.clone();
+                    inner.extend(&reads.vars);
+                    let guarded = guarded || !constant(cond);
+                    stmts(net, body, &inner, guarded, data);
+                }
                 _ => {}
             }
         }

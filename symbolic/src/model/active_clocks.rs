@@ -249,7 +249,9 @@ fn collect_effects(s: &Stmt, fn_clocks: &[BTreeSet<ClockId>], out: &mut BTreeSet
             .iter()
             .chain(otherwise)
             .for_each(|s| collect_effects(s, fn_clocks, out)),
-        Stmt::For { body, .. } => body.iter().for_each(|s| collect_effects(s, fn_clocks, out)),
+        Stmt::For { body, .. } | Stmt::While { body, .. } => {
+            body.iter().for_each(|s| collect_effects(s, fn_clocks, out))
+        }
         Stmt::Assign { .. } | Stmt::Return(_) => {}
     }
 }

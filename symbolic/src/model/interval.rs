@@ -182,6 +182,14 @@ impl Network {
                     }
                     *frame = inner;
                 }
+                Stmt::While { body, .. } => {
+                    let mut inner = frame.clone();
+                    widen_assigned(body, &mut inner);
+                    if let Some(iv) = self.return_interval(body, &mut inner.clone()) {
+                        join(&mut acc, iv);
+                    }
+                    *frame = inner;
+                }
                 _ => {}
             }
         }
@@ -210,7 +218,7 @@ fn widen_assigned(body: &[super::Stmt], frame: &mut [Interval]) {
                 widen_assigned(then, frame);
                 widen_assigned(otherwise, frame);
             }
-            Stmt::For { body, .. } => widen_assigned(body, frame),
+            Stmt::For { body, .. } | Stmt::While { body, .. } => widen_assigned(body, frame),
             _ => {}
         }
     }

@@ -392,6 +392,20 @@ pub enum Stmt {
         /// Body.
         body: Vec<Stmt>,
     },
+    /// `while (cond) body`, or with `do_while` `do body while (cond)`: the
+    /// condition is evaluated before each iteration (for `do … while`, from
+    /// the second on) and the loop ends when it is false. Starting iteration
+    /// [`MAX_LOOP_ITERATIONS`]` + 1` is a fault
+    /// ([`LoopBound`](crate::semantics::FaultKind::LoopBound)), so that a
+    /// loop that does not end is a model error, never a hang.
+    While {
+        /// The condition.
+        cond: Expr,
+        /// The body.
+        body: Vec<Stmt>,
+        /// Whether the body runs once before the first test.
+        do_while: bool,
+    },
     /// Call a function for its effect.
     Call {
         /// The function.
@@ -402,6 +416,11 @@ pub enum Stmt {
     /// Return from the enclosing function.
     Return(Option<Expr>),
 }
+
+/// The most iterations a `while` or `do … while` loop may run in one
+/// execution of it: starting one more is a fault
+/// ([`LoopBound`](crate::semantics::FaultKind::LoopBound)).
+pub const MAX_LOOP_ITERATIONS: u32 = 65_536;
 
 /// A declared function. Its parameters occupy the first frame slots.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -858,6 +877,10 @@ impl Stmt {
                 then.iter().chain(otherwise).for_each(|s| s.visit_exprs(f));
             }
             Stmt::For { body, .. } => body.iter().for_each(|s| s.visit_exprs(f)),
+            Stmt::While { cond, body, .. } => {
+                cond.visit(f);
+                body.iter().for_each(|s| s.visit_exprs(f));
+            }
             Stmt::Call { args, .. } => args.iter().for_each(|a| a.visit(f)),
             Stmt::Return(e) => {
                 if let Some(e) = e {

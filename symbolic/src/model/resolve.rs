@@ -763,6 +763,19 @@ impl<'a> Resolver<'a> {
                     body: body?,
                 })
             }
+            ast::Stmt::While {
+                cond,
+                body,
+                do_while,
+            } => {
+                let cond = self.boolean(cond)?;
+                let body = self.stmts(body)?;
+                Ok(Stmt::While {
+                    cond,
+                    body,
+                    do_while: *do_while,
+                })
+            }
             ast::Stmt::Call(name, args) => {
                 let f = self.function_id(name)?;
                 let func = self.net.function(f);

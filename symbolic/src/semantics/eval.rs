@@ -13,6 +13,10 @@
 //!   `min(v, cap)`; a clock constraint compares the stored (capped) value.
 //! - A function with a result that ends without `return` faults
 //!   ([`MissingReturn`](FaultKind::MissingReturn)).
+//! - A `while` (or `do … while`) loop about to start iteration
+//!   [`MAX_LOOP_ITERATIONS`]` + 1` faults
+//!   ([`LoopBound`](FaultKind::LoopBound)), naming the innermost function
+//!   running it.
 //!
 //! A *frame* holds an edge's select values and `let` locals, or a
 //! function's parameters and locals, by [`LocalId`](crate::model::LocalId);
@@ -22,6 +26,7 @@
 use super::{FaultKind, State};
 use crate::model::{
     apply_binop, ArithError, Builtin, ClockId, Expr, Function, LValue, Network, Stmt, VarId,
+    MAX_LOOP_ITERATIONS,
 };
 use crate::syntax::ast::{BinOp, UnOp};
 
@@ -229,7 +234,20 @@ impl<'a> Evaluator<'a> {
         store: &mut impl Store,
         mut frame: Vec<i64>,
     ) -> Result<Option<i64>, FaultKind> {
-        match self.exec_in(&f.body, store, &mut frame)? {
+        let flow = self
+            .exec_in(&f.body, store, &mut frame)
+            .map_err(|e| match e {
+                // The innermost function running the loop names it.
+                FaultKind::LoopBound {
+                    function: None,
+                    bound,
+                } => FaultKind::LoopBound {
+                    function: Some(f.name.clone()),
+                    bound,
+                },
+                e => e,
+            })?;
+        match flow {
             Flow::Return(v) => Ok(v),
             Flow::Next if f.returns.is_some() => Err(FaultKind::MissingReturn {
                 name: f.name.clone(),
@@ -318,6 +336,31 @@ impl<'a> Evaluator<'a> {
                     if let Flow::Return(v) = self.exec_in(body, store, frame)? {
                         return Ok(Flow::Return(v));
                     }
+                }
+            }
+            Stmt::While {
+                cond,
+                body,
+                do_while,
+            } => {
+                let mut done = 0u32;
+                if *do_while {
+                    if let Flow::Return(v) = self.exec_in(body, store, frame)? {
+                        return Ok(Flow::Return(v));
+                    }
+                    done = 1;
+                }
+                while self.holds(cond, store.state(), frame)? {
+                    if done >= MAX_LOOP_ITERATIONS {
+                        return Err(FaultKind::LoopBound {
+                            function: None,
+                            bound: MAX_LOOP_ITERATIONS,
+                        });
+                    }
+                    if let Flow::Return(v) = self.exec_in(body, store, frame)? {
+                        return Ok(Flow::Return(v));
+                    }
+                    done += 1;
                 }
             }
             Stmt::Call { function, args } => {

@@ -47,7 +47,8 @@
 //! invariants after a tick when time may pass, can fault: an assignment out
 //! of a variable's range, division by zero, an index out of bounds, an
 //! arithmetic overflow, a negative clock reset, a function ending without
-//! its `return`. A reachable fault is a model error; checkers report the one
+//! its `return`, a `while` loop about to start iteration
+//! [`MAX_LOOP_ITERATIONS`](crate::model::MAX_LOOP_ITERATIONS)` + 1`. A reachable fault is a model error; checkers report the one
 //! closest to the initial state (fewest transitions), with its trace.
 //!
 //! Evaluation order: left to right; `&&`, `||`, `imply` and `?:` evaluate
@@ -164,6 +165,24 @@ pub enum FaultKind {
         /// The function.
         name: String,
     },
+    /// A `while` or `do … while` loop about to start one iteration more than
+    /// the bound ([`MAX_LOOP_ITERATIONS`](crate::model::MAX_LOOP_ITERATIONS)):
+    /// a loop that does not end is a model error.
+    #[error("a `while` loop {} did not end within {bound} iterations", in_function(.function))]
+    LoopBound {
+        /// The innermost function running the loop, `None` for a loop in an
+        /// edge's update.
+        function: Option<String>,
+        /// The bound.
+        bound: u32,
+    },
+}
+
+fn in_function(function: &Option<String>) -> String {
+    match function {
+        Some(name) => format!("in function `{name}`"),
+        None => "in an update".to_owned(),
+    }
 }
 
 /// Where a fault happened.

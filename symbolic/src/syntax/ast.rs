@@ -289,6 +289,17 @@ pub enum Stmt {
         /// The body.
         body: Vec<Stmt>,
     },
+    /// `while cond { body }`, or with `do_while` the C `do body while (cond);`,
+    /// whose body runs once before the first test.
+    While {
+        /// The condition, tested before each iteration (after the first
+        /// for `do … while`).
+        cond: Expr,
+        /// The body.
+        body: Vec<Stmt>,
+        /// Whether the body runs once before the condition is first tested.
+        do_while: bool,
+    },
     /// A call of a declared function for its effect.
     Call(String, Vec<Expr>),
     /// `return value;` in a function.

@@ -257,6 +257,16 @@ impl Display for Stmt {
             Stmt::For { name, lo, hi, body } => {
                 write!(f, "for {name} in {lo}..={hi} {}", Block(body))
             }
+            Stmt::While {
+                cond,
+                body,
+                do_while: false,
+            } => write!(f, "while {cond} {}", Block(body)),
+            Stmt::While {
+                cond,
+                body,
+                do_while: true,
+            } => write!(f, "do {} while {cond};", Block(body)),
             Stmt::Call(name, args) => {
                 Printer { words: false }.call(name, args, f)?;
                 f.write_str(";")

@@ -225,9 +225,13 @@ fn expectation(rule: Rule) -> &'static [Expected] {
         | Rule::lvalue
         | Rule::if_stmt
         | Rule::for_stmt
+        | Rule::while_stmt
+        | Rule::do_stmt
         | Rule::single
         | Rule::kw_if
         | Rule::kw_for
+        | Rule::kw_while
+        | Rule::kw_do
         | Rule::kw_let
         | Rule::kw_return
         | Rule::kw_type => &[X::Statement],
@@ -245,6 +249,7 @@ fn expectation(rule: Rule) -> &'static [Expected] {
         Rule::eq => &[X::Token("=")],
         Rule::kw_u => &[X::Token("U")],
         Rule::kw_in => &[X::Token("in")],
+        Rule::do_while => &[X::Token("while")],
         Rule::kw_int => &[X::Token("int")],
         Rule::range_op => &[X::Token(".."), X::Token("..=")],
         Rule::close_a => &[X::Close {
@@ -956,6 +961,11 @@ impl<'i> Builder<'i> {
                     body: bodies.pop().expect("a loop has a body"),
                 }
             }
+            Rule::while_stmt | Rule::do_stmt => Stmt::While {
+                cond: exprs.pop().expect(missing),
+                body: bodies.pop().expect("a loop has a body"),
+                do_while: rule == Rule::do_stmt,
+            },
             other => unreachable!("the grammar's statement rules matched {other:?}"),
         };
         Ok(stmt)

@@ -305,7 +305,7 @@ fn comments_are_blanks() {
 fn keywords_are_not_names() {
     for kw in [
         "and", "or", "not", "imply", "deadlock", "A", "E", "U", "AG", "AF", "AX", "EG", "EF", "EX",
-        "if", "else", "let", "for", "in", "return",
+        "if", "else", "let", "for", "in", "return", "while", "do",
     ] {
         assert!(parse_expr(kw).is_err(), "{kw} parsed as an expression");
         assert!(parse_stmts(&format!("{kw} = 1;")).is_err(), "{kw} assigned");
@@ -750,6 +750,35 @@ fn calls_locals_loops_returns() {
     );
 }
 
+#[test]
+fn while_and_do_loops() {
+    let body = || vec![assign(n("x"), bin(BinOp::Add, n("x"), int(1)))];
+    let lp = |do_while| {
+        vec![Stmt::While {
+            cond: bin(BinOp::Lt, n("x"), int(3)),
+            body: body(),
+            do_while,
+        }]
+    };
+    assert_eq!(stmts("while x < 3 { x = x + 1; }"), lp(false));
+    assert_eq!(stmts("while (x < 3) x = x + 1;"), lp(false));
+    assert_eq!(stmts("while (x < 3) { x = x + 1; }"), lp(false));
+    assert_eq!(stmts("do { x = x + 1; } while (x < 3);"), lp(true));
+    assert_eq!(stmts("do x = x + 1; while x < 3"), lp(true));
+    assert_eq!(
+        stmts("while x < 3 { x = x + 1; }")[0].to_string(),
+        "while x < 3 { x = x + 1; }"
+    );
+    assert_eq!(
+        display_stmts(&stmts("do { x = x + 1; } while (x < 3); y = 1;")).to_string(),
+        "do { x = x + 1; } while x < 3; y = 1;"
+    );
+    // Names that start with a loop keyword stay names.
+    assert_eq!(stmts("whiley = 1; done = 2; dox = 3;").len(), 3);
+    let e = stmts_err("do { x = 1; }");
+    assert!(e.to_string().contains("expected `while`"), "{e}");
+}
+
 // ------------------------------------------------------------------- errors
 
 #[test]
@@ -957,9 +986,9 @@ fn nesting_past_the_limit_is_an_error() {
 
 // --------------------------------------------------------- round trips
 
-const KEYWORDS: [&str; 22] = [
+const KEYWORDS: [&str; 24] = [
     "and", "or", "not", "imply", "true", "false", "deadlock", "AG", "AF", "AX", "EG", "EF", "EX",
-    "A", "E", "U", "if", "else", "let", "for", "in", "return",
+    "A", "E", "U", "if", "else", "let", "for", "in", "return", "while", "do",
 ];
 
 fn ident() -> impl Strategy<Value = String> {
@@ -1101,11 +1130,12 @@ fn any_stmt() -> impl Strategy<Value = Stmt> {
                 then,
                 otherwise
             }),
-            (ident(), any_expr(), any_expr(), body).prop_map(|(name, lo, hi, body)| Stmt::For {
-                name,
-                lo,
-                hi,
-                body
+            (ident(), any_expr(), any_expr(), body.clone())
+                .prop_map(|(name, lo, hi, body)| { Stmt::For { name, lo, hi, body } }),
+            (any_expr(), body, any::<bool>()).prop_map(|(cond, body, do_while)| Stmt::While {
+                cond,
+                body,
+                do_while
             }),
         ]
     })

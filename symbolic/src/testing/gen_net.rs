@@ -499,6 +499,11 @@ impl Gen<'_> {
             if s.ints.is_empty() { 0 } else { 1 },
             if s.effect_fn.is_some() { 2 } else { 0 },
             if s.arrays.is_empty() { 0 } else { 1 },
+            if depth > 0 && !s.ints.is_empty() {
+                2
+            } else {
+                0
+            },
         ];
         if w.iter().all(|w| *w == 0) {
             return vec![];
@@ -559,6 +564,7 @@ impl Gen<'_> {
                 let f = s.effect_fn.clone().expect("weighted out");
                 vec![Stmt::Call(f, vec![])]
             }
+            8 => self.while_loop(s, depth),
             _ => {
                 let a = self.pick(&s.arrays);
                 let elem = name(&a.name).index(name("j"));
@@ -571,6 +577,50 @@ impl Gen<'_> {
                 }]
             }
         }
+    }
+}
+
+impl Gen<'_> {
+    /// A `while` or `do … while` loop that ends: a local counter `k<depth>`
+    /// (one name per nesting depth, so that an inner loop's counter does not
+    /// shadow the outer one's) counts up to a variable's value or a
+    /// constant, both at most 3, around a random body. When risky, a loop
+    /// that changes nothing and so never ends where its condition holds,
+    /// which is a fault (the iteration bound) in both engines.
+    fn while_loop(&mut self, s: &Scope, depth: u32) -> Vec<Stmt> {
+        let v = self.pick(&s.ints);
+        if self.risk(0.15) {
+            let cond = bin(BinOp::Gt, name(&v.name), int(v.hi - 1));
+            return vec![Stmt::While {
+                cond,
+                body: vec![],
+                do_while: false,
+            }];
+        }
+        let k = format!("k{depth}");
+        let bound = if self.chance(0.6) {
+            name(&v.name)
+        } else {
+            int(self.int(0, 3))
+        };
+        let n = self.int(1, 2) as usize;
+        let mut body = self.stmts(s, n, depth - 1);
+        body.push(assign(
+            name(&k),
+            AssignOp::Set,
+            bin(BinOp::Add, name(&k), int(1)),
+        ));
+        vec![
+            Stmt::Let {
+                name: k.clone(),
+                value: int(0),
+            },
+            Stmt::While {
+                cond: bin(BinOp::Lt, name(&k), bound),
+                body,
+                do_while: self.chance(0.3),
+            },
+        ]
     }
 }
 

@@ -144,6 +144,27 @@ fn write_stmt(out: &mut String, s: &Stmt) {
             out.push(' ');
             write_block(out, body);
         }
+        Stmt::While {
+            cond,
+            body,
+            do_while: false,
+        } => {
+            out.push_str("while ");
+            write_expr(out, cond);
+            out.push(' ');
+            write_block(out, body);
+        }
+        Stmt::While {
+            cond,
+            body,
+            do_while: true,
+        } => {
+            out.push_str("do ");
+            write_block(out, body);
+            out.push_str(" while ");
+            write_expr(out, cond);
+            out.push(';');
+        }
         Stmt::Call(name, args) => {
             write_expr(out, &Expr::Call(name.clone(), args.clone()));
             out.push(';');

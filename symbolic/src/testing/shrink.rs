@@ -486,6 +486,21 @@ fn stmt_variants(s: &Stmt) -> Vec<Vec<Stmt>> {
                 }]);
             }
         }
+        Stmt::While {
+            cond,
+            body,
+            do_while,
+        } => {
+            // The body once; a smaller body.
+            out.push(body.clone());
+            for b in stmts_variants(body) {
+                out.push(vec![Stmt::While {
+                    cond: cond.clone(),
+                    body: b,
+                    do_while: *do_while,
+                }]);
+            }
+        }
         Stmt::Call(name, args) => {
             for (i, a) in args.iter().enumerate() {
                 for v in expr_variants(a) {

@@ -95,6 +95,7 @@ fn features(net: &Network, desc: &NetDesc, out: &mut HashSet<String>) {
                     crate::model::Stmt::Reset { .. } => note("clock reset"),
                     crate::model::Stmt::Call { .. } => note("effect call"),
                     crate::model::Stmt::For { .. } => note("for"),
+                    crate::model::Stmt::While { .. } => note("while"),
                     _ => {}
                 }
             }

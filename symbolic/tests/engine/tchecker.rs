@@ -76,6 +76,33 @@ fn renamed(queries: &[String], from: &Network, to: &Network) -> Vec<String> {
         .collect()
 }
 
+/// Whether some edge sends or receives on a fixed binary channel that no
+/// other process has an edge to receive or send on.
+fn has_dead_binary_sync(net: &Network) -> bool {
+    use clocksmith_symbolic::model::{ChannelRef, Direction};
+    let ends = |p: usize| {
+        net.processes()[p]
+            .edges
+            .iter()
+            .filter_map(|e| match &e.sync {
+                Some(s) => match s.channel {
+                    ChannelRef::Fixed(c) if !net.channel(c).kind.broadcast => {
+                        Some((c, s.direction))
+                    }
+                    _ => None,
+                },
+                None => None,
+            })
+    };
+    (0..net.processes().len()).any(|p| {
+        ends(p).any(|(c, d)| {
+            !(0..net.processes().len())
+                .filter(|q| *q != p)
+                .any(|q| ends(q).any(|(c2, d2)| c2 == c && d2 != d))
+        })
+    })
+}
+
 /// Checks the round trip of `net`; `Ok(false)` if TChecker cannot express it.
 fn round_trip(net: &Network) -> Result<bool, String> {
     let queries = location_queries(net);
@@ -94,7 +121,16 @@ fn round_trip(net: &Network) -> Result<bool, String> {
         Err(e) => return Err(e.to_string()),
     };
     let again = answers(back, &renamed(&queries, net, back)).map_err(|e| format!("{e}\n{text}"))?;
-    if original != again {
+    // The export leaves out binary synchronisations that can never happen,
+    // and with them the clock constants of their guards: the network read
+    // back may then cap a clock lower and count fewer (integer-time) states,
+    // with the same verdicts.
+    let same = if has_dead_binary_sync(net) {
+        original.1 == again.1
+    } else {
+        original == again
+    };
+    if !same {
         return Err(format!(
             "round trip changed states/verdicts: {:?} vs {:?}\n{text}",
             original, again
@@ -349,11 +385,6 @@ fn unsupported_constructs_name_their_line() {
         ("sync:P@a:Q@a:R@b?\n", 14, "more than two strong"),
         ("edge:P:l0:l1:a{provided: x - y <= 1}\n", 14, "diagonal"),
         (
-            "edge:P:l0:l1:a{do: while i < 3 do i = i + 1 end}\n",
-            14,
-            "while",
-        ),
-        (
             "edge:P:l0:l1:a{do: x = y}\n",
             14,
             "clock from another clock",
@@ -448,6 +479,24 @@ fn bad_declarations_name_their_line() {
         assert!(matches!(e, ImportError::Model { .. }), "{tail}: {e}");
         assert_eq!(line_of(&e), 15, "{tail}: {e}");
     }
+}
+
+#[test]
+fn while_loops_in_updates_run_until_their_condition_fails() {
+    // `i` starts at 0; the first loop adds 1 three times, the second
+    // counts it back down to 0.
+    let tail = "edge:P:l0:l1:a{do: local k = 0; while k < 3 do k = k + 1; i = i + 1 end}\n\
+                edge:P:l1:l0:b{do: while i > 0 do i = i - 1 end}\n";
+    let model = import(&format!("{HEADER}{tail}")).unwrap_or_else(|e| panic!("{e}"));
+    expect(
+        &model.network,
+        &[
+            ("E<> (P.l1 and i == 3)", true),
+            ("A[] (P.l1 imply i == 3)", true),
+            ("A[] (P.l0 imply i == 0)", true),
+            ("E<> (P.l0 and i == 1)", false),
+        ],
+    );
 }
 
 #[test]

@@ -438,6 +438,77 @@ fn scalars_are_integers_from_zero() {
 }
 
 #[test]
+fn while_do_and_c_for_loops_run_until_their_conditions_fail() {
+    // collatz(i) counts the steps to 1: 0, 1, 7, 2, 5, 8 for i = 1..6;
+    // digits(3i) is 1 for i <= 3 and 2 above; tri(i) = 0 + 1 + .. + (i-1)
+    // with a bound that is a parameter, so a `while` loop; odd(i) counts
+    // the odd numbers below 2i with a step of 2: i.
+    let global = "int[0,6] n;\nint[0,10] steps;\nint[0,3] d;\nint[0,20] t;\nint[0,6] o;\n\
+        int collatz(int v) {\n  int c = 0;\n  while (v != 1) {\n    if (v % 2 == 0) v = v / 2; else v = 3 * v + 1;\n    c++;\n  }\n  return c;\n}\n\
+        int digits(int v) {\n  int k = 0;\n  do { v = v / 10; k++; } while (v &gt; 0);\n  return k;\n}\n\
+        int tri(int m) {\n  int s = 0;\n  for (int j = 0; j &lt; m; j++) s += j;\n  return s;\n}\n\
+        int odd(int m) {\n  int c = 0;\n  int j;\n  for (j = 1; j &lt; 2 * m; j = j + 2) c++;\n  return c;\n}";
+    let xml = plain(
+        global,
+        "",
+        "<label kind=\"select\">i : int[1,6]</label>\n\
+         <label kind=\"assignment\">n = i, steps = collatz(i), d = digits(3 * i), t = tri(i), o = odd(i)</label>",
+    );
+    let m = uppaal::import(&xml).unwrap_or_else(|e| panic!("{e}"));
+    let (states, verdicts) = answers(
+        &m.network,
+        &[
+            "E<> P.B && n == 3 && steps == 7",
+            "A[] P.B imply steps == (n == 1 ? 0 : n == 2 ? 1 : n == 3 ? 7 : n == 4 ? 2 : n == 5 ? 5 : 8)",
+            "A[] P.B imply (d == 1) == (n <= 3)",
+            "A[] P.B imply 2 * t == n * (n - 1)",
+            "A[] P.B imply o == n",
+            "E<> P.B && steps == 6",
+        ],
+    );
+    assert_eq!(states, 7);
+    assert_eq!(verdicts, [true, true, true, true, true, false]);
+}
+
+#[test]
+fn a_loop_that_does_not_end_is_a_model_error_naming_its_function() {
+    use clocksmith_symbolic::check::CheckError;
+    use clocksmith_symbolic::model::MAX_LOOP_ITERATIONS;
+    use clocksmith_symbolic::semantics::FaultKind;
+    // `spin` changes its local at every iteration, `stuck` changes nothing:
+    // both run into the bound, `stuck` only where n > 0.
+    for (function, call) in [("spin", "spin()"), ("stuck", "stuck(n)")] {
+        let global = "int[0,2] n = 1;\nint[0,1] r;\n\
+            int spin() { int c = 0; while (true) c++; return 1; }\n\
+            int stuck(int v) { while (v &gt; 0) { v = v; } return 0; }";
+        let xml = plain(
+            global,
+            "",
+            &format!("<label kind=\"assignment\">r = {call}</label>"),
+        );
+        let m = uppaal::import(&xml).unwrap_or_else(|e| panic!("{e}"));
+        let want = FaultKind::LoopBound {
+            function: Some(function.to_string()),
+            bound: MAX_LOOP_ITERATIONS,
+        };
+        let mut explicit = ExplicitChecker::new(&m.network).expect("explicit checker");
+        let mut symbolic = SymbolicChecker::new(&m.network).expect("symbolic checker");
+        for (engine, result) in [
+            ("explicit", explicit.check("E<> P.B")),
+            ("symbolic", symbolic.check("E<> P.B")),
+        ] {
+            match result {
+                Err(CheckError::Fault(report)) => {
+                    assert_eq!(report.fault.kind, want, "{engine}");
+                    assert!(report.to_string().contains(function), "{engine}: {report}");
+                }
+                other => panic!("{engine} on {function}: {other:?}"),
+            }
+        }
+    }
+}
+
+#[test]
 fn unsupported_constructs_are_named_with_their_lines() {
     let guard = |g: &str| format!("<label kind=\"guard\">{g}</label>");
     let cases: Vec<(String, &str, &str)> = vec![
@@ -477,11 +548,6 @@ fn unsupported_constructs_are_named_with_their_lines() {
             ),
             "i : int",
             "non-constant range",
-        ),
-        (
-            plain("int n;\nvoid f() {\n while (n &lt; 3) n++;\n}", "", ""),
-            "while",
-            "while",
         ),
         (plain("clock c[2];", "", ""), "clock c[2]", "clock arrays"),
         (

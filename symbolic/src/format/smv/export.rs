@@ -586,6 +586,11 @@ impl<'n> Writer<'n> {
                         self.exec(body, env, path, fault)?;
                     }
                 }
+                Stmt::While { .. } => {
+                    return Err(unsupported(
+                        "a `while` loop (NuSMV's next-state expressions cannot iterate)",
+                    ))
+                }
                 Stmt::Call { function, .. } => {
                     return Err(unsupported(format!(
                         "a call of `{}` (functions are not exported)",

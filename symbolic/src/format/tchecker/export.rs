@@ -696,7 +696,7 @@ fn effects(net: &Network, stmts: &[Stmt], reads: &mut BTreeSet<Item>, writes: &m
                 effects(net, then, reads, writes);
                 effects(net, otherwise, reads, writes);
             }
-            Stmt::For { body, .. } => effects(net, body, reads, writes),
+            Stmt::For { body, .. } | Stmt::While { body, .. } => effects(net, body, reads, writes),
             Stmt::Call { .. } | Stmt::Return(_) => {}
         }
     }
@@ -1005,6 +1005,24 @@ impl Render<'_, '_> {
                         };
                         out.extend(r.stmts(body)?);
                     }
+                }
+                Stmt::While {
+                    cond,
+                    body,
+                    do_while,
+                } => {
+                    let c = self.cond(cond)?;
+                    let b = self.stmts(body)?;
+                    let b = if b.is_empty() {
+                        "nop".into()
+                    } else {
+                        b.join("; ")
+                    };
+                    // `do s while c` is `s; while c do s end`.
+                    if *do_while {
+                        out.push(b.clone());
+                    }
+                    out.push(format!("while {c} do {b} end"));
                 }
                 Stmt::Call { function, .. } => {
                     return Err(format!(

@@ -787,11 +787,15 @@ impl Reader {
             match s.as_rule() {
                 Rule::nop_stmt => {}
                 Rule::while_stmt => {
-                    return Err(unsupported(
-                        line,
-                        "`while`",
-                        "clocksmith's updates run loops over constant bounds only",
-                    ))
+                    let mut inner = s.into_inner();
+                    let cond = self.condition(inner.next().expect("grammar: cond"), locals)?;
+                    let mut scope = locals.clone();
+                    let body = self.statements(inner.next().expect("grammar: body"), &mut scope)?;
+                    out.push(ast::Stmt::While {
+                        cond,
+                        body,
+                        do_while: false,
+                    });
                 }
                 Rule::if_stmt => {
                     let mut inner = s.into_inner();
@@ -1156,6 +1160,10 @@ fn stmt_effects(stmts: &[ast::Stmt], reads: &mut BTreeSet<String>, writes: &mut 
             }
             ast::Stmt::Let { value, .. } => expr_reads(value, reads),
             ast::Stmt::For { body, .. } => stmt_effects(body, reads, writes),
+            ast::Stmt::While { cond, body, .. } => {
+                expr_reads(cond, reads);
+                stmt_effects(body, reads, writes);
+            }
             ast::Stmt::Call(_, args) => args.iter().for_each(|a| expr_reads(a, reads)),
             ast::Stmt::Return(e) => {
                 if let Some(e) = e {

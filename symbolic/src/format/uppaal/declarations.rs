@@ -123,9 +123,11 @@ pub(super) enum CStmt {
         body: Box<CStmt>,
         at: usize,
     },
-    /// `while` or `do … while`.
-    Loop {
-        at: usize,
+    /// `while (cond) body`, or with `do_while` `do body while (cond);`.
+    While {
+        cond: Text,
+        body: Box<CStmt>,
+        do_while: bool,
     },
     Return {
         value: Option<Text>,
@@ -528,7 +530,26 @@ fn stmt(p: P<'_>) -> CStmt {
                 }
             }
         }
-        Rule::while_stmt | Rule::do_stmt => CStmt::Loop { at },
+        Rule::while_stmt => {
+            let mut it = p.into_inner().skip(1);
+            let cond = text_of(it.next().expect("while condition"));
+            let body = Box::new(stmt(it.next().expect("while body")));
+            CStmt::While {
+                cond,
+                body,
+                do_while: false,
+            }
+        }
+        Rule::do_stmt => {
+            let mut it = p.into_inner().skip(1);
+            let body = Box::new(stmt(it.next().expect("do body")));
+            let cond = text_of(it.nth(1).expect("do condition"));
+            CStmt::While {
+                cond,
+                body,
+                do_while: true,
+            }
+        }
         Rule::return_stmt => CStmt::Return {
             value: p.into_inner().nth(1).map(text_of),
         },

@@ -617,7 +617,7 @@ impl Writer<'_> {
                 self.no_clock_tests(then, what)?;
                 self.no_clock_tests(otherwise, what)?;
             }
-            if let Stmt::For { body, .. } = s {
+            if let Stmt::For { body, .. } | Stmt::While { body, .. } = s {
                 self.no_clock_tests(body, what)?;
             }
         }
@@ -694,6 +694,24 @@ impl Writer<'_> {
                         writeln!(out, "{pad}}}").ok();
                     }
                 }
+                Stmt::While {
+                    cond,
+                    body,
+                    do_while: false,
+                } => {
+                    writeln!(out, "{pad}while ({}) {{", self.expr(cond, frame, true)?).ok();
+                    self.stmts(body, frame, indent + 1, out)?;
+                    writeln!(out, "{pad}}}").ok();
+                }
+                Stmt::While {
+                    cond,
+                    body,
+                    do_while: true,
+                } => {
+                    writeln!(out, "{pad}do {{").ok();
+                    self.stmts(body, frame, indent + 1, out)?;
+                    writeln!(out, "{pad}}} while ({});", self.expr(cond, frame, true)?).ok();
+                }
                 Stmt::Call { function, args } => {
                     let e = Expr::Call {
                         function: *function,
@@ -761,6 +779,7 @@ impl Writer<'_> {
                     loops.insert(local.index());
                     self.type_slots(body, frame, loops);
                 }
+                Stmt::While { body, .. } => self.type_slots(body, frame, loops),
                 _ => {}
             }
         }

@@ -763,12 +763,18 @@ impl<'d, 'i> Importer<'d, 'i> {
                     otherwise,
                 });
             }
-            CStmt::Loop { at } => {
-                return Err(label.unsupported(
-                    *at,
-                    "`while` and `do` loops",
-                    "loops need constant bounds: write `for (i : int[lo, hi])` or `for (i = lo; i < hi; i++)`",
-                ))
+            CStmt::While {
+                cond,
+                body,
+                do_while,
+            } => {
+                let cond = self.expr(label, cond)?;
+                let body = self.scoped(label, body)?;
+                out.push(ast::Stmt::While {
+                    cond,
+                    body,
+                    do_while: *do_while,
+                });
             }
             CStmt::Return { value } => {
                 let v = match value {
@@ -781,13 +787,21 @@ impl<'d, 'i> Importer<'d, 'i> {
                 let s = self.scalar(label, ty)?;
                 for d in items {
                     if !d.dims.is_empty() {
-                        return Err(label.unsupported(d.at, "local arrays", "declare the array globally"));
+                        return Err(label.unsupported(
+                            d.at,
+                            "local arrays",
+                            "declare the array globally",
+                        ));
                     }
                     let value = match (&s, &d.init) {
                         (_, Some(Init::List(_, at))) => {
-                            return Err(label.syntax(*at, "a list initialises an array, not a scalar"))
+                            return Err(
+                                label.syntax(*at, "a list initialises an array, not a scalar")
+                            )
                         }
-                        (Scalar::Int(..) | Scalar::Bool, Some(Init::Expr(t))) => self.expr(label, t)?,
+                        (Scalar::Int(..) | Scalar::Bool, Some(Init::Expr(t))) => {
+                            self.expr(label, t)?
+                        }
                         (Scalar::Int(..), None) => ast::Expr::Int(0),
                         (Scalar::Bool, None) => ast::Expr::Bool(false),
                         _ => {
@@ -812,7 +826,11 @@ impl<'d, 'i> Importer<'d, 'i> {
             }
             CStmt::ForRange { var, ty, body, at } => {
                 let Scalar::Int(lo, hi) = self.scalar(label, ty)? else {
-                    return Err(label.unsupported(*at, "`for` over a type other than a bounded integer", "iterate over `int[lo, hi]` or a typedef of one"));
+                    return Err(label.unsupported(
+                        *at,
+                        "`for` over a type other than a bounded integer",
+                        "iterate over `int[lo, hi]` or a typedef of one",
+                    ));
                 };
                 self.scopes.push();
                 self.scopes.insert(var, Entry::Name);
@@ -833,14 +851,24 @@ impl<'d, 'i> Importer<'d, 'i> {
                 step,
                 body,
                 at,
-            } => self.c_for(label, declared.as_ref(), var, (init, cond, step), body, *at, out)?,
+            } => self.c_for(
+                label,
+                declared.as_ref(),
+                var,
+                (init, cond, step),
+                body,
+                *at,
+                out,
+            )?,
         }
         Ok(())
     }
 
-    /// `for (i = a; i < b; i++) body` with `a` and `b` constant: a loop over
-    /// `a..=b-1`. When `i` is a local declared before the loop, it is left
-    /// at the value C leaves it at, `max(a, b)`.
+    /// `for (init; cond; step) body`. The common form `for (i = a; i < b;
+    /// i++)` over a local `i`, with `a` and `b` constant and a body that
+    /// leaves `i` alone, is a loop over `a..=b-1` (and `i` is left at the
+    /// value C leaves it at, `max(a, b)`); any other is C's meaning spelled
+    /// out: `init; while (cond) { body step }`.
     #[allow(clippy::too_many_arguments)]
     fn c_for(
         &mut self,
@@ -852,29 +880,86 @@ impl<'d, 'i> Importer<'d, 'i> {
         at: usize,
         out: &mut Vec<ast::Stmt>,
     ) -> Result<()> {
-        let shape = "`for` loops of the form `for (i = a; i < b; i++)`";
-        let why = "clocksmith's loops run a local over a constant range";
         if let Some(ty) = declared {
-            if !matches!(self.scalar(label, ty)?, Scalar::Int(..)) {
-                return Err(label.unsupported(at, shape, why));
+            if !matches!(self.scalar(label, ty)?, Scalar::Int(..) | Scalar::Bool) {
+                return Err(label.unsupported(
+                    at,
+                    "`for` loops over a clock or channel",
+                    "a loop variable is an integer",
+                ));
             }
-        } else if !matches!(self.scopes.get(var), Some(Entry::Local)) {
-            return Err(label.unsupported(
-                at,
-                "`for` loops over a variable that is not a local of the function",
-                why,
-            ));
         }
+        let local = declared.is_some() || matches!(self.scopes.get(var), Some(Entry::Local));
         let lo = self.expr(label, init)?;
         self.scopes.push();
-        self.scopes.insert(var, Entry::Name);
+        self.scopes.insert(var, Entry::Local);
         let c = self.expr(label, cond);
         let s = self.expr_stmt(label, step);
+        let b = self.scoped(label, body);
         self.scopes.pop();
-        let (c, s) = (c?, s?);
+        let (c, s, b) = (c?, s?, b?);
+        if let Some((hi, bound)) = self.constant_range(var, &lo, &c, &s, &b).filter(|_| local) {
+            out.push(ast::Stmt::For {
+                name: var.to_string(),
+                lo: lo.clone(),
+                hi,
+                body: b,
+            });
+            if declared.is_none() {
+                out.push(ast::Stmt::Assign {
+                    target: ast::Expr::name(var),
+                    op: ast::AssignOp::Set,
+                    value: ast::Expr::Call("max".into(), vec![lo, bound]),
+                });
+            }
+            return Ok(());
+        }
+        let mut body = b;
+        body.push(s);
+        let run = ast::Stmt::While {
+            cond: c,
+            body,
+            do_while: false,
+        };
+        if declared.is_some() {
+            // The declared variable is visible in the loop only.
+            out.push(ast::Stmt::If {
+                cond: ast::Expr::Bool(true),
+                then: vec![
+                    ast::Stmt::Let {
+                        name: var.to_string(),
+                        value: lo,
+                    },
+                    run,
+                ],
+                otherwise: Vec::new(),
+            });
+        } else {
+            out.push(ast::Stmt::Assign {
+                target: ast::Expr::name(var),
+                op: ast::AssignOp::Set,
+                value: lo,
+            });
+            out.push(run);
+        }
+        Ok(())
+    }
+
+    /// For `for (var = lo; c; s) body`: when `c` is `var < b` or `var <= b`
+    /// with `lo` and `b` constant, `s` steps `var` by one and `body` does
+    /// not assign `var`, the last value of the loop and the bound `b` (`b +
+    /// 1` for `<=`) at which it ends.
+    fn constant_range(
+        &self,
+        var: &str,
+        lo: &ast::Expr,
+        c: &ast::Expr,
+        s: &ast::Stmt,
+        body: &[ast::Stmt],
+    ) -> Option<(ast::Expr, ast::Expr)> {
         let is_var =
             |e: &ast::Expr| matches!(e, ast::Expr::Name(p) if p.process.is_none() && p.name == var);
-        let (hi, bound) = match &c {
+        let (hi, bound) = match c {
             ast::Expr::Binary(ast::BinOp::Lt, a, b) if is_var(a) => (
                 ast::Expr::Binary(ast::BinOp::Sub, b.clone(), Box::new(ast::Expr::Int(1))),
                 (**b).clone(),
@@ -883,10 +968,10 @@ impl<'d, 'i> Importer<'d, 'i> {
                 (**b).clone(),
                 ast::Expr::Binary(ast::BinOp::Add, b.clone(), Box::new(ast::Expr::Int(1))),
             ),
-            _ => return Err(label.unsupported(cond.at, shape, why)),
+            _ => return None,
         };
         let one = ast::Expr::Int(1);
-        let steps_by_one = match &s {
+        let steps_by_one = match s {
             ast::Stmt::Assign {
                 target,
                 op: ast::AssignOp::Add,
@@ -899,31 +984,9 @@ impl<'d, 'i> Importer<'d, 'i> {
             } => is_var(target) && is_var(a) && **b == one,
             _ => false,
         };
-        if !steps_by_one {
-            return Err(label.unsupported(step.at, shape, why));
-        }
-        self.scopes.push();
-        self.scopes.insert(var, Entry::Name);
-        let body = self.scoped(label, body);
-        self.scopes.pop();
-        let body = body?;
-        if assigns(&body, var) {
-            return Err(label.unsupported(at, "`for` loops that assign their own variable", why));
-        }
-        out.push(ast::Stmt::For {
-            name: var.to_string(),
-            lo: lo.clone(),
-            hi,
-            body,
-        });
-        if declared.is_none() {
-            out.push(ast::Stmt::Assign {
-                target: ast::Expr::name(var),
-                op: ast::AssignOp::Set,
-                value: ast::Expr::Call("max".into(), vec![lo, bound]),
-            });
-        }
-        Ok(())
+        let constant = first_variable(lo, &self.scopes).is_none()
+            && first_variable(&bound, &self.scopes).is_none();
+        (steps_by_one && constant && !assigns(body, var)).then_some((hi, bound))
     }
 }
 
@@ -937,6 +1000,7 @@ fn assigns(stmts: &[ast::Stmt], var: &str) -> bool {
             then, otherwise, ..
         } => assigns(then, var) || assigns(otherwise, var),
         ast::Stmt::For { name, body, .. } => name != var && assigns(body, var),
+        ast::Stmt::While { body, .. } => assigns(body, var),
         ast::Stmt::Let { name, .. } => name == var,
         _ => false,
     })
