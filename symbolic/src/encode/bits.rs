@@ -10,12 +10,14 @@
 //! magnitudes, then signs fixed: the quotient is negative when the signs
 //! differ, the remainder has the dividend's sign); where the divisor is 0
 //! the result bits are meaningless, and the caller's fault BDD covers them.
+//! The bitwise operators work bit by bit on sign-extended operands, shifts
+//! are multiplexers over the shift amounts in `0..=63`.
 //! Operations on two constants fold through [`apply_binop`], so constant
 //! subexpressions cost nothing.
 
 use super::Slot;
 use crate::bdd::{Bdd, BddError, Manager};
-use crate::model::{apply_binop, Interval};
+use crate::model::{apply_binop, binop_interval, Interval};
 use crate::syntax::ast::BinOp;
 
 /// A symbolic integer: two's-complement bits, least significant first.
@@ -436,4 +438,78 @@ pub(crate) fn abs(m: &Manager, a: &SymInt) -> Result<SymInt, BddError> {
         Interval::new(0, hi)
     };
     Ok(r.fit())
+}
+
+/// `a & b`, `a | b` or `a ^ b`: bit by bit on the operands sign-extended to
+/// a common width, which is exact (two's complement commutes with sign
+/// extension).
+pub(crate) fn bitwise(m: &Manager, op: BinOp, a: &SymInt, b: &SymInt) -> Result<SymInt, BddError> {
+    if let (Some(x), Some(y)) = (a.as_const(), b.as_const()) {
+        if let Ok(v) = apply_binop(op, x, y) {
+            return Ok(SymInt::constant(m, v));
+        }
+    }
+    let w = a.width().max(b.width());
+    let bits = a
+        .resize(w)
+        .iter()
+        .zip(&b.resize(w))
+        .map(|(x, y)| match op {
+            BinOp::BitAnd => m.and(x, y),
+            BinOp::BitOr => m.or(x, y),
+            _ => m.xor(x, y),
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok(from_const_or(m, binop_interval(op, a.iv, b.iv), bits))
+}
+
+/// `~a`: every bit negated.
+pub(crate) fn bitnot(m: &Manager, a: &SymInt) -> Result<SymInt, BddError> {
+    let bits = a
+        .bits
+        .iter()
+        .map(|x| m.not(x))
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok(from_const_or(m, Interval::new(!a.iv.hi, !a.iv.lo), bits))
+}
+
+/// `a << b` or `a >> b` (arithmetic): a multiplexer over the shift amounts
+/// `b` can take within `0..=63`. Where `b` is outside that range the bits
+/// are meaningless; the caller's fault covers them.
+pub(crate) fn shift(m: &Manager, op: BinOp, a: &SymInt, b: &SymInt) -> Result<SymInt, BddError> {
+    if let (Some(x), Some(y)) = (a.as_const(), b.as_const()) {
+        return Ok(SymInt::constant(m, apply_binop(op, x, y).unwrap_or(0)));
+    }
+    let iv = binop_interval(op, a.iv, b.iv);
+    let w = width_for(iv);
+    let wide = a.resize(w.max(a.width()));
+    let sign = wide.last().cloned().unwrap_or_else(|| m.ff());
+    let shifted = |k: usize| -> Vec<Bdd> {
+        (0..w)
+            .map(|i| match op {
+                BinOp::Shl if i < k => m.ff(),
+                BinOp::Shl => wide.get(i - k).cloned().unwrap_or_else(|| sign.clone()),
+                _ => wide.get(i + k).cloned().unwrap_or_else(|| sign.clone()),
+            })
+            .collect()
+    };
+    let (lo, hi) = (b.iv.lo.clamp(0, 63), b.iv.hi.clamp(0, 63));
+    let mut acc: Option<Vec<Bdd>> = None;
+    for k in (lo..=hi).rev() {
+        let c = eq_const(m, b, k)?;
+        if c.is_false() {
+            continue;
+        }
+        let here = shifted(k as usize);
+        acc = Some(match acc {
+            None => here,
+            Some(rest) => here
+                .iter()
+                .zip(&rest)
+                .map(|(x, y)| m.ite(&c, x, y))
+                .collect::<Result<Vec<_>, _>>()?,
+        });
+    }
+    let bits = acc.unwrap_or_else(|| vec![m.ff(); w]);
+    Ok(from_const_or(m, iv, bits))
 }

@@ -283,6 +283,10 @@ impl<'a> Evaluator<'a> {
                 let (v, f) = self.eval_int(a, env, frame, d)?;
                 Ok((SymVal::Int(bits::neg(m, &v)?), f))
             }
+            Expr::Unary(UnOp::BitNot, a) => {
+                let (v, f) = self.eval_int(a, env, frame, d)?;
+                Ok((SymVal::Int(bits::bitnot(m, &v)?), f))
+            }
             Expr::Binary(op, a, b) if op.is_logical() => {
                 let (x, fx) = self.eval_b(a, env, frame, d)?;
                 let (y, fy) = self.eval_b(b, env, frame, d)?;
@@ -306,6 +310,13 @@ impl<'a> Evaluator<'a> {
                     BinOp::Add => bits::add(m, &x, &y)?,
                     BinOp::Sub => bits::sub(m, &x, &y)?,
                     BinOp::Mul => bits::mul(m, &x, &y)?,
+                    BinOp::BitAnd | BinOp::BitOr | BinOp::BitXor => bits::bitwise(m, *op, &x, &y)?,
+                    BinOp::Shl | BinOp::Shr => {
+                        let below = bits::lt(m, &y, &SymInt::constant(m, 0))?;
+                        let above = bits::lt(m, &SymInt::constant(m, 63), &y)?;
+                        let fault = m.or(&fault, &m.or(&below, &above)?)?;
+                        return Ok((SymVal::Int(bits::shift(m, *op, &x, &y)?), fault));
+                    }
                     BinOp::Div | BinOp::Rem => {
                         let zero = bits::eq_const(m, &y, 0)?;
                         let fault = m.or(&fault, &zero)?;

@@ -81,6 +81,8 @@ fn binop_precedence(op: BinOp) -> u8 {
         BinOp::Or => 3,
         BinOp::And => 4,
         BinOp::Lt | BinOp::Le | BinOp::Eq | BinOp::Ne | BinOp::Ge | BinOp::Gt => 5,
+        // Parenthesised on both sides like comparisons (see `write_bare`).
+        BinOp::Shl | BinOp::Shr | BinOp::BitAnd | BinOp::BitOr | BinOp::BitXor => 5,
         BinOp::Add | BinOp::Sub => 6,
         BinOp::Mul | BinOp::Div | BinOp::Rem => 7,
     }
@@ -171,12 +173,16 @@ impl ExprDisplay<'_> {
                 f.write_str("!")?;
                 self.write(f, a, 8, true)
             }
+            Expr::Unary(UnOp::BitNot, a) => {
+                f.write_str("~")?;
+                self.write(f, a, 8, false)
+            }
             Expr::Binary(op, a, b) => {
                 let p = binop_precedence(*op);
                 let logical = op.is_logical();
                 // Arithmetic and `&&`/`||` associate to the left; comparisons
                 // and `imply` get parentheses on both sides when nested.
-                let left = if op.is_comparison() || *op == BinOp::Imply {
+                let left = if op.is_comparison() || op.is_bitwise() || *op == BinOp::Imply {
                     p + 1
                 } else {
                     p

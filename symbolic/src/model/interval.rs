@@ -87,6 +87,11 @@ impl Network {
                 let a = self.interval(a, locals);
                 Interval::new(a.hi.saturating_neg(), a.lo.saturating_neg())
             }
+            // `~a` is `-a - 1`, which never overflows.
+            Expr::Unary(UnOp::BitNot, a) => {
+                let a = self.interval(a, locals);
+                Interval::new(!a.hi, !a.lo)
+            }
             Expr::Binary(op, a, b) => {
                 if op.is_comparison() || op.is_logical() {
                     return Interval::BOOL;
@@ -261,6 +266,52 @@ pub(crate) fn binop_interval(op: BinOp, a: Interval, b: Interval) -> Interval {
             let hi = if a.hi > 0 { m } else { 0 };
             Interval::new(lo, hi)
         }
+        BinOp::Shl => {
+            // Monotone in `a` for a fixed shift, and away from 0 as the
+            // shift grows: the corners of the valid shifts bound it.
+            let (s0, s1) = (b.lo.clamp(0, 63), b.hi.clamp(0, 63));
+            let shl = |x: i64, s: i64| {
+                ((x as i128) << s).clamp(i64::MIN as i128, i64::MAX as i128) as i64
+            };
+            Interval::from_corners([shl(a.lo, s0), shl(a.lo, s1), shl(a.hi, s0), shl(a.hi, s1)])
+        }
+        BinOp::Shr => {
+            let (s0, s1) = (b.lo.clamp(0, 63), b.hi.clamp(0, 63));
+            Interval::from_corners([a.lo >> s0, a.lo >> s1, a.hi >> s0, a.hi >> s1])
+        }
+        BinOp::BitAnd | BinOp::BitOr | BinOp::BitXor => bitwise_interval(op, a, b),
         _ => Interval::BOOL,
     }
+}
+
+/// The range of `a & b`, `a | b` or `a ^ b`: within the two's-complement
+/// range of the wider operand; for non-negative operands, `a & b` is at
+/// most the smaller, and the others stay below the next power of two.
+fn bitwise_interval(op: BinOp, a: Interval, b: Interval) -> Interval {
+    let bits = |v: i64| 64 - v.leading_zeros();
+    if a.lo >= 0 && b.lo >= 0 {
+        return match op {
+            BinOp::BitAnd => Interval::new(0, a.hi.min(b.hi)),
+            _ => {
+                let w = bits(a.hi.max(b.hi));
+                Interval::new(0, if w >= 63 { i64::MAX } else { (1i64 << w) - 1 })
+            }
+        };
+    }
+    if op == BinOp::BitAnd && (a.lo >= 0 || b.lo >= 0) {
+        // `&` with a non-negative operand keeps it between 0 and it.
+        let hi = if a.lo >= 0 { a.hi } else { b.hi };
+        return Interval::new(0, hi);
+    }
+    // A value of width w (sign included) lies in -2^(w-1)..2^(w-1)-1, and so
+    // do the bitwise results of two such values.
+    let width = |v: Interval| {
+        let m = (v.lo.min(0) ^ -1).max(v.hi.max(0)) as u64;
+        65 - m.leading_zeros().max(1) as i64
+    };
+    let w = width(a).max(width(b));
+    if w >= 64 {
+        return Interval::new(i64::MIN, i64::MAX);
+    }
+    Interval::new(-(1i64 << (w - 1)), (1i64 << (w - 1)) - 1)
 }

@@ -19,6 +19,7 @@ pub use build::{
 };
 pub use display::ExprDisplay;
 pub use error::ModelError;
+pub(crate) use interval::binop_interval;
 pub use interval::Interval;
 pub use ops::{apply_binop, ArithError};
 

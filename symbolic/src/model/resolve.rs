@@ -334,7 +334,7 @@ impl<'a> Resolver<'a> {
             ast::Expr::Binary(op, a, b) => {
                 let (ra, ta) = self.expr(a)?;
                 let (rb, tb) = self.expr(b)?;
-                let result = if op.is_arithmetic() {
+                let result = if op.is_arithmetic() || op.is_bitwise() {
                     for (t, x) in [(ta, a), (tb, b)] {
                         if t != Type::Int {
                             return Err(self.mismatch(Type::Int, t, x));
@@ -979,6 +979,7 @@ fn fold_unary(op: UnOp, a: Expr) -> Expr {
     match (op, a) {
         (UnOp::Neg, Expr::Const(v)) if v != i64::MIN => Expr::Const(-v),
         (UnOp::Not, Expr::Const(v)) => Expr::Const((v == 0) as i64),
+        (UnOp::BitNot, Expr::Const(v)) => Expr::Const(!v),
         (op, a) => Expr::Unary(op, Box::new(a)),
     }
 }

@@ -7,6 +7,10 @@
 //! - Intermediate values (operands, `let` locals, parameters, results) are
 //!   mathematical integers, represented in 64 bits: leaving `i64` is an
 //!   [`Overflow`](FaultKind::Overflow). `/` and `%` truncate toward zero.
+//!   The bitwise operators act on the 64-bit two's-complement value; `a << b`
+//!   is `a * 2^b` (an overflow if it leaves `i64`), `a >> b` rounds down,
+//!   and a shift by `b` outside `0..=63` faults
+//!   ([`BadShift`](FaultKind::BadShift)).
 //! - The range of a variable is checked at each assignment to it
 //!   ([`OutOfRange`](FaultKind::OutOfRange)), never in between.
 //! - A clock reset to `v` faults if `v < 0` and otherwise stores
@@ -35,6 +39,7 @@ impl From<ArithError> for FaultKind {
         match e {
             ArithError::DivisionByZero => FaultKind::DivisionByZero,
             ArithError::Overflow => FaultKind::Overflow,
+            ArithError::BadShift(amount) => FaultKind::BadShift { amount },
         }
     }
 }
@@ -147,6 +152,7 @@ impl<'a> Evaluator<'a> {
                 .checked_neg()
                 .ok_or(FaultKind::Overflow)?,
             Expr::Unary(UnOp::Not, a) => (self.eval(a, state, frame)? == 0) as i64,
+            Expr::Unary(UnOp::BitNot, a) => !self.eval(a, state, frame)?,
             Expr::Binary(op @ (BinOp::And | BinOp::Or | BinOp::Imply), a, b) => {
                 let a = self.eval(a, state, frame)? != 0;
                 // The left operand decides when it is false for `&&` and

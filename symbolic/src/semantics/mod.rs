@@ -46,7 +46,8 @@
 //! evaluating the invariants of a kept transition, or evaluating the
 //! invariants after a tick when time may pass, can fault: an assignment out
 //! of a variable's range, division by zero, an index out of bounds, an
-//! arithmetic overflow, a negative clock reset, a function ending without
+//! arithmetic overflow, a shift by a negative amount or by 64 or more, a
+//! negative clock reset, a function ending without
 //! its `return`, a `while` loop about to start iteration
 //! [`MAX_LOOP_ITERATIONS`](crate::model::MAX_LOOP_ITERATIONS)` + 1`. A reachable fault is a model error; checkers report the one
 //! closest to the initial state (fewest transitions), with its trace.
@@ -164,6 +165,12 @@ pub enum FaultKind {
     MissingReturn {
         /// The function.
         name: String,
+    },
+    /// A shift `a << b` or `a >> b` by `b` outside `0..=63`.
+    #[error("shift by {amount}, outside 0..=63")]
+    BadShift {
+        /// The shift amount.
+        amount: i64,
     },
     /// A `while` or `do … while` loop about to start one iteration more than
     /// the bound ([`MAX_LOOP_ITERATIONS`](crate::model::MAX_LOOP_ITERATIONS)):

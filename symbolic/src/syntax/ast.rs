@@ -44,6 +44,8 @@ pub enum UnOp {
     Neg,
     /// Boolean negation `!e` / `not e`.
     Not,
+    /// Bitwise complement `~e` of a 64-bit two's-complement integer.
+    BitNot,
 }
 
 /// Binary operators of expressions.
@@ -77,6 +79,16 @@ pub enum BinOp {
     Or,
     /// `imply` / `->`, short-circuit: `a imply b` is `!a || b`.
     Imply,
+    /// `<<`: `a * 2^b`; `b` must be in `0..=63`.
+    Shl,
+    /// `>>`: arithmetic shift, `a / 2^b` rounded down; `b` must be in `0..=63`.
+    Shr,
+    /// `&`, bitwise and of two's-complement integers.
+    BitAnd,
+    /// `|`, bitwise or.
+    BitOr,
+    /// `^`, bitwise exclusive or.
+    BitXor,
 }
 
 impl BinOp {
@@ -101,6 +113,14 @@ impl BinOp {
         )
     }
 
+    /// Whether the operator is a shift or a bitwise operation on integers.
+    pub fn is_bitwise(self) -> bool {
+        matches!(
+            self,
+            BinOp::Shl | BinOp::Shr | BinOp::BitAnd | BinOp::BitOr | BinOp::BitXor
+        )
+    }
+
     /// The operator's spelling in the text syntax.
     pub fn symbol(self) -> &'static str {
         match self {
@@ -118,6 +138,11 @@ impl BinOp {
             BinOp::And => "&&",
             BinOp::Or => "||",
             BinOp::Imply => "imply",
+            BinOp::Shl => "<<",
+            BinOp::Shr => ">>",
+            BinOp::BitAnd => "&",
+            BinOp::BitOr => "|",
+            BinOp::BitXor => "^",
         }
     }
 }

@@ -49,6 +49,10 @@ impl Printer {
                     _ => self.expr(x, prec::UNARY + 1, next, out),
                 }
             }),
+            Expr::Unary(UnOp::BitNot, x) => prefix(prec::UNARY, next, out, |out, next| {
+                out.write_str("~")?;
+                self.expr(x, prec::UNARY + 1, next, out)
+            }),
             Expr::Unary(UnOp::Not, x) => {
                 let (level, spelling) = if self.words {
                     (prec::NOT_WORD, "not ")

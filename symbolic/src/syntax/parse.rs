@@ -343,6 +343,8 @@ impl Node {
 #[derive(Clone, Copy)]
 enum Prefix {
     Neg,
+    /// `~`, binds like `-`.
+    BitNot,
     /// `!` (binds like `-`) or `not` (binds looser than comparisons).
     Not(u8),
     Temporal(fn(Box<Query>) -> Query),
@@ -582,7 +584,7 @@ impl<'i> Builder<'i> {
             }
         }
         let level = match op {
-            Prefix::Neg => prec::UNARY,
+            Prefix::Neg | Prefix::BitNot => prec::UNARY,
             Prefix::Not(level) => level,
             Prefix::Temporal(_) => prec::TEMPORAL,
         };
@@ -756,6 +758,10 @@ impl<'i> Builder<'i> {
             Prefix::Neg => {
                 let e = self.expr_of(operand, || "negated with `-`".to_owned())?;
                 self.expr_node(Expr::Unary(UnOp::Neg, Box::new(e)), start, depth)
+            }
+            Prefix::BitNot => {
+                let e = self.expr_of(operand, || "complemented with `~`".to_owned())?;
+                self.expr_node(Expr::Unary(UnOp::BitNot, Box::new(e)), start, depth)
             }
             Prefix::Not(_) => match operand.tree {
                 Tree::Expr(e) => self.expr_node(Expr::Unary(UnOp::Not, Box::new(e)), start, depth),
@@ -1023,6 +1029,7 @@ fn prefix_op(text: &str) -> Prefix {
     let text: String = text.chars().filter(|c| !c.is_whitespace()).collect();
     match text.as_str() {
         "-" => Prefix::Neg,
+        "~" => Prefix::BitNot,
         "!" => Prefix::Not(prec::UNARY),
         "not" => Prefix::Not(prec::NOT_WORD),
         "A[]" | "AG" => Prefix::Temporal(Query::Ag),
@@ -1059,6 +1066,11 @@ fn led(tok: &P<'_>) -> (u8, Assoc, Led) {
                 "*" => BinOp::Mul,
                 "/" => BinOp::Div,
                 "%" => BinOp::Rem,
+                "<<" => BinOp::Shl,
+                ">>" => BinOp::Shr,
+                "&" => BinOp::BitAnd,
+                "|" => BinOp::BitOr,
+                "^" => BinOp::BitXor,
                 other => unreachable!("the grammar's infix rule matched {other:?}"),
             };
             let (level, assoc) = prec::binary(op);

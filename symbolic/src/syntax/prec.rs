@@ -25,19 +25,27 @@ pub(super) const OR: u8 = 5;
 pub(super) const AND: u8 = 6;
 /// The word `not` (prefix).
 pub(super) const NOT_WORD: u8 = 7;
+/// `|`: C's bitwise operators sit between `&&` and the comparisons.
+pub(super) const BIT_OR: u8 = 8;
+/// `^`.
+pub(super) const BIT_XOR: u8 = 9;
+/// `&`.
+pub(super) const BIT_AND: u8 = 10;
 /// Comparisons (non-associative).
-pub(super) const CMP: u8 = 8;
+pub(super) const CMP: u8 = 11;
 /// UPPAAL's `a >? b` (`max(a, b)`) and `a <? b` (`min(a, b)`), between
-/// comparisons and `+`/`-` as in UPPAAL (left-associative).
-pub(super) const MIN_MAX: u8 = 9;
+/// comparisons and the shifts as in UPPAAL (left-associative).
+pub(super) const MIN_MAX: u8 = 12;
+/// `<<`, `>>`, between `>?`/`<?` and `+`/`-`.
+pub(super) const SHIFT: u8 = 13;
 /// `+`, `-`.
-pub(super) const ADD: u8 = 10;
+pub(super) const ADD: u8 = 14;
 /// `*`, `/`, `%`.
-pub(super) const MUL: u8 = 11;
-/// Prefix `-` and `!`.
-pub(super) const UNARY: u8 = 12;
+pub(super) const MUL: u8 = 15;
+/// Prefix `-`, `!` and `~`.
+pub(super) const UNARY: u8 = 16;
 /// Postfix indexing `a[i]`; literals, names and calls bind at least as tightly.
-pub(super) const POSTFIX: u8 = 13;
+pub(super) const POSTFIX: u8 = 17;
 
 /// How operators of one level group.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -55,6 +63,10 @@ pub(super) fn binary(op: BinOp) -> (u8, Assoc) {
     match op {
         BinOp::Mul | BinOp::Div | BinOp::Rem => (MUL, Assoc::Left),
         BinOp::Add | BinOp::Sub => (ADD, Assoc::Left),
+        BinOp::Shl | BinOp::Shr => (SHIFT, Assoc::Left),
+        BinOp::BitAnd => (BIT_AND, Assoc::Left),
+        BinOp::BitXor => (BIT_XOR, Assoc::Left),
+        BinOp::BitOr => (BIT_OR, Assoc::Left),
         BinOp::Lt | BinOp::Le | BinOp::Eq | BinOp::Ne | BinOp::Ge | BinOp::Gt => (CMP, Assoc::None),
         BinOp::And => (AND, Assoc::Left),
         BinOp::Or => (OR, Assoc::Left),

@@ -751,6 +751,59 @@ fn calls_locals_loops_returns() {
 }
 
 #[test]
+fn bitwise_operators_have_cs_precedence() {
+    let (a, b, c, d) = (n("a"), n("b"), n("c"), n("d"));
+    let un = |e: Expr| Expr::Unary(UnOp::BitNot, Box::new(e));
+    // `|` < `^` < `&` < comparisons < shifts < `+`.
+    assert_eq!(
+        expr("a | b ^ c & d"),
+        bin(
+            BinOp::BitOr,
+            a.clone(),
+            bin(
+                BinOp::BitXor,
+                b.clone(),
+                bin(BinOp::BitAnd, c.clone(), d.clone())
+            )
+        )
+    );
+    assert_eq!(
+        expr("a & b == c"),
+        bin(
+            BinOp::BitAnd,
+            a.clone(),
+            bin(BinOp::Eq, b.clone(), c.clone())
+        )
+    );
+    assert_eq!(
+        expr("a << b + c < d"),
+        bin(
+            BinOp::Lt,
+            bin(BinOp::Shl, a.clone(), bin(BinOp::Add, b.clone(), c.clone())),
+            d.clone()
+        )
+    );
+    assert_eq!(
+        expr("a >> b >> c"),
+        bin(BinOp::Shr, bin(BinOp::Shr, a.clone(), b.clone()), c.clone())
+    );
+    assert_eq!(
+        expr("a | b && c ^ d"),
+        bin(
+            BinOp::And,
+            bin(BinOp::BitOr, a.clone(), b.clone()),
+            bin(BinOp::BitXor, c.clone(), d.clone())
+        )
+    );
+    assert_eq!(expr("~a + 1"), bin(BinOp::Add, un(a.clone()), int(1)));
+    assert_eq!(expr("~~a"), un(un(a.clone())));
+    assert_eq!(expr("(a & b) + c").to_string(), "(a & b) + c");
+    assert_eq!(expr("a & (b | c)").to_string(), "a & (b | c)");
+    // `<<` and `>>` are single tokens; `a < < b` is not a shift.
+    assert!(parse_expr("a < < b").is_err());
+}
+
+#[test]
 fn while_and_do_loops() {
     let body = || vec![assign(n("x"), bin(BinOp::Add, n("x"), int(1)))];
     let lp = |do_while| {
@@ -1036,6 +1089,11 @@ fn bin_op() -> impl Strategy<Value = BinOp> {
         BinOp::And,
         BinOp::Or,
         BinOp::Imply,
+        BinOp::Shl,
+        BinOp::Shr,
+        BinOp::BitAnd,
+        BinOp::BitOr,
+        BinOp::BitXor,
     ])
 }
 
@@ -1053,6 +1111,8 @@ fn any_expr() -> impl Strategy<Value = Expr> {
                 .prop_map(|(f, a)| Expr::Call(f, a)),
             e.clone().prop_map(neg),
             e.clone().prop_map(not),
+            e.clone()
+                .prop_map(|e| Expr::Unary(UnOp::BitNot, Box::new(e))),
             (bin_op(), e.clone(), e.clone()).prop_map(|(op, a, b)| a.binary(op, b)),
             (bin_op(), e.clone(), e.clone()).prop_map(|(op, a, b)| a.binary(op, b)),
             (e.clone(), e.clone(), e.clone()).prop_map(|(c, a, b)| cond(c, a, b)),

@@ -27,6 +27,10 @@ pub(crate) struct Gen<'r> {
     pub(crate) rng: &'r mut StdRng,
     /// Whether risky (possibly faulting) statements may be generated.
     pub(crate) risky: bool,
+    /// Whether `while` loops may be generated.
+    pub(crate) loops: bool,
+    /// Whether bitwise operators may be generated.
+    pub(crate) bitwise: bool,
 }
 
 impl Gen<'_> {
@@ -178,6 +182,7 @@ impl Gen<'_> {
             1,                                       // ?:
             if s.int_fn.is_some() { 1 } else { 0 },  // call
             1,                                       // negation
+            if self.bitwise { 2 } else { 0 },        // & | ^ ~ << >>
         ];
         match self.weighted(&w) {
             0 => {
@@ -225,7 +230,8 @@ impl Gen<'_> {
                 let f = s.int_fn.clone().expect("weighted out");
                 call(&f, vec![self.int_expr(s, d)])
             }
-            _ => Expr::Unary(UnOp::Neg, Box::new(self.int_leaf(s))),
+            6 => Expr::Unary(UnOp::Neg, Box::new(self.int_leaf(s))),
+            _ => self.bitwise_expr(s, d),
         }
     }
 
@@ -499,7 +505,7 @@ impl Gen<'_> {
             if s.ints.is_empty() { 0 } else { 1 },
             if s.effect_fn.is_some() { 2 } else { 0 },
             if s.arrays.is_empty() { 0 } else { 1 },
-            if depth > 0 && !s.ints.is_empty() {
+            if self.loops && depth > 0 && !s.ints.is_empty() {
                 2
             } else {
                 0
@@ -581,6 +587,26 @@ impl Gen<'_> {
 }
 
 impl Gen<'_> {
+    /// `a & b`, `a | b`, `a ^ b`, `~a` or a shift of a leaf by 0 to 2 (when
+    /// risky, by a variable, which may be negative: a fault).
+    fn bitwise_expr(&mut self, s: &Scope, d: u32) -> Expr {
+        match self.int(0, 3) {
+            0 => {
+                let op = self.pick(&[BinOp::BitAnd, BinOp::BitOr, BinOp::BitXor]);
+                bin(op, self.int_expr(s, d), self.int_expr(s, d))
+            }
+            1 => Expr::Unary(UnOp::BitNot, Box::new(self.int_expr(s, d))),
+            _ => {
+                let op = self.pick(&[BinOp::Shl, BinOp::Shr]);
+                let amount = match self.risk(0.3).then(|| self.state_leaf(s)).flatten() {
+                    Some(v) => v,
+                    None => int(self.int(0, 2)),
+                };
+                bin(op, self.int_leaf(s), amount)
+            }
+        }
+    }
+
     /// A `while` or `do … while` loop that ends: a local counter `k<depth>`
     /// (one name per nesting depth, so that an inner loop's counter does not
     /// shadow the outer one's) counts up to a variable's value or a
@@ -664,7 +690,12 @@ const INT_RANGES: [(i64, i64); 5] = [(0, 3), (-2, 2), (0, 2), (0, 1), (1, 3)];
 /// Generates a random network (see the module docs of [`crate::testing`]).
 pub fn gen_network(rng: &mut StdRng, config: &GenConfig) -> NetDesc {
     let risky = rng.random_bool(config.fault_probability.clamp(0.0, 1.0));
-    let mut g = Gen { rng, risky };
+    let mut g = Gen {
+        rng,
+        risky,
+        loops: config.loops,
+        bitwise: config.bitwise,
+    };
     let mut net = NetDesc::default();
 
     // Processes: 1–3, possibly two or three instances of a template `P(pid)`.

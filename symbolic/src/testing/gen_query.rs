@@ -170,6 +170,11 @@ impl Gen<'_> {
 /// `true` or `false`; every operator of the query language occurs.
 pub fn gen_query(rng: &mut StdRng, net: &NetDesc, depth: u32) -> Query {
     let v = vocab(net);
-    let mut g = Gen { rng, risky: false };
+    let mut g = Gen {
+        rng,
+        risky: false,
+        loops: false,
+        bitwise: false,
+    };
     g.query(&v, depth)
 }

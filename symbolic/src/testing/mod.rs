@@ -286,6 +286,17 @@ pub struct GenConfig {
     /// invariants, clock bounds, updates and queries). Off by default, so
     /// that the seeds of the other campaigns keep their cases.
     pub parameters: bool,
+    /// Whether updates and functions get `while` and `do … while` loops
+    /// (and, with [`fault_probability`](Self::fault_probability), loops
+    /// that never end). On by default; off for formats that cannot write
+    /// loops (NuSMV).
+    pub loops: bool,
+    /// Whether expressions get the bitwise operators `& | ^ ~ << >>` (and,
+    /// with [`fault_probability`](Self::fault_probability), shifts by a
+    /// variable amount that may be negative). On by default; off for NuSMV.
+    /// With both this and [`loops`](Self::loops) off the generator makes
+    /// the cases it made before either existed.
+    pub bitwise: bool,
 }
 
 impl Default for GenConfig {
@@ -296,6 +307,8 @@ impl Default for GenConfig {
             queries: 4,
             query_depth: 3,
             parameters: false,
+            loops: true,
+            bitwise: true,
         }
     }
 }
@@ -305,6 +318,16 @@ impl GenConfig {
     pub fn with_parameters() -> Self {
         GenConfig {
             parameters: true,
+            ..GenConfig::default()
+        }
+    }
+
+    /// The default configuration without what NuSMV cannot write: loops
+    /// and bitwise operators.
+    pub fn for_nusmv() -> Self {
+        GenConfig {
+            loops: false,
+            bitwise: false,
             ..GenConfig::default()
         }
     }

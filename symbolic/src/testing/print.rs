@@ -49,6 +49,7 @@ fn write_expr(out: &mut String, e: &Expr) {
             out.push_str(match op {
                 UnOp::Neg => "(-",
                 UnOp::Not => "(!",
+                UnOp::BitNot => "(~",
             });
             write_expr(out, a);
             out.push(')');

@@ -225,7 +225,9 @@ fn parameters_are_free_initially_in_nusmv() {
 
 #[test]
 fn random_networks_agree_with_nusmv() {
-    let config = GenConfig::default();
+    // NuSMV's next-state expressions cannot iterate, and its integers have
+    // no bitwise operations.
+    let config = GenConfig::for_nusmv();
     let (mut exported, mut faulted) = (0, 0);
     for seed in 0..60 {
         let case = gen_case(seed, &config);

@@ -79,7 +79,7 @@ fn renamed(queries: &[String], from: &Network, to: &Network) -> Vec<String> {
 /// Whether some edge sends or receives on a fixed binary channel that no
 /// other process has an edge to receive or send on.
 fn has_dead_binary_sync(net: &Network) -> bool {
-    use clocksmith_symbolic::model::{ChannelRef, Direction};
+    use clocksmith_symbolic::model::ChannelRef;
     let ends = |p: usize| {
         net.processes()[p]
             .edges

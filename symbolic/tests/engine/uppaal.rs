@@ -314,9 +314,10 @@ fn malformed_files_give_syntax_errors_with_their_lines() {
         .lines()
         .nth(line_of(&cases[0], "&lt;&lt;&lt;") - 1)
         .unwrap();
+    // `<<` is a shift: the third `<` is the one out of place.
     assert_eq!(
         column,
-        guard_line.find("&lt;&lt;").unwrap() + 1 + "&lt;".len()
+        guard_line.find("&lt;&lt;&lt;").unwrap() + 1 + 2 * "&lt;".len()
     );
     for (xml, needle) in cases.iter().zip(needles) {
         match import_error(xml) {
@@ -504,6 +505,61 @@ fn a_loop_that_does_not_end_is_a_model_error_naming_its_function() {
                 }
                 other => panic!("{engine} on {function}: {other:?}"),
             }
+        }
+    }
+}
+
+#[test]
+fn bitwise_operators_are_cs_on_both_engines() {
+    // x = 5 = 0b0101: for i = 0..3, m = (1 << i) | x is 5, 7, 5, 13 and
+    // s = ~i ^ x >> 1 = (-1 - i) ^ 2 is -3, -4, -1, -2.
+    let xml = plain(
+        "int[0,255] m;\nint[-8,8] s;\nint[0,15] x = 5;",
+        "",
+        "<label kind=\"select\">i : int[0,3]</label>\n\
+         <label kind=\"guard\">(x &amp; 4) != 0</label>\n\
+         <label kind=\"assignment\">m = (1 &lt;&lt; i) | x, s = ~i ^ x &gt;&gt; 1</label>",
+    );
+    let m = uppaal::import(&xml).unwrap_or_else(|e| panic!("{e}"));
+    let (states, verdicts) = answers(
+        &m.network,
+        &[
+            "E<> P.B && m == 13 && s == -2",
+            "A[] P.B imply (m & 5) == 5",
+            "A[] P.B imply s < 0",
+            "E<> P.B && m == 9",
+            "E<> P.B && s == -1 && m == 5",
+        ],
+    );
+    assert_eq!(states, 5);
+    assert_eq!(verdicts, [true, true, true, false, true]);
+}
+
+#[test]
+fn a_shift_by_a_negative_amount_is_a_model_error() {
+    use clocksmith_symbolic::check::CheckError;
+    use clocksmith_symbolic::semantics::FaultKind;
+    let xml = plain(
+        "int[-2,2] k = -1;\nint[0,9] r;",
+        "",
+        "<label kind=\"assignment\">r = 1 &lt;&lt; k</label>",
+    );
+    let m = uppaal::import(&xml).unwrap_or_else(|e| panic!("{e}"));
+    let mut explicit = ExplicitChecker::new(&m.network).expect("explicit checker");
+    let mut symbolic = SymbolicChecker::new(&m.network).expect("symbolic checker");
+    for (engine, result) in [
+        ("explicit", explicit.check("E<> P.B")),
+        ("symbolic", symbolic.check("E<> P.B")),
+    ] {
+        match result {
+            Err(CheckError::Fault(report)) => {
+                assert_eq!(
+                    report.fault.kind,
+                    FaultKind::BadShift { amount: -1 },
+                    "{engine}"
+                )
+            }
+            other => panic!("{engine}: {other:?}"),
         }
     }
 }

@@ -431,6 +431,17 @@ impl<'n> Writer<'n> {
                     net.function(*function).name
                 )))
             }
+            Expr::Binary(op, ..) if op.is_bitwise() => {
+                return Err(unsupported(format!(
+                    "the bitwise operator `{}` (NuSMV's integers have no bitwise operations)",
+                    op.symbol()
+                )))
+            }
+            Expr::Unary(UnOp::BitNot, _) => {
+                return Err(unsupported(
+                    "the bitwise operator `~` (NuSMV's integers have no bitwise operations)",
+                ))
+            }
             _ => return Err(unsupported("an expression SMV cannot write")),
         })
     }

@@ -922,6 +922,15 @@ impl Render<'_, '_> {
                     net.function(*function).name
                 ))
             }
+            Expr::Binary(op, ..) if op.is_bitwise() => {
+                return Err(format!(
+                    "the bitwise operator `{}` (TChecker has none)",
+                    op.symbol()
+                ))
+            }
+            Expr::Unary(UnOp::BitNot, _) => {
+                return Err("the bitwise operator `~` (TChecker has none)".into())
+            }
             _ => return Err("an expression TChecker cannot write".into()),
         })
     }

@@ -474,6 +474,9 @@ impl Writer<'_> {
             Expr::Unary(UnOp::Not, a) => {
                 (format!("!{}", sub(a, true, level::UNARY)?), level::UNARY)
             }
+            Expr::Unary(UnOp::BitNot, a) => {
+                (format!("~{}", sub(a, false, level::UNARY)?), level::UNARY)
+            }
             Expr::Binary(BinOp::Imply, a, b) => (
                 format!(
                     "!{} || {}",
@@ -492,8 +495,14 @@ impl Writer<'_> {
                     (false, false)
                 };
                 let l = level::of(*op);
-                // Left-associative, except comparisons, which do not chain.
-                let left = if op.is_comparison() { l + 1 } else { l };
+                // Left-associative, except comparisons, which do not chain,
+                // and the bitwise operators, parenthesised on both sides
+                // since C's levels for them are not the exporter's.
+                let left = if op.is_comparison() || op.is_bitwise() {
+                    l + 1
+                } else {
+                    l
+                };
                 (
                     format!(
                         "{} {} {}",
@@ -1298,6 +1307,7 @@ mod level {
             BinOp::And => AND,
             BinOp::Add | BinOp::Sub => ADD,
             BinOp::Mul | BinOp::Div | BinOp::Rem => MUL,
+            // Looser than `+`, tighter than `&&`; see `leveled`.
             _ => CMP,
         }
     }
