@@ -536,6 +536,38 @@ fn bitwise_operators_are_cs_on_both_engines() {
 }
 
 #[test]
+fn increments_inside_expressions_take_effect_in_cs_order() {
+    // push(v) appends at `len` and counts. The edge pushes 4 and 6 and
+    // pops the last one into `top`; then `a[i] = i++`
+    // writes the old `i` at the old index, and `j = --k + k` is 2 + 2.
+    let global = "int[0,9] list[3];\nint[0,3] len;\nint[0,9] top;\n\
+        int[0,9] a[3];\nint[0,3] i = 1;\nint[0,9] j;\nint[0,3] k = 3;\n\
+        void push(int v) { list[len++] = v; }";
+    let xml = plain(
+        global,
+        "",
+        "<label kind=\"assignment\">push(4), push(6), top = list[--len], a[i] = i++, j = --k + k</label>",
+    );
+    let m = uppaal::import(&xml).unwrap_or_else(|e| panic!("{e}"));
+    let (_, verdicts) = answers(
+        &m.network,
+        &[
+            "E<> P.B && len == 1 && top == 6 && list[0] == 4 && list[1] == 6",
+            "E<> P.B && a[1] == 1 && a[2] == 0 && i == 2",
+            "E<> P.B && j == 4 && k == 2",
+            "E<> P.B && top != 6",
+        ],
+    );
+    assert_eq!(verdicts, [true, true, true, false]);
+    let e = import_error(&plain(
+        "int[0,9] n;",
+        "",
+        "<label kind=\"assignment\">n = n++</label>",
+    ));
+    assert!(e.to_string().contains("undefined"), "{e}");
+}
+
+#[test]
 fn a_shift_by_a_negative_amount_is_a_model_error() {
     use clocksmith_symbolic::check::CheckError;
     use clocksmith_symbolic::semantics::FaultKind;

@@ -214,6 +214,97 @@ impl<'d, 'i> Importer<'d, 'i> {
         }
     }
 
+    /// One expression statement, with `++` and `--` inside it where C
+    /// allows them (`list[len++] = e`, `x = --n`): see [`increments`].
+    pub(super) fn expr_stmts(&self, label: Label<'_>, t: &Text) -> Result<Vec<ast::Stmt>> {
+        let Some(inc) = increments(&t.text) else {
+            return Ok(vec![self.expr_stmt(label, t)?]);
+        };
+        if let Some(at) = inc.indexed {
+            return Err(label.unsupported(
+                t.at + at,
+                "`++` or `--` on an array element inside an expression",
+                "write the increment as a statement of its own",
+            ));
+        }
+        let plain = Text {
+            text: inc.stripped.clone(),
+            at: t.at,
+        };
+        let main = self.expr_stmt(label, &plain)?;
+        let mut pre = Vec::new();
+        let mut renames: HashMap<String, Vec<String>> = HashMap::new();
+        for (var, uses) in &inc.vars {
+            // The values `var` takes, in C's order: before the first
+            // increment, after each.
+            let values: Vec<String> = (0..=uses.effects())
+                .map(|k| format!("_{var}_{k}"))
+                .collect();
+            pre.push(ast::Stmt::Let {
+                name: values[0].clone(),
+                value: ast::Expr::name(var),
+            });
+            let mut k = 0;
+            let mut names = Vec::new();
+            for u in &uses.0 {
+                match u {
+                    Use::Read => names.push(values[k].clone()),
+                    Use::Step { delta, prefix } => {
+                        pre.push(ast::Stmt::Let {
+                            name: values[k + 1].clone(),
+                            value: ast::Expr::name(&values[k])
+                                .binary(ast::BinOp::Add, ast::Expr::Int(*delta)),
+                        });
+                        names.push(values[if *prefix { k + 1 } else { k }].clone());
+                        k += 1;
+                    }
+                }
+            }
+            renames.insert(var.clone(), names);
+        }
+        let mut seen: HashMap<String, usize> = HashMap::new();
+        let main = match main {
+            ast::Stmt::Assign {
+                mut target,
+                op,
+                mut value,
+            } => {
+                match &target {
+                    // A plain target is written, not renamed.
+                    ast::Expr::Name(p) if p.process.is_none() => {
+                        if renames.contains_key(&p.name) {
+                            return Err(label.unsupported(
+                                t.at,
+                                "an assignment to a variable that its own statement increments",
+                                "C leaves the result undefined (`x = x++`)",
+                            ));
+                        }
+                    }
+                    _ => rename_reads(&mut target, &renames, &mut seen),
+                }
+                rename_reads(&mut value, &renames, &mut seen);
+                ast::Stmt::Assign { target, op, value }
+            }
+            ast::Stmt::Call(f, mut args) => {
+                for a in &mut args {
+                    rename_reads(a, &renames, &mut seen);
+                }
+                ast::Stmt::Call(f, args)
+            }
+            other => other,
+        };
+        let mut out = pre;
+        for (var, uses) in &inc.vars {
+            out.push(ast::Stmt::Assign {
+                target: ast::Expr::name(var),
+                op: ast::AssignOp::Set,
+                value: ast::Expr::name(format!("_{var}_{}", uses.effects())),
+            });
+        }
+        out.push(main);
+        Ok(out)
+    }
+
     /// One expression statement: an assignment, `x++`, `++x`, or a call.
     pub(super) fn expr_stmt(&self, label: Label<'_>, t: &Text) -> Result<ast::Stmt> {
         // UPPAAL 3.x's `x := e` is `x = e`; ` =` keeps the offsets. No other
@@ -821,7 +912,7 @@ impl<'d, 'i> Importer<'d, 'i> {
             }
             CStmt::Exprs(ts) => {
                 for t in ts {
-                    out.push(self.expr_stmt(label, t)?);
+                    out.extend(self.expr_stmts(label, t)?);
                 }
             }
             CStmt::ForRange { var, ty, body, at } => {
@@ -987,6 +1078,209 @@ impl<'d, 'i> Importer<'d, 'i> {
         let constant = first_variable(lo, &self.scopes).is_none()
             && first_variable(&bound, &self.scopes).is_none();
         (steps_by_one && constant && !assigns(body, var)).then_some((hi, bound))
+    }
+}
+
+/// How a statement's text uses a variable it increments or decrements, in
+/// order.
+#[derive(Debug, Default)]
+struct Uses(Vec<Use>);
+
+#[derive(Debug)]
+enum Use {
+    /// A plain read.
+    Read,
+    /// `x++`/`x--` (value before) or `++x`/`--x` (value after).
+    Step { delta: i64, prefix: bool },
+}
+
+impl Uses {
+    fn effects(&self) -> usize {
+        self.0
+            .iter()
+            .filter(|u| matches!(u, Use::Step { .. }))
+            .count()
+    }
+}
+
+/// The `++` and `--` inside an expression statement: the text with them
+/// blanked out (offsets kept) and, per variable, its uses in text order.
+struct Increments {
+    stripped: String,
+    vars: Vec<(String, Uses)>,
+    /// The offset of an increment of an array element, which is not lowered.
+    indexed: Option<usize>,
+}
+
+/// [`Increments`] of `text`, `None` when it has no `++` or `--` inside an
+/// expression (a statement that is just `x++` or `--x` is not one).
+///
+/// The statement is then evaluated as UPPAAL does, left to right: each
+/// increment takes effect where it stands, so a read of the variable before
+/// it sees the old value and one after it the new value. The lowering
+/// binds each value to a fresh local (`_x_0`, `_x_1`, …) before the
+/// statement, writes the last one back to the variable, and reads the
+/// locals in the statement instead of the variable.
+fn increments(text: &str) -> Option<Increments> {
+    let code = without_comments(text);
+    let bytes = code.as_bytes();
+    let is_word = |b: u8| b.is_ascii_alphanumeric() || b == b'_';
+    // Tokens: identifiers (with start, end) and `++`/`--` (at).
+    let mut idents: Vec<(usize, usize)> = Vec::new();
+    let mut steps: Vec<(usize, i64)> = Vec::new();
+    let mut i = 0;
+    while i < bytes.len() {
+        let b = bytes[i];
+        if is_word(b) && !b.is_ascii_digit() {
+            let start = i;
+            while i < bytes.len() && is_word(bytes[i]) {
+                i += 1;
+            }
+            idents.push((start, i));
+            continue;
+        }
+        if b.is_ascii_digit() {
+            while i < bytes.len() && is_word(bytes[i]) {
+                i += 1;
+            }
+            continue;
+        }
+        if (b == b'+' || b == b'-')
+            && bytes.get(i + 1) == Some(&b)
+            && bytes.get(i + 2) != Some(&b'>')
+        {
+            steps.push((i, if b == b'+' { 1 } else { -1 }));
+            i += 2;
+            continue;
+        }
+        i += 1;
+    }
+    if steps.is_empty() {
+        return None;
+    }
+    // A statement that is one increment of a name or element (`x++`,
+    // `--a[i]`): left to `expr_stmt`.
+    let trimmed = code.trim();
+    let operand = trimmed
+        .strip_prefix("++")
+        .or_else(|| trimmed.strip_prefix("--"))
+        .or_else(|| trimmed.strip_suffix("++"))
+        .or_else(|| trimmed.strip_suffix("--"));
+    if let (1, Some(operand)) = (steps.len(), operand) {
+        let mut depth = 0i32;
+        let lvalue = operand.bytes().all(|b| {
+            match b {
+                b'[' => depth += 1,
+                b']' => depth -= 1,
+                _ => {}
+            }
+            depth > 0 || b == b']' || is_word(b) || b == b' ' || b == b'.'
+        });
+        if lvalue {
+            return None;
+        }
+    }
+    let prev_char = |at: usize| code[..at].trim_end().chars().next_back();
+    let next_char = |at: usize| code[at..].trim_start().chars().next();
+    let mut stripped = code.clone().into_bytes();
+    let mut vars: Vec<(String, Uses)> = Vec::new();
+    let mut indexed = None;
+    // The variable each step applies to: the identifier just before a
+    // postfix one (no operand between), else just after a prefix one.
+    let mut step_of: Vec<(usize, i64, bool)> = Vec::new(); // (ident index, delta, prefix)
+    for &(at, delta) in &steps {
+        stripped[at] = b' ';
+        stripped[at + 1] = b' ';
+        let before = code[..at].trim_end();
+        if before.ends_with(']') {
+            indexed.get_or_insert(at);
+            continue;
+        }
+        let post = idents.iter().position(|&(_, e)| before.len() == e);
+        let after_at = at + 2 + (code[at + 2..].len() - code[at + 2..].trim_start().len());
+        let pre = idents.iter().position(|&(s, _)| s == after_at);
+        match (post, pre) {
+            (Some(k), _) if !matches!(prev_char(idents[k].0), Some('.')) => {
+                step_of.push((k, delta, false))
+            }
+            (_, Some(k)) => {
+                if next_char(idents[k].1) == Some('[') {
+                    indexed.get_or_insert(at);
+                    continue;
+                }
+                step_of.push((k, delta, true))
+            }
+            _ => {
+                indexed.get_or_insert(at);
+            }
+        }
+    }
+    let stepped: Vec<String> = step_of
+        .iter()
+        .map(|&(k, _, _)| code[idents[k].0..idents[k].1].to_string())
+        .collect();
+    for (k, &(s, e)) in idents.iter().enumerate() {
+        let name = &code[s..e];
+        if !stepped.iter().any(|n| n == name) {
+            continue;
+        }
+        // Member names and called functions are not reads of the variable.
+        if matches!(prev_char(s), Some('.')) || next_char(e) == Some('(') {
+            continue;
+        }
+        let u = match step_of.iter().find(|&&(i, _, _)| i == k) {
+            Some(&(_, delta, prefix)) => Use::Step { delta, prefix },
+            None => Use::Read,
+        };
+        match vars.iter_mut().find(|(n, _)| n == name) {
+            Some((_, uses)) => uses.0.push(u),
+            None => vars.push((name.to_string(), Uses(vec![u]))),
+        }
+    }
+    Some(Increments {
+        stripped: String::from_utf8(stripped).unwrap_or_default(),
+        vars,
+        indexed,
+    })
+}
+
+/// Replaces the reads of each variable of `renames` in `e`, in evaluation
+/// order, by the local holding its value there; `seen` counts the reads
+/// of each so far (across the statement).
+fn rename_reads(
+    e: &mut ast::Expr,
+    renames: &HashMap<String, Vec<String>>,
+    seen: &mut HashMap<String, usize>,
+) {
+    match e {
+        ast::Expr::Name(p) if p.process.is_none() => {
+            if let Some(names) = renames.get(&p.name) {
+                let k = seen.entry(p.name.clone()).or_default();
+                if let Some(n) = names.get(*k) {
+                    *e = ast::Expr::name(n.clone());
+                }
+                *k += 1;
+            }
+        }
+        ast::Expr::Name(_) | ast::Expr::Int(_) | ast::Expr::Bool(_) => {}
+        ast::Expr::Index(a, b) | ast::Expr::Binary(_, a, b) => {
+            rename_reads(a, renames, seen);
+            rename_reads(b, renames, seen);
+        }
+        ast::Expr::Unary(_, a) => rename_reads(a, renames, seen),
+        ast::Expr::Cond(c, a, b) => {
+            rename_reads(c, renames, seen);
+            rename_reads(a, renames, seen);
+            rename_reads(b, renames, seen);
+        }
+        ast::Expr::Call(_, args) => args.iter_mut().for_each(|a| rename_reads(a, renames, seen)),
+        ast::Expr::Quantified { range, body, .. } => {
+            if let ast::QuantRange::Bounds(lo, hi) = range {
+                rename_reads(lo, renames, seen);
+                rename_reads(hi, renames, seen);
+            }
+            rename_reads(body, renames, seen);
+        }
     }
 }
 

@@ -443,7 +443,7 @@ impl<'d, 'i> Importer<'d, 'i> {
             if !label.text.trim().is_empty() {
                 e.lines.update = Some(label.line);
                 for t in decl::assignments(label.text).map_err(|x| label.parse_error(x))? {
-                    e.update.push(self.expr_stmt(label, &t)?);
+                    e.update.extend(self.expr_stmts(label, &t)?);
                 }
             }
         }
