@@ -565,6 +565,20 @@ fn increments_inside_expressions_take_effect_in_cs_order() {
         "<label kind=\"assignment\">n = n++</label>",
     ));
     assert!(e.to_string().contains("undefined"), "{e}");
+    let xml = plain(
+        "int[0,3] len = 1;\nint[0,9] list[3];\nint pop() {\n  return list[--len];\n}",
+        "",
+        "",
+    );
+    match import_error(&xml) {
+        ImportError::Unsupported {
+            line, construct, ..
+        } => {
+            assert!(construct.contains("`return`"), "{construct}");
+            assert_eq!(line, line_of(&xml, "return list"));
+        }
+        e => panic!("{e}"),
+    }
 }
 
 #[test]

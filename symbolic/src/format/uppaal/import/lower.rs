@@ -22,9 +22,26 @@ impl<'d, 'i> Importer<'d, 'i> {
     /// Parses expression text, naming unsupported constructs first.
     pub(super) fn expr(&self, label: Label<'_>, t: &Text) -> Result<ast::Expr> {
         self.precheck(label, t)?;
+        self.no_increments(label, t)?;
         let e = self.parse_expanded(label, t)?;
         self.check_expr(label, t, &e)?;
         Ok(e)
+    }
+
+    fn no_increments(&self, label: Label<'_>, t: &Text) -> Result<()> {
+        let code = without_comments(&t.text);
+        let step = code
+            .match_indices("++")
+            .chain(code.match_indices("--"))
+            .find(|(i, _)| !code[*i..].starts_with("-->"));
+        if let Some((i, _)) = step {
+            return Err(label.unsupported(
+                t.at + i,
+                "`++` or `--` inside a condition, a `return` or an initialiser",
+                "increment in an assignment or a statement of its own",
+            ));
+        }
+        Ok(())
     }
 
     fn precheck(&self, label: Label<'_>, t: &Text) -> Result<()> {
