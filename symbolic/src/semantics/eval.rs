@@ -7,12 +7,20 @@
 //! - Intermediate values (operands, `let` locals, parameters, results) are
 //!   mathematical integers, represented in 64 bits: leaving `i64` is an
 //!   [`Overflow`](FaultKind::Overflow). `/` and `%` truncate toward zero.
+//!   The bitwise operators act on the 64-bit two's-complement value; `a << b`
+//!   is `a * 2^b` (an overflow if it leaves `i64`), `a >> b` rounds down,
+//!   and a shift by `b` outside `0..=63` faults
+//!   ([`BadShift`](FaultKind::BadShift)).
 //! - The range of a variable is checked at each assignment to it
 //!   ([`OutOfRange`](FaultKind::OutOfRange)), never in between.
 //! - A clock reset to `v` faults if `v < 0` and otherwise stores
 //!   `min(v, cap)`; a clock constraint compares the stored (capped) value.
 //! - A function with a result that ends without `return` faults
 //!   ([`MissingReturn`](FaultKind::MissingReturn)).
+//! - A `while` (or `do … while`) loop about to start iteration
+//!   [`MAX_LOOP_ITERATIONS`]` + 1` faults
+//!   ([`LoopBound`](FaultKind::LoopBound)), naming the innermost function
+//!   running it.
 //!
 //! A *frame* holds an edge's select values and `let` locals, or a
 //! function's parameters and locals, by [`LocalId`](crate::model::LocalId);
@@ -22,6 +30,7 @@
 use super::{FaultKind, State};
 use crate::model::{
     apply_binop, ArithError, Builtin, ClockId, Expr, Function, LValue, Network, Stmt, VarId,
+    MAX_LOOP_ITERATIONS,
 };
 use crate::syntax::ast::{BinOp, UnOp};
 
@@ -30,6 +39,7 @@ impl From<ArithError> for FaultKind {
         match e {
             ArithError::DivisionByZero => FaultKind::DivisionByZero,
             ArithError::Overflow => FaultKind::Overflow,
+            ArithError::BadShift(amount) => FaultKind::BadShift { amount },
         }
     }
 }
@@ -142,6 +152,7 @@ impl<'a> Evaluator<'a> {
                 .checked_neg()
                 .ok_or(FaultKind::Overflow)?,
             Expr::Unary(UnOp::Not, a) => (self.eval(a, state, frame)? == 0) as i64,
+            Expr::Unary(UnOp::BitNot, a) => !self.eval(a, state, frame)?,
             Expr::Binary(op @ (BinOp::And | BinOp::Or | BinOp::Imply), a, b) => {
                 let a = self.eval(a, state, frame)? != 0;
                 // The left operand decides when it is false for `&&` and
@@ -229,7 +240,20 @@ impl<'a> Evaluator<'a> {
         store: &mut impl Store,
         mut frame: Vec<i64>,
     ) -> Result<Option<i64>, FaultKind> {
-        match self.exec_in(&f.body, store, &mut frame)? {
+        let flow = self
+            .exec_in(&f.body, store, &mut frame)
+            .map_err(|e| match e {
+                // The innermost function running the loop names it.
+                FaultKind::LoopBound {
+                    function: None,
+                    bound,
+                } => FaultKind::LoopBound {
+                    function: Some(f.name.clone()),
+                    bound,
+                },
+                e => e,
+            })?;
+        match flow {
             Flow::Return(v) => Ok(v),
             Flow::Next if f.returns.is_some() => Err(FaultKind::MissingReturn {
                 name: f.name.clone(),
@@ -337,6 +361,31 @@ impl<'a> Evaluator<'a> {
                     if let Flow::Return(v) = self.exec_in(body, store, frame)? {
                         return Ok(Flow::Return(v));
                     }
+                }
+            }
+            Stmt::While {
+                cond,
+                body,
+                do_while,
+            } => {
+                let mut done = 0u32;
+                if *do_while {
+                    if let Flow::Return(v) = self.exec_in(body, store, frame)? {
+                        return Ok(Flow::Return(v));
+                    }
+                    done = 1;
+                }
+                while self.holds(cond, store.state(), frame)? {
+                    if done >= MAX_LOOP_ITERATIONS {
+                        return Err(FaultKind::LoopBound {
+                            function: None,
+                            bound: MAX_LOOP_ITERATIONS,
+                        });
+                    }
+                    if let Flow::Return(v) = self.exec_in(body, store, frame)? {
+                        return Ok(Flow::Return(v));
+                    }
+                    done += 1;
                 }
             }
             Stmt::Call { function, args } => {

@@ -44,6 +44,8 @@ pub enum UnOp {
     Neg,
     /// Boolean negation `!e` / `not e`.
     Not,
+    /// Bitwise complement `~e` of a 64-bit two's-complement integer.
+    BitNot,
 }
 
 /// Binary operators of expressions.
@@ -77,6 +79,16 @@ pub enum BinOp {
     Or,
     /// `imply` / `->`, short-circuit: `a imply b` is `!a || b`.
     Imply,
+    /// `<<`: `a * 2^b`; `b` must be in `0..=63`.
+    Shl,
+    /// `>>`: arithmetic shift, `a / 2^b` rounded down; `b` must be in `0..=63`.
+    Shr,
+    /// `&`, bitwise and of two's-complement integers.
+    BitAnd,
+    /// `|`, bitwise or.
+    BitOr,
+    /// `^`, bitwise exclusive or.
+    BitXor,
 }
 
 impl BinOp {
@@ -101,6 +113,14 @@ impl BinOp {
         )
     }
 
+    /// Whether the operator is a shift or a bitwise operation on integers.
+    pub fn is_bitwise(self) -> bool {
+        matches!(
+            self,
+            BinOp::Shl | BinOp::Shr | BinOp::BitAnd | BinOp::BitOr | BinOp::BitXor
+        )
+    }
+
     /// The operator's spelling in the text syntax.
     pub fn symbol(self) -> &'static str {
         match self {
@@ -118,6 +138,11 @@ impl BinOp {
             BinOp::And => "&&",
             BinOp::Or => "||",
             BinOp::Imply => "imply",
+            BinOp::Shl => "<<",
+            BinOp::Shr => ">>",
+            BinOp::BitAnd => "&",
+            BinOp::BitOr => "|",
+            BinOp::BitXor => "^",
         }
     }
 }
@@ -288,6 +313,17 @@ pub enum Stmt {
         hi: Expr,
         /// The body.
         body: Vec<Stmt>,
+    },
+    /// `while cond { body }`, or with `do_while` the C `do body while (cond);`,
+    /// whose body runs once before the first test.
+    While {
+        /// The condition, tested before each iteration (after the first
+        /// for `do … while`).
+        cond: Expr,
+        /// The body.
+        body: Vec<Stmt>,
+        /// Whether the body runs once before the condition is first tested.
+        do_while: bool,
     },
     /// A call of a declared function for its effect.
     Call(String, Vec<Expr>),

@@ -49,6 +49,10 @@ impl Printer {
                     _ => self.expr(x, prec::UNARY + 1, next, out),
                 }
             }),
+            Expr::Unary(UnOp::BitNot, x) => prefix(prec::UNARY, next, out, |out, next| {
+                out.write_str("~")?;
+                self.expr(x, prec::UNARY + 1, next, out)
+            }),
             Expr::Unary(UnOp::Not, x) => {
                 let (level, spelling) = if self.words {
                     (prec::NOT_WORD, "not ")
@@ -282,6 +286,16 @@ impl Display for Stmt {
             Stmt::For { name, lo, hi, body } => {
                 write!(f, "for {name} in {lo}..={hi} {}", Block(body))
             }
+            Stmt::While {
+                cond,
+                body,
+                do_while: false,
+            } => write!(f, "while {cond} {}", Block(body)),
+            Stmt::While {
+                cond,
+                body,
+                do_while: true,
+            } => write!(f, "do {} while {cond};", Block(body)),
             Stmt::Call(name, args) => {
                 Printer { words: false }.call(name, args, f)?;
                 f.write_str(";")

@@ -289,9 +289,13 @@ fn expectation(rule: Rule) -> &'static [Expected] {
         | Rule::lvalue
         | Rule::if_stmt
         | Rule::for_stmt
+        | Rule::while_stmt
+        | Rule::do_stmt
         | Rule::single
         | Rule::kw_if
         | Rule::kw_for
+        | Rule::kw_while
+        | Rule::kw_do
         | Rule::kw_let
         | Rule::kw_return
         | Rule::kw_type => &[X::Statement],
@@ -309,6 +313,7 @@ fn expectation(rule: Rule) -> &'static [Expected] {
         Rule::eq => &[X::Token("=")],
         Rule::kw_u => &[X::Token("U")],
         Rule::kw_in => &[X::Token("in")],
+        Rule::do_while => &[X::Token("while")],
         Rule::kw_int => &[X::Token("int")],
         Rule::range_op => &[X::Token(".."), X::Token("..=")],
         Rule::close_a => &[X::Close {
@@ -405,6 +410,8 @@ impl Node {
 #[derive(Clone, Copy)]
 enum Prefix {
     Neg,
+    /// `~`, binds like `-`.
+    BitNot,
     /// `!` (binds like `-`) or `not` (binds looser than comparisons).
     Not(u8),
     Temporal(fn(Box<Query>) -> Query),
@@ -644,7 +651,7 @@ impl<'i> Builder<'i> {
             }
         }
         let level = match op {
-            Prefix::Neg => prec::UNARY,
+            Prefix::Neg | Prefix::BitNot => prec::UNARY,
             Prefix::Not(level) => level,
             Prefix::Temporal(_) => prec::TEMPORAL,
         };
@@ -818,6 +825,10 @@ impl<'i> Builder<'i> {
             Prefix::Neg => {
                 let e = self.expr_of(operand, || "negated with `-`".to_owned())?;
                 self.expr_node(Expr::Unary(UnOp::Neg, Box::new(e)), start, depth)
+            }
+            Prefix::BitNot => {
+                let e = self.expr_of(operand, || "complemented with `~`".to_owned())?;
+                self.expr_node(Expr::Unary(UnOp::BitNot, Box::new(e)), start, depth)
             }
             Prefix::Not(_) => match operand.tree {
                 Tree::Expr(e) => self.expr_node(Expr::Unary(UnOp::Not, Box::new(e)), start, depth),
@@ -1023,6 +1034,11 @@ impl<'i> Builder<'i> {
                     body: bodies.pop().expect("a loop has a body"),
                 }
             }
+            Rule::while_stmt | Rule::do_stmt => Stmt::While {
+                cond: exprs.pop().expect(missing),
+                body: bodies.pop().expect("a loop has a body"),
+                do_while: rule == Rule::do_stmt,
+            },
             other => unreachable!("the grammar's statement rules matched {other:?}"),
         };
         Ok(stmt)
@@ -1080,6 +1096,7 @@ fn prefix_op(text: &str) -> Prefix {
     let text: String = text.chars().filter(|c| !c.is_whitespace()).collect();
     match text.as_str() {
         "-" => Prefix::Neg,
+        "~" => Prefix::BitNot,
         "!" => Prefix::Not(prec::UNARY),
         "not" => Prefix::Not(prec::NOT_WORD),
         "A[]" | "AG" => Prefix::Temporal(Query::Ag),
@@ -1116,6 +1133,11 @@ fn led(tok: &P<'_>) -> (u8, Assoc, Led) {
                 "*" => BinOp::Mul,
                 "/" => BinOp::Div,
                 "%" => BinOp::Rem,
+                "<<" => BinOp::Shl,
+                ">>" => BinOp::Shr,
+                "&" => BinOp::BitAnd,
+                "|" => BinOp::BitOr,
+                "^" => BinOp::BitXor,
                 other => unreachable!("the grammar's infix rule matched {other:?}"),
             };
             let (level, assoc) = prec::binary(op);

@@ -305,7 +305,7 @@ fn comments_are_blanks() {
 fn keywords_are_not_names() {
     for kw in [
         "and", "or", "not", "imply", "deadlock", "U", "AG", "AF", "AX", "EG", "EF", "EX", "if",
-        "else", "let", "for", "in", "return",
+        "else", "let", "for", "in", "return", "while", "do",
     ] {
         assert!(parse_expr(kw).is_err(), "{kw} parsed as an expression");
         assert!(parse_stmts(&format!("{kw} = 1;")).is_err(), "{kw} assigned");
@@ -763,6 +763,88 @@ fn calls_locals_loops_returns() {
     );
 }
 
+#[test]
+fn bitwise_operators_have_cs_precedence() {
+    let (a, b, c, d) = (n("a"), n("b"), n("c"), n("d"));
+    let un = |e: Expr| Expr::Unary(UnOp::BitNot, Box::new(e));
+    // `|` < `^` < `&` < comparisons < shifts < `+`.
+    assert_eq!(
+        expr("a | b ^ c & d"),
+        bin(
+            BinOp::BitOr,
+            a.clone(),
+            bin(
+                BinOp::BitXor,
+                b.clone(),
+                bin(BinOp::BitAnd, c.clone(), d.clone())
+            )
+        )
+    );
+    assert_eq!(
+        expr("a & b == c"),
+        bin(
+            BinOp::BitAnd,
+            a.clone(),
+            bin(BinOp::Eq, b.clone(), c.clone())
+        )
+    );
+    assert_eq!(
+        expr("a << b + c < d"),
+        bin(
+            BinOp::Lt,
+            bin(BinOp::Shl, a.clone(), bin(BinOp::Add, b.clone(), c.clone())),
+            d.clone()
+        )
+    );
+    assert_eq!(
+        expr("a >> b >> c"),
+        bin(BinOp::Shr, bin(BinOp::Shr, a.clone(), b.clone()), c.clone())
+    );
+    assert_eq!(
+        expr("a | b && c ^ d"),
+        bin(
+            BinOp::And,
+            bin(BinOp::BitOr, a.clone(), b.clone()),
+            bin(BinOp::BitXor, c.clone(), d.clone())
+        )
+    );
+    assert_eq!(expr("~a + 1"), bin(BinOp::Add, un(a.clone()), int(1)));
+    assert_eq!(expr("~~a"), un(un(a.clone())));
+    assert_eq!(expr("(a & b) + c").to_string(), "(a & b) + c");
+    assert_eq!(expr("a & (b | c)").to_string(), "a & (b | c)");
+    // `<<` and `>>` are single tokens; `a < < b` is not a shift.
+    assert!(parse_expr("a < < b").is_err());
+}
+
+#[test]
+fn while_and_do_loops() {
+    let body = || vec![assign(n("x"), bin(BinOp::Add, n("x"), int(1)))];
+    let lp = |do_while| {
+        vec![Stmt::While {
+            cond: bin(BinOp::Lt, n("x"), int(3)),
+            body: body(),
+            do_while,
+        }]
+    };
+    assert_eq!(stmts("while x < 3 { x = x + 1; }"), lp(false));
+    assert_eq!(stmts("while (x < 3) x = x + 1;"), lp(false));
+    assert_eq!(stmts("while (x < 3) { x = x + 1; }"), lp(false));
+    assert_eq!(stmts("do { x = x + 1; } while (x < 3);"), lp(true));
+    assert_eq!(stmts("do x = x + 1; while x < 3"), lp(true));
+    assert_eq!(
+        stmts("while x < 3 { x = x + 1; }")[0].to_string(),
+        "while x < 3 { x = x + 1; }"
+    );
+    assert_eq!(
+        display_stmts(&stmts("do { x = x + 1; } while (x < 3); y = 1;")).to_string(),
+        "do { x = x + 1; } while x < 3; y = 1;"
+    );
+    // Names that start with a loop keyword stay names.
+    assert_eq!(stmts("whiley = 1; done = 2; dox = 3;").len(), 3);
+    let e = stmts_err("do { x = 1; }");
+    assert!(e.to_string().contains("expected `while`"), "{e}");
+}
+
 // ------------------------------------------------------------------- errors
 
 #[test]
@@ -970,9 +1052,9 @@ fn nesting_past_the_limit_is_an_error() {
 
 // --------------------------------------------------------- round trips
 
-const KEYWORDS: [&str; 22] = [
+const KEYWORDS: [&str; 24] = [
     "and", "or", "not", "imply", "true", "false", "deadlock", "AG", "AF", "AX", "EG", "EF", "EX",
-    "A", "E", "U", "if", "else", "let", "for", "in", "return",
+    "A", "E", "U", "if", "else", "let", "for", "in", "return", "while", "do",
 ];
 
 fn ident() -> impl Strategy<Value = String> {
@@ -1020,6 +1102,11 @@ fn bin_op() -> impl Strategy<Value = BinOp> {
         BinOp::And,
         BinOp::Or,
         BinOp::Imply,
+        BinOp::Shl,
+        BinOp::Shr,
+        BinOp::BitAnd,
+        BinOp::BitOr,
+        BinOp::BitXor,
     ])
 }
 
@@ -1037,6 +1124,8 @@ fn any_expr() -> impl Strategy<Value = Expr> {
                 .prop_map(|(f, a)| Expr::Call(f, a)),
             e.clone().prop_map(neg),
             e.clone().prop_map(not),
+            e.clone()
+                .prop_map(|e| Expr::Unary(UnOp::BitNot, Box::new(e))),
             (bin_op(), e.clone(), e.clone()).prop_map(|(op, a, b)| a.binary(op, b)),
             (bin_op(), e.clone(), e.clone()).prop_map(|(op, a, b)| a.binary(op, b)),
             (e.clone(), e.clone(), e.clone()).prop_map(|(c, a, b)| cond(c, a, b)),
@@ -1114,11 +1203,12 @@ fn any_stmt() -> impl Strategy<Value = Stmt> {
                 then,
                 otherwise
             }),
-            (ident(), any_expr(), any_expr(), body).prop_map(|(name, lo, hi, body)| Stmt::For {
-                name,
-                lo,
-                hi,
-                body
+            (ident(), any_expr(), any_expr(), body.clone())
+                .prop_map(|(name, lo, hi, body)| { Stmt::For { name, lo, hi, body } }),
+            (any_expr(), body, any::<bool>()).prop_map(|(cond, body, do_while)| Stmt::While {
+                cond,
+                body,
+                do_while
             }),
         ]
     })

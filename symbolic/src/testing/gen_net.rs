@@ -30,6 +30,10 @@ pub(crate) struct Gen<'r> {
     /// Whether clock copies, several initial locations and rendezvous
     /// channels may be generated ([`GenConfig::beyond_uppaal`]).
     pub(crate) beyond_uppaal: bool,
+    /// Whether `while` loops may be generated.
+    pub(crate) loops: bool,
+    /// Whether bitwise operators may be generated.
+    pub(crate) bitwise: bool,
 }
 
 impl Gen<'_> {
@@ -181,6 +185,7 @@ impl Gen<'_> {
             1,                                       // ?:
             if s.int_fn.is_some() { 1 } else { 0 },  // call
             1,                                       // negation
+            if self.bitwise { 2 } else { 0 },        // & | ^ ~ << >>
         ];
         match self.weighted(&w) {
             0 => {
@@ -228,7 +233,8 @@ impl Gen<'_> {
                 let f = s.int_fn.clone().expect("weighted out");
                 call(&f, vec![self.int_expr(s, d)])
             }
-            _ => Expr::Unary(UnOp::Neg, Box::new(self.int_leaf(s))),
+            6 => Expr::Unary(UnOp::Neg, Box::new(self.int_leaf(s))),
+            _ => self.bitwise_expr(s, d),
         }
     }
 
@@ -502,6 +508,11 @@ impl Gen<'_> {
             if s.ints.is_empty() { 0 } else { 1 },
             if s.effect_fn.is_some() { 2 } else { 0 },
             if s.arrays.is_empty() { 0 } else { 1 },
+            if self.loops && depth > 0 && !s.ints.is_empty() {
+                2
+            } else {
+                0
+            },
         ];
         if w.iter().all(|w| *w == 0) {
             return vec![];
@@ -576,6 +587,7 @@ impl Gen<'_> {
                 let f = s.effect_fn.clone().expect("weighted out");
                 vec![Stmt::Call(f, vec![])]
             }
+            8 => self.while_loop(s, depth),
             _ => {
                 let a = self.pick(&s.arrays);
                 let elem = name(&a.name).index(name("j"));
@@ -588,6 +600,70 @@ impl Gen<'_> {
                 }]
             }
         }
+    }
+}
+
+impl Gen<'_> {
+    /// `a & b`, `a | b`, `a ^ b`, `~a` or a shift of a leaf by 0 to 2 (when
+    /// risky, by a variable, which may be negative: a fault).
+    fn bitwise_expr(&mut self, s: &Scope, d: u32) -> Expr {
+        match self.int(0, 3) {
+            0 => {
+                let op = self.pick(&[BinOp::BitAnd, BinOp::BitOr, BinOp::BitXor]);
+                bin(op, self.int_expr(s, d), self.int_expr(s, d))
+            }
+            1 => Expr::Unary(UnOp::BitNot, Box::new(self.int_expr(s, d))),
+            _ => {
+                let op = self.pick(&[BinOp::Shl, BinOp::Shr]);
+                let amount = match self.risk(0.3).then(|| self.state_leaf(s)).flatten() {
+                    Some(v) => v,
+                    None => int(self.int(0, 2)),
+                };
+                bin(op, self.int_leaf(s), amount)
+            }
+        }
+    }
+
+    /// A `while` or `do … while` loop that ends: a local counter `k<depth>`
+    /// (one name per nesting depth, so that an inner loop's counter does not
+    /// shadow the outer one's) counts up to a variable's value or a
+    /// constant, both at most 3, around a random body. When risky, a loop
+    /// that changes nothing and so never ends where its condition holds,
+    /// which is a fault (the iteration bound) in both engines.
+    fn while_loop(&mut self, s: &Scope, depth: u32) -> Vec<Stmt> {
+        let v = self.pick(&s.ints);
+        if self.risk(0.15) {
+            let cond = bin(BinOp::Gt, name(&v.name), int(v.hi - 1));
+            return vec![Stmt::While {
+                cond,
+                body: vec![],
+                do_while: false,
+            }];
+        }
+        let k = format!("k{depth}");
+        let bound = if self.chance(0.6) {
+            name(&v.name)
+        } else {
+            int(self.int(0, 3))
+        };
+        let n = self.int(1, 2) as usize;
+        let mut body = self.stmts(s, n, depth - 1);
+        body.push(assign(
+            name(&k),
+            AssignOp::Set,
+            bin(BinOp::Add, name(&k), int(1)),
+        ));
+        vec![
+            Stmt::Let {
+                name: k.clone(),
+                value: int(0),
+            },
+            Stmt::While {
+                cond: bin(BinOp::Lt, name(&k), bound),
+                body,
+                do_while: self.chance(0.3),
+            },
+        ]
     }
 }
 
@@ -635,6 +711,8 @@ pub fn gen_network(rng: &mut StdRng, config: &GenConfig) -> NetDesc {
         rng,
         risky,
         beyond_uppaal: config.beyond_uppaal,
+        loops: config.loops,
+        bitwise: config.bitwise,
     };
     let mut net = NetDesc::default();
 

@@ -174,6 +174,8 @@ pub fn gen_query(rng: &mut StdRng, net: &NetDesc, depth: u32) -> Query {
         rng,
         risky: false,
         beyond_uppaal: false,
+        loops: false,
+        bitwise: false,
     };
     g.query(&v, depth)
 }

@@ -310,6 +310,17 @@ pub struct GenConfig {
     /// channels. On by default; off, the generator draws exactly the
     /// networks it drew before it knew them (for UPPAAL round trips).
     pub beyond_uppaal: bool,
+    /// Whether updates and functions get `while` and `do … while` loops
+    /// (and, with [`fault_probability`](Self::fault_probability), loops
+    /// that never end). On by default; off for formats that cannot write
+    /// loops (NuSMV).
+    pub loops: bool,
+    /// Whether expressions get the bitwise operators `& | ^ ~ << >>` (and,
+    /// with [`fault_probability`](Self::fault_probability), shifts by a
+    /// variable amount that may be negative). On by default; off for NuSMV.
+    /// With both this and [`loops`](Self::loops) off the generator makes
+    /// the cases it made before either existed.
+    pub bitwise: bool,
 }
 
 impl Default for GenConfig {
@@ -323,6 +334,8 @@ impl Default for GenConfig {
             stopwatches: false,
             priorities: false,
             beyond_uppaal: true,
+            loops: true,
+            bitwise: true,
         }
     }
 }
@@ -348,6 +361,16 @@ impl GenConfig {
     pub fn with_priorities() -> Self {
         GenConfig {
             priorities: true,
+            ..GenConfig::default()
+        }
+    }
+
+    /// The default configuration without what NuSMV cannot write: loops
+    /// and bitwise operators.
+    pub fn for_nusmv() -> Self {
+        GenConfig {
+            loops: false,
+            bitwise: false,
             ..GenConfig::default()
         }
     }

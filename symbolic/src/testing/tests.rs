@@ -99,6 +99,7 @@ fn features(net: &Network, desc: &NetDesc, out: &mut HashSet<String>) {
                     crate::model::Stmt::CopyClock { .. } => note("clock copy"),
                     crate::model::Stmt::Call { .. } => note("effect call"),
                     crate::model::Stmt::For { .. } => note("for"),
+                    crate::model::Stmt::While { .. } => note("while"),
                     _ => {}
                 }
             }

@@ -316,9 +316,10 @@ fn malformed_files_give_syntax_errors_with_their_lines() {
         .lines()
         .nth(line_of(&cases[0], "&lt;&lt;&lt;") - 1)
         .unwrap();
+    // `<<` is a shift: the third `<` is the one out of place.
     assert_eq!(
         column,
-        guard_line.find("&lt;&lt;").unwrap() + 1 + "&lt;".len()
+        guard_line.find("&lt;&lt;&lt;").unwrap() + 1 + 2 * "&lt;".len()
     );
     for (xml, needle) in cases.iter().zip(needles) {
         match import_error(xml) {
@@ -440,6 +441,178 @@ fn scalars_are_integers_from_zero() {
 }
 
 #[test]
+fn while_do_and_c_for_loops_run_until_their_conditions_fail() {
+    // collatz(i) counts the steps to 1: 0, 1, 7, 2, 5, 8 for i = 1..6;
+    // digits(3i) is 1 for i <= 3 and 2 above; tri(i) = 0 + 1 + .. + (i-1)
+    // with a bound that is a parameter, so a `while` loop; odd(i) counts
+    // the odd numbers below 2i with a step of 2: i.
+    let global = "int[0,6] n;\nint[0,10] steps;\nint[0,3] d;\nint[0,20] t;\nint[0,6] o;\n\
+        int collatz(int v) {\n  int c = 0;\n  while (v != 1) {\n    if (v % 2 == 0) v = v / 2; else v = 3 * v + 1;\n    c++;\n  }\n  return c;\n}\n\
+        int digits(int v) {\n  int k = 0;\n  do { v = v / 10; k++; } while (v &gt; 0);\n  return k;\n}\n\
+        int tri(int m) {\n  int s = 0;\n  for (int j = 0; j &lt; m; j++) s += j;\n  return s;\n}\n\
+        int odd(int m) {\n  int c = 0;\n  int j;\n  for (j = 1; j &lt; 2 * m; j = j + 2) c++;\n  return c;\n}";
+    let xml = plain(
+        global,
+        "",
+        "<label kind=\"select\">i : int[1,6]</label>\n\
+         <label kind=\"assignment\">n = i, steps = collatz(i), d = digits(3 * i), t = tri(i), o = odd(i)</label>",
+    );
+    let m = uppaal::import(&xml).unwrap_or_else(|e| panic!("{e}"));
+    let (states, verdicts) = answers(
+        &m.network,
+        &[
+            "E<> P.B && n == 3 && steps == 7",
+            "A[] P.B imply steps == (n == 1 ? 0 : n == 2 ? 1 : n == 3 ? 7 : n == 4 ? 2 : n == 5 ? 5 : 8)",
+            "A[] P.B imply (d == 1) == (n <= 3)",
+            "A[] P.B imply 2 * t == n * (n - 1)",
+            "A[] P.B imply o == n",
+            "E<> P.B && steps == 6",
+        ],
+    );
+    assert_eq!(states, 7);
+    assert_eq!(verdicts, [true, true, true, true, true, false]);
+}
+
+#[test]
+fn a_loop_that_does_not_end_is_a_model_error_naming_its_function() {
+    use clocksmith_symbolic::check::CheckError;
+    use clocksmith_symbolic::model::MAX_LOOP_ITERATIONS;
+    use clocksmith_symbolic::semantics::FaultKind;
+    // `spin` changes its local at every iteration, `stuck` changes nothing:
+    // both run into the bound, `stuck` only where n > 0.
+    for (function, call) in [("spin", "spin()"), ("stuck", "stuck(n)")] {
+        let global = "int[0,2] n = 1;\nint[0,1] r;\n\
+            int spin() { int c = 0; while (true) c++; return 1; }\n\
+            int stuck(int v) { while (v &gt; 0) { v = v; } return 0; }";
+        let xml = plain(
+            global,
+            "",
+            &format!("<label kind=\"assignment\">r = {call}</label>"),
+        );
+        let m = uppaal::import(&xml).unwrap_or_else(|e| panic!("{e}"));
+        let want = FaultKind::LoopBound {
+            function: Some(function.to_string()),
+            bound: MAX_LOOP_ITERATIONS,
+        };
+        let mut explicit = ExplicitChecker::new(&m.network).expect("explicit checker");
+        let mut symbolic = SymbolicChecker::new(&m.network).expect("symbolic checker");
+        for (engine, result) in [
+            ("explicit", explicit.check("E<> P.B")),
+            ("symbolic", symbolic.check("E<> P.B")),
+        ] {
+            match result {
+                Err(CheckError::Fault(report)) => {
+                    assert_eq!(report.fault.kind, want, "{engine}");
+                    assert!(report.to_string().contains(function), "{engine}: {report}");
+                }
+                other => panic!("{engine} on {function}: {other:?}"),
+            }
+        }
+    }
+}
+
+#[test]
+fn bitwise_operators_are_cs_on_both_engines() {
+    // x = 5 = 0b0101: for i = 0..3, m = (1 << i) | x is 5, 7, 5, 13 and
+    // s = ~i ^ x >> 1 = (-1 - i) ^ 2 is -3, -4, -1, -2.
+    let xml = plain(
+        "int[0,255] m;\nint[-8,8] s;\nint[0,15] x = 5;",
+        "",
+        "<label kind=\"select\">i : int[0,3]</label>\n\
+         <label kind=\"guard\">(x &amp; 4) != 0</label>\n\
+         <label kind=\"assignment\">m = (1 &lt;&lt; i) | x, s = ~i ^ x &gt;&gt; 1</label>",
+    );
+    let m = uppaal::import(&xml).unwrap_or_else(|e| panic!("{e}"));
+    let (states, verdicts) = answers(
+        &m.network,
+        &[
+            "E<> P.B && m == 13 && s == -2",
+            "A[] P.B imply (m & 5) == 5",
+            "A[] P.B imply s < 0",
+            "E<> P.B && m == 9",
+            "E<> P.B && s == -1 && m == 5",
+        ],
+    );
+    assert_eq!(states, 5);
+    assert_eq!(verdicts, [true, true, true, false, true]);
+}
+
+#[test]
+fn increments_inside_expressions_take_effect_in_cs_order() {
+    // push(v) appends at `len` and counts. The edge pushes 4 and 6 and
+    // pops the last one into `top`; then `a[i] = i++`
+    // writes the old `i` at the old index, and `j = --k + k` is 2 + 2.
+    let global = "int[0,9] list[3];\nint[0,3] len;\nint[0,9] top;\n\
+        int[0,9] a[3];\nint[0,3] i = 1;\nint[0,9] j;\nint[0,3] k = 3;\n\
+        void push(int v) { list[len++] = v; }";
+    let xml = plain(
+        global,
+        "",
+        "<label kind=\"assignment\">push(4), push(6), top = list[--len], a[i] = i++, j = --k + k</label>",
+    );
+    let m = uppaal::import(&xml).unwrap_or_else(|e| panic!("{e}"));
+    let (_, verdicts) = answers(
+        &m.network,
+        &[
+            "E<> P.B && len == 1 && top == 6 && list[0] == 4 && list[1] == 6",
+            "E<> P.B && a[1] == 1 && a[2] == 0 && i == 2",
+            "E<> P.B && j == 4 && k == 2",
+            "E<> P.B && top != 6",
+        ],
+    );
+    assert_eq!(verdicts, [true, true, true, false]);
+    let e = import_error(&plain(
+        "int[0,9] n;",
+        "",
+        "<label kind=\"assignment\">n = n++</label>",
+    ));
+    assert!(e.to_string().contains("undefined"), "{e}");
+    let xml = plain(
+        "int[0,3] len = 1;\nint[0,9] list[3];\nint pop() {\n  return list[--len];\n}",
+        "",
+        "",
+    );
+    match import_error(&xml) {
+        ImportError::Unsupported {
+            line, construct, ..
+        } => {
+            assert!(construct.contains("`return`"), "{construct}");
+            assert_eq!(line, line_of(&xml, "return list"));
+        }
+        e => panic!("{e}"),
+    }
+}
+
+#[test]
+fn a_shift_by_a_negative_amount_is_a_model_error() {
+    use clocksmith_symbolic::check::CheckError;
+    use clocksmith_symbolic::semantics::FaultKind;
+    let xml = plain(
+        "int[-2,2] k = -1;\nint[0,9] r;",
+        "",
+        "<label kind=\"assignment\">r = 1 &lt;&lt; k</label>",
+    );
+    let m = uppaal::import(&xml).unwrap_or_else(|e| panic!("{e}"));
+    let mut explicit = ExplicitChecker::new(&m.network).expect("explicit checker");
+    let mut symbolic = SymbolicChecker::new(&m.network).expect("symbolic checker");
+    for (engine, result) in [
+        ("explicit", explicit.check("E<> P.B")),
+        ("symbolic", symbolic.check("E<> P.B")),
+    ] {
+        match result {
+            Err(CheckError::Fault(report)) => {
+                assert_eq!(
+                    report.fault.kind,
+                    FaultKind::BadShift { amount: -1 },
+                    "{engine}"
+                )
+            }
+            other => panic!("{engine}: {other:?}"),
+        }
+    }
+}
+
+#[test]
 fn unsupported_constructs_are_named_with_their_lines() {
     let guard = |g: &str| format!("<label kind=\"guard\">{g}</label>");
     let cases: Vec<(String, &str, &str)> = vec![
@@ -487,11 +660,6 @@ fn unsupported_constructs_are_named_with_their_lines() {
             ),
             "i : int",
             "non-constant range",
-        ),
-        (
-            plain("int n;\nvoid f() {\n while (n &lt; 3) n++;\n}", "", ""),
-            "while",
-            "while",
         ),
         (
             plain("typedef struct { int a; } s_t;\nvoid f(s_t s) { }", "", ""),

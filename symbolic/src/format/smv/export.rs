@@ -486,6 +486,17 @@ impl<'n> Writer<'n> {
                     net.function(*function).name
                 )))
             }
+            Expr::Binary(op, ..) if op.is_bitwise() => {
+                return Err(unsupported(format!(
+                    "the bitwise operator `{}` (NuSMV's integers have no bitwise operations)",
+                    op.symbol()
+                )))
+            }
+            Expr::Unary(UnOp::BitNot, _) => {
+                return Err(unsupported(
+                    "the bitwise operator `~` (NuSMV's integers have no bitwise operations)",
+                ))
+            }
             _ => return Err(unsupported("an expression SMV cannot write")),
         })
     }
@@ -651,6 +662,11 @@ impl<'n> Writer<'n> {
                         env.frame[local.index()] = Some(num(v));
                         self.exec(body, env, path, fault)?;
                     }
+                }
+                Stmt::While { .. } => {
+                    return Err(unsupported(
+                        "a `while` loop (NuSMV's next-state expressions cannot iterate)",
+                    ))
                 }
                 Stmt::Call { function, .. } => {
                     return Err(unsupported(format!(

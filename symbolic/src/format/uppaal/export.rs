@@ -552,6 +552,9 @@ impl Writer<'_> {
             Expr::Unary(UnOp::Not, a) => {
                 (format!("!{}", sub(a, true, level::UNARY)?), level::UNARY)
             }
+            Expr::Unary(UnOp::BitNot, a) => {
+                (format!("~{}", sub(a, false, level::UNARY)?), level::UNARY)
+            }
             Expr::Binary(BinOp::Imply, a, b) => (
                 format!(
                     "!{} || {}",
@@ -570,8 +573,14 @@ impl Writer<'_> {
                     (false, false)
                 };
                 let l = level::of(*op);
-                // Left-associative, except comparisons, which do not chain.
-                let left = if op.is_comparison() { l + 1 } else { l };
+                // Left-associative, except comparisons, which do not chain,
+                // and the bitwise operators, parenthesised on both sides
+                // since C's levels for them are not the exporter's.
+                let left = if op.is_comparison() || op.is_bitwise() {
+                    l + 1
+                } else {
+                    l
+                };
                 (
                     format!(
                         "{} {} {}",
@@ -747,7 +756,7 @@ impl Writer<'_> {
                 self.no_clock_tests(then, what)?;
                 self.no_clock_tests(otherwise, what)?;
             }
-            if let Stmt::For { body, .. } = s {
+            if let Stmt::For { body, .. } | Stmt::While { body, .. } = s {
                 self.no_clock_tests(body, what)?;
             }
         }
@@ -832,6 +841,24 @@ impl Writer<'_> {
                         writeln!(out, "{pad}}}").ok();
                     }
                 }
+                Stmt::While {
+                    cond,
+                    body,
+                    do_while: false,
+                } => {
+                    writeln!(out, "{pad}while ({}) {{", self.expr(cond, frame, true)?).ok();
+                    self.stmts(body, frame, indent + 1, out)?;
+                    writeln!(out, "{pad}}}").ok();
+                }
+                Stmt::While {
+                    cond,
+                    body,
+                    do_while: true,
+                } => {
+                    writeln!(out, "{pad}do {{").ok();
+                    self.stmts(body, frame, indent + 1, out)?;
+                    writeln!(out, "{pad}}} while ({});", self.expr(cond, frame, true)?).ok();
+                }
                 Stmt::Call { function, args } => {
                     let e = Expr::Call {
                         function: *function,
@@ -899,6 +926,7 @@ impl Writer<'_> {
                     loops.insert(local.index());
                     self.type_slots(body, frame, loops);
                 }
+                Stmt::While { body, .. } => self.type_slots(body, frame, loops),
                 _ => {}
             }
         }
@@ -1744,6 +1772,7 @@ mod level {
             BinOp::And => AND,
             BinOp::Add | BinOp::Sub => ADD,
             BinOp::Mul | BinOp::Div | BinOp::Rem => MUL,
+            // Looser than `+`, tighter than `&&`; see `leveled`.
             _ => CMP,
         }
     }

@@ -23,10 +23,27 @@ impl<'d, 'i> Importer<'d, 'i> {
     /// Parses expression text, naming unsupported constructs first.
     pub(super) fn expr(&self, label: Label<'_>, t: &Text) -> Result<ast::Expr> {
         self.precheck(label, t)?;
+        self.no_increments(label, t)?;
         let e = self.parse_expanded(label, t)?;
         let e = self.flatten(label, t, &e)?;
         self.check_expr(label, t, &e)?;
         Ok(e)
+    }
+
+    fn no_increments(&self, label: Label<'_>, t: &Text) -> Result<()> {
+        let code = without_comments(&t.text);
+        let step = code
+            .match_indices("++")
+            .chain(code.match_indices("--"))
+            .find(|(i, _)| !code[*i..].starts_with("-->"));
+        if let Some((i, _)) = step {
+            return Err(label.unsupported(
+                t.at + i,
+                "`++` or `--` inside a condition, a `return` or an initialiser",
+                "increment in an assignment or a statement of its own",
+            ));
+        }
+        Ok(())
     }
 
     fn precheck(&self, label: Label<'_>, t: &Text) -> Result<()> {
@@ -215,6 +232,97 @@ impl<'d, 'i> Importer<'d, 'i> {
                 r
             }
         }
+    }
+
+    /// One expression statement, with `++` and `--` inside it where C
+    /// allows them (`list[len++] = e`, `x = --n`): see [`increments`].
+    pub(super) fn expr_stmts(&mut self, label: Label<'_>, t: &Text) -> Result<Vec<ast::Stmt>> {
+        let Some(inc) = increments(&t.text) else {
+            return Ok(vec![self.expr_stmt(label, t)?]);
+        };
+        if let Some(at) = inc.indexed {
+            return Err(label.unsupported(
+                t.at + at,
+                "`++` or `--` on an array element inside an expression",
+                "write the increment as a statement of its own",
+            ));
+        }
+        let plain = Text {
+            text: inc.stripped.clone(),
+            at: t.at,
+        };
+        let main = self.expr_stmt(label, &plain)?;
+        let mut pre = Vec::new();
+        let mut renames: HashMap<String, Vec<String>> = HashMap::new();
+        for (var, uses) in &inc.vars {
+            // The values `var` takes, in C's order: before the first
+            // increment, after each.
+            let values: Vec<String> = (0..=uses.effects())
+                .map(|k| format!("_{var}_{k}"))
+                .collect();
+            pre.push(ast::Stmt::Let {
+                name: values[0].clone(),
+                value: ast::Expr::name(var),
+            });
+            let mut k = 0;
+            let mut names = Vec::new();
+            for u in &uses.0 {
+                match u {
+                    Use::Read => names.push(values[k].clone()),
+                    Use::Step { delta, prefix } => {
+                        pre.push(ast::Stmt::Let {
+                            name: values[k + 1].clone(),
+                            value: ast::Expr::name(&values[k])
+                                .binary(ast::BinOp::Add, ast::Expr::Int(*delta)),
+                        });
+                        names.push(values[if *prefix { k + 1 } else { k }].clone());
+                        k += 1;
+                    }
+                }
+            }
+            renames.insert(var.clone(), names);
+        }
+        let mut seen: HashMap<String, usize> = HashMap::new();
+        let main = match main {
+            ast::Stmt::Assign {
+                mut target,
+                op,
+                mut value,
+            } => {
+                match &target {
+                    // A plain target is written, not renamed.
+                    ast::Expr::Name(p) if p.process.is_none() => {
+                        if renames.contains_key(&p.name) {
+                            return Err(label.unsupported(
+                                t.at,
+                                "an assignment to a variable that its own statement increments",
+                                "C leaves the result undefined (`x = x++`)",
+                            ));
+                        }
+                    }
+                    _ => rename_reads(&mut target, &renames, &mut seen),
+                }
+                rename_reads(&mut value, &renames, &mut seen);
+                ast::Stmt::Assign { target, op, value }
+            }
+            ast::Stmt::Call(f, mut args) => {
+                for a in &mut args {
+                    rename_reads(a, &renames, &mut seen);
+                }
+                ast::Stmt::Call(f, args)
+            }
+            other => other,
+        };
+        let mut out = pre;
+        for (var, uses) in &inc.vars {
+            out.push(ast::Stmt::Assign {
+                target: ast::Expr::name(var),
+                op: ast::AssignOp::Set,
+                value: ast::Expr::name(format!("_{var}_{}", uses.effects())),
+            });
+        }
+        out.push(main);
+        Ok(out)
     }
 
     /// One expression statement: an assignment, `x++`, `++x`, or a call.
@@ -971,12 +1079,18 @@ impl<'d, 'i> Importer<'d, 'i> {
                     otherwise,
                 });
             }
-            CStmt::Loop { at } => {
-                return Err(label.unsupported(
-                    *at,
-                    "`while` and `do` loops",
-                    "loops need constant bounds: write `for (i : int[lo, hi])` or `for (i = lo; i < hi; i++)`",
-                ))
+            CStmt::While {
+                cond,
+                body,
+                do_while,
+            } => {
+                let cond = self.expr(label, cond)?;
+                let body = self.scoped(label, body)?;
+                out.push(ast::Stmt::While {
+                    cond,
+                    body,
+                    do_while: *do_while,
+                });
             }
             CStmt::Return { value } => {
                 let v = match value {
@@ -998,13 +1112,21 @@ impl<'d, 'i> Importer<'d, 'i> {
                 let s = self.scalar(label, ty)?;
                 for d in items {
                     if !d.dims.is_empty() {
-                        return Err(label.unsupported(d.at, "local arrays", "declare the array globally"));
+                        return Err(label.unsupported(
+                            d.at,
+                            "local arrays",
+                            "declare the array globally",
+                        ));
                     }
                     let value = match (&s, &d.init) {
                         (_, Some(Init::List(_, at))) => {
-                            return Err(label.syntax(*at, "a list initialises an array, not a scalar"))
+                            return Err(
+                                label.syntax(*at, "a list initialises an array, not a scalar")
+                            )
                         }
-                        (Scalar::Int(..) | Scalar::Bool, Some(Init::Expr(t))) => self.expr(label, t)?,
+                        (Scalar::Int(..) | Scalar::Bool, Some(Init::Expr(t))) => {
+                            self.expr(label, t)?
+                        }
                         (Scalar::Int(..), None) => ast::Expr::Int(0),
                         (Scalar::Bool, None) => ast::Expr::Bool(false),
                         _ => {
@@ -1024,12 +1146,16 @@ impl<'d, 'i> Importer<'d, 'i> {
             }
             CStmt::Exprs(ts) => {
                 for t in ts {
-                    out.push(self.expr_stmt(label, t)?);
+                    out.extend(self.expr_stmts(label, t)?);
                 }
             }
             CStmt::ForRange { var, ty, body, at } => {
                 let Scalar::Int(lo, hi) = self.scalar(label, ty)? else {
-                    return Err(label.unsupported(*at, "`for` over a type other than a bounded integer", "iterate over `int[lo, hi]` or a typedef of one"));
+                    return Err(label.unsupported(
+                        *at,
+                        "`for` over a type other than a bounded integer",
+                        "iterate over `int[lo, hi]` or a typedef of one",
+                    ));
                 };
                 self.scopes.push();
                 self.scopes.insert(var, Entry::Name);
@@ -1050,14 +1176,24 @@ impl<'d, 'i> Importer<'d, 'i> {
                 step,
                 body,
                 at,
-            } => self.c_for(label, declared.as_ref(), var, (init, cond, step), body, *at, out)?,
+            } => self.c_for(
+                label,
+                declared.as_ref(),
+                var,
+                (init, cond, step),
+                body,
+                *at,
+                out,
+            )?,
         }
         Ok(())
     }
 
-    /// `for (i = a; i < b; i++) body` with `a` and `b` constant: a loop over
-    /// `a..=b-1`. When `i` is a local declared before the loop, it is left
-    /// at the value C leaves it at, `max(a, b)`.
+    /// `for (init; cond; step) body`. The common form `for (i = a; i < b;
+    /// i++)` over a local `i`, with `a` and `b` constant and a body that
+    /// leaves `i` alone, is a loop over `a..=b-1` (and `i` is left at the
+    /// value C leaves it at, `max(a, b)`); any other is C's meaning spelled
+    /// out: `init; while (cond) { body step }`.
     #[allow(clippy::too_many_arguments)]
     fn c_for(
         &mut self,
@@ -1069,29 +1205,86 @@ impl<'d, 'i> Importer<'d, 'i> {
         at: usize,
         out: &mut Vec<ast::Stmt>,
     ) -> Result<()> {
-        let shape = "`for` loops of the form `for (i = a; i < b; i++)`";
-        let why = "clocksmith's loops run a local over a constant range";
         if let Some(ty) = declared {
-            if !matches!(self.scalar(label, ty)?, Scalar::Int(..)) {
-                return Err(label.unsupported(at, shape, why));
+            if !matches!(self.scalar(label, ty)?, Scalar::Int(..) | Scalar::Bool) {
+                return Err(label.unsupported(
+                    at,
+                    "`for` loops over a clock or channel",
+                    "a loop variable is an integer",
+                ));
             }
-        } else if !matches!(self.scopes.get(var), Some(Entry::Local)) {
-            return Err(label.unsupported(
-                at,
-                "`for` loops over a variable that is not a local of the function",
-                why,
-            ));
         }
+        let local = declared.is_some() || matches!(self.scopes.get(var), Some(Entry::Local));
         let lo = self.expr(label, init)?;
         self.scopes.push();
-        self.scopes.insert(var, Entry::Name);
+        self.scopes.insert(var, Entry::Local);
         let c = self.expr(label, cond);
         let s = self.expr_stmt(label, step);
+        let b = self.scoped(label, body);
         self.scopes.pop();
-        let (c, s) = (c?, s?);
+        let (c, s, b) = (c?, s?, b?);
+        if let Some((hi, bound)) = self.constant_range(var, &lo, &c, &s, &b).filter(|_| local) {
+            out.push(ast::Stmt::For {
+                name: var.to_string(),
+                lo: lo.clone(),
+                hi,
+                body: b,
+            });
+            if declared.is_none() {
+                out.push(ast::Stmt::Assign {
+                    target: ast::Expr::name(var),
+                    op: ast::AssignOp::Set,
+                    value: ast::Expr::Call("max".into(), vec![lo, bound]),
+                });
+            }
+            return Ok(());
+        }
+        let mut body = b;
+        body.push(s);
+        let run = ast::Stmt::While {
+            cond: c,
+            body,
+            do_while: false,
+        };
+        if declared.is_some() {
+            // The declared variable is visible in the loop only.
+            out.push(ast::Stmt::If {
+                cond: ast::Expr::Bool(true),
+                then: vec![
+                    ast::Stmt::Let {
+                        name: var.to_string(),
+                        value: lo,
+                    },
+                    run,
+                ],
+                otherwise: Vec::new(),
+            });
+        } else {
+            out.push(ast::Stmt::Assign {
+                target: ast::Expr::name(var),
+                op: ast::AssignOp::Set,
+                value: lo,
+            });
+            out.push(run);
+        }
+        Ok(())
+    }
+
+    /// For `for (var = lo; c; s) body`: when `c` is `var < b` or `var <= b`
+    /// with `lo` and `b` constant, `s` steps `var` by one and `body` does
+    /// not assign `var`, the last value of the loop and the bound `b` (`b +
+    /// 1` for `<=`) at which it ends.
+    fn constant_range(
+        &self,
+        var: &str,
+        lo: &ast::Expr,
+        c: &ast::Expr,
+        s: &ast::Stmt,
+        body: &[ast::Stmt],
+    ) -> Option<(ast::Expr, ast::Expr)> {
         let is_var =
             |e: &ast::Expr| matches!(e, ast::Expr::Name(p) if p.process.is_none() && p.name == var);
-        let (hi, bound) = match &c {
+        let (hi, bound) = match c {
             ast::Expr::Binary(ast::BinOp::Lt, a, b) if is_var(a) => (
                 ast::Expr::Binary(ast::BinOp::Sub, b.clone(), Box::new(ast::Expr::Int(1))),
                 (**b).clone(),
@@ -1100,10 +1293,10 @@ impl<'d, 'i> Importer<'d, 'i> {
                 (**b).clone(),
                 ast::Expr::Binary(ast::BinOp::Add, b.clone(), Box::new(ast::Expr::Int(1))),
             ),
-            _ => return Err(label.unsupported(cond.at, shape, why)),
+            _ => return None,
         };
         let one = ast::Expr::Int(1);
-        let steps_by_one = match &s {
+        let steps_by_one = match s {
             ast::Stmt::Assign {
                 target,
                 op: ast::AssignOp::Add,
@@ -1116,31 +1309,212 @@ impl<'d, 'i> Importer<'d, 'i> {
             } => is_var(target) && is_var(a) && **b == one,
             _ => false,
         };
-        if !steps_by_one {
-            return Err(label.unsupported(step.at, shape, why));
+        let constant = first_variable(lo, &self.scopes).is_none()
+            && first_variable(&bound, &self.scopes).is_none();
+        (steps_by_one && constant && !assigns(body, var)).then_some((hi, bound))
+    }
+}
+
+/// How a statement's text uses a variable it increments or decrements, in
+/// order.
+#[derive(Debug, Default)]
+struct Uses(Vec<Use>);
+
+#[derive(Debug)]
+enum Use {
+    /// A plain read.
+    Read,
+    /// `x++`/`x--` (value before) or `++x`/`--x` (value after).
+    Step { delta: i64, prefix: bool },
+}
+
+impl Uses {
+    fn effects(&self) -> usize {
+        self.0
+            .iter()
+            .filter(|u| matches!(u, Use::Step { .. }))
+            .count()
+    }
+}
+
+/// The `++` and `--` inside an expression statement: the text with them
+/// blanked out (offsets kept) and, per variable, its uses in text order.
+struct Increments {
+    stripped: String,
+    vars: Vec<(String, Uses)>,
+    /// The offset of an increment of an array element, which is not lowered.
+    indexed: Option<usize>,
+}
+
+/// [`Increments`] of `text`, `None` when it has no `++` or `--` inside an
+/// expression (a statement that is just `x++` or `--x` is not one).
+///
+/// The statement is then evaluated as UPPAAL does, left to right: each
+/// increment takes effect where it stands, so a read of the variable before
+/// it sees the old value and one after it the new value. The lowering
+/// binds each value to a fresh local (`_x_0`, `_x_1`, …) before the
+/// statement, writes the last one back to the variable, and reads the
+/// locals in the statement instead of the variable.
+fn increments(text: &str) -> Option<Increments> {
+    let code = without_comments(text);
+    let bytes = code.as_bytes();
+    let is_word = |b: u8| b.is_ascii_alphanumeric() || b == b'_';
+    // Tokens: identifiers (with start, end) and `++`/`--` (at).
+    let mut idents: Vec<(usize, usize)> = Vec::new();
+    let mut steps: Vec<(usize, i64)> = Vec::new();
+    let mut i = 0;
+    while i < bytes.len() {
+        let b = bytes[i];
+        if is_word(b) && !b.is_ascii_digit() {
+            let start = i;
+            while i < bytes.len() && is_word(bytes[i]) {
+                i += 1;
+            }
+            idents.push((start, i));
+            continue;
         }
-        self.scopes.push();
-        self.scopes.insert(var, Entry::Name);
-        let body = self.scoped(label, body);
-        self.scopes.pop();
-        let body = body?;
-        if assigns(&body, var) {
-            return Err(label.unsupported(at, "`for` loops that assign their own variable", why));
+        if b.is_ascii_digit() {
+            while i < bytes.len() && is_word(bytes[i]) {
+                i += 1;
+            }
+            continue;
         }
-        out.push(ast::Stmt::For {
-            name: var.to_string(),
-            lo: lo.clone(),
-            hi,
-            body,
+        if (b == b'+' || b == b'-')
+            && bytes.get(i + 1) == Some(&b)
+            && bytes.get(i + 2) != Some(&b'>')
+        {
+            steps.push((i, if b == b'+' { 1 } else { -1 }));
+            i += 2;
+            continue;
+        }
+        i += 1;
+    }
+    if steps.is_empty() {
+        return None;
+    }
+    // A statement that is one increment of a name or element (`x++`,
+    // `--a[i]`): left to `expr_stmt`.
+    let trimmed = code.trim();
+    let operand = trimmed
+        .strip_prefix("++")
+        .or_else(|| trimmed.strip_prefix("--"))
+        .or_else(|| trimmed.strip_suffix("++"))
+        .or_else(|| trimmed.strip_suffix("--"));
+    if let (1, Some(operand)) = (steps.len(), operand) {
+        let mut depth = 0i32;
+        let lvalue = operand.bytes().all(|b| {
+            match b {
+                b'[' => depth += 1,
+                b']' => depth -= 1,
+                _ => {}
+            }
+            depth > 0 || b == b']' || is_word(b) || b == b' ' || b == b'.'
         });
-        if declared.is_none() {
-            out.push(ast::Stmt::Assign {
-                target: ast::Expr::name(var),
-                op: ast::AssignOp::Set,
-                value: ast::Expr::Call("max".into(), vec![lo, bound]),
-            });
+        if lvalue {
+            return None;
         }
-        Ok(())
+    }
+    let prev_char = |at: usize| code[..at].trim_end().chars().next_back();
+    let next_char = |at: usize| code[at..].trim_start().chars().next();
+    let mut stripped = code.clone().into_bytes();
+    let mut vars: Vec<(String, Uses)> = Vec::new();
+    let mut indexed = None;
+    // The variable each step applies to: the identifier just before a
+    // postfix one (no operand between), else just after a prefix one.
+    let mut step_of: Vec<(usize, i64, bool)> = Vec::new(); // (ident index, delta, prefix)
+    for &(at, delta) in &steps {
+        stripped[at] = b' ';
+        stripped[at + 1] = b' ';
+        let before = code[..at].trim_end();
+        if before.ends_with(']') {
+            indexed.get_or_insert(at);
+            continue;
+        }
+        let post = idents.iter().position(|&(_, e)| before.len() == e);
+        let after_at = at + 2 + (code[at + 2..].len() - code[at + 2..].trim_start().len());
+        let pre = idents.iter().position(|&(s, _)| s == after_at);
+        match (post, pre) {
+            (Some(k), _) if !matches!(prev_char(idents[k].0), Some('.')) => {
+                step_of.push((k, delta, false))
+            }
+            (_, Some(k)) => {
+                if next_char(idents[k].1) == Some('[') {
+                    indexed.get_or_insert(at);
+                    continue;
+                }
+                step_of.push((k, delta, true))
+            }
+            _ => {
+                indexed.get_or_insert(at);
+            }
+        }
+    }
+    let stepped: Vec<String> = step_of
+        .iter()
+        .map(|&(k, _, _)| code[idents[k].0..idents[k].1].to_string())
+        .collect();
+    for (k, &(s, e)) in idents.iter().enumerate() {
+        let name = &code[s..e];
+        if !stepped.iter().any(|n| n == name) {
+            continue;
+        }
+        // Member names and called functions are not reads of the variable.
+        if matches!(prev_char(s), Some('.')) || next_char(e) == Some('(') {
+            continue;
+        }
+        let u = match step_of.iter().find(|&&(i, _, _)| i == k) {
+            Some(&(_, delta, prefix)) => Use::Step { delta, prefix },
+            None => Use::Read,
+        };
+        match vars.iter_mut().find(|(n, _)| n == name) {
+            Some((_, uses)) => uses.0.push(u),
+            None => vars.push((name.to_string(), Uses(vec![u]))),
+        }
+    }
+    Some(Increments {
+        stripped: String::from_utf8(stripped).unwrap_or_default(),
+        vars,
+        indexed,
+    })
+}
+
+/// Replaces the reads of each variable of `renames` in `e`, in evaluation
+/// order, by the local holding its value there; `seen` counts the reads
+/// of each so far (across the statement).
+fn rename_reads(
+    e: &mut ast::Expr,
+    renames: &HashMap<String, Vec<String>>,
+    seen: &mut HashMap<String, usize>,
+) {
+    match e {
+        ast::Expr::Name(p) if p.process.is_none() => {
+            if let Some(names) = renames.get(&p.name) {
+                let k = seen.entry(p.name.clone()).or_default();
+                if let Some(n) = names.get(*k) {
+                    *e = ast::Expr::name(n.clone());
+                }
+                *k += 1;
+            }
+        }
+        ast::Expr::Name(_) | ast::Expr::Int(_) | ast::Expr::Bool(_) => {}
+        ast::Expr::Index(a, b) | ast::Expr::Binary(_, a, b) => {
+            rename_reads(a, renames, seen);
+            rename_reads(b, renames, seen);
+        }
+        ast::Expr::Unary(_, a) => rename_reads(a, renames, seen),
+        ast::Expr::Cond(c, a, b) => {
+            rename_reads(c, renames, seen);
+            rename_reads(a, renames, seen);
+            rename_reads(b, renames, seen);
+        }
+        ast::Expr::Call(_, args) => args.iter_mut().for_each(|a| rename_reads(a, renames, seen)),
+        ast::Expr::Quantified { range, body, .. } => {
+            if let ast::QuantRange::Bounds(lo, hi) = range {
+                rename_reads(lo, renames, seen);
+                rename_reads(hi, renames, seen);
+            }
+            rename_reads(body, renames, seen);
+        }
     }
 }
 
@@ -1154,6 +1528,7 @@ fn assigns(stmts: &[ast::Stmt], var: &str) -> bool {
             then, otherwise, ..
         } => assigns(then, var) || assigns(otherwise, var),
         ast::Stmt::For { name, body, .. } => name != var && assigns(body, var),
+        ast::Stmt::While { body, .. } => assigns(body, var),
         ast::Stmt::Let { name, .. } => name == var,
         _ => false,
     })
