@@ -61,23 +61,23 @@ const CASES: &[(&str, Outcome)] = &[
     ("tchecker/ad94_mid.tck", TooBig("clock constants of 10^8: integer time steps through every tick")),
     ("tchecker/ad94_Long.tck", Rejected(Kind::Model, "compared with a bound that may reach 2^31")),
     ("tchecker/corsso_2_2_10_1_2.tck", Imports),
-    ("tchecker/critical-region-async_2_10.tck", Rejected(Kind::Unsupported, "a sync vector with more than two strong constraints")),
+    ("tchecker/critical-region-async_2_10.tck", Imports),
     ("tchecker/csmacd_3.tck", TooBig("4 clocks with constants up to 808: the symbolic reachability passes 12M BDD nodes in 30 s")),
     ("tchecker/dining-philosophers_3_3_10_0.tck", Imports),
     ("tchecker/fischer-async_3_10.tck", Imports),
-    ("tchecker/fischer-async-concurrent_3_10.tck", Rejected(Kind::Unsupported, "a sync vector with more than two strong constraints")),
+    ("tchecker/fischer-async-concurrent_3_10.tck", Imports),
     ("tchecker/parallel-c_3.tck", Imports),
     ("tchecker/train_gate_2.tck", Imports),
     ("tchecker/train_gate_3.tck", Imports),
     // TChecker's test/simple-nr.
-    ("tchecker/bubble-sort-1.tck", Rejected(Kind::Unsupported, "`while` is not supported")),
-    ("tchecker/bubble-sort-2.tck", Rejected(Kind::Unsupported, "`while` is not supported")),
-    ("tchecker/bubble-sort-3.tck", Rejected(Kind::Unsupported, "`while` is not supported")),
-    ("tchecker/bubble-sort-4.tck", Rejected(Kind::Unsupported, "`while` is not supported")),
-    ("tchecker/bubble-sort-5.tck", Rejected(Kind::Unsupported, "`while` is not supported")),
-    ("tchecker/bubble-sort-6.tck", Rejected(Kind::Unsupported, "`while` is not supported")),
-    ("tchecker/bubble-sort-7.tck", Rejected(Kind::Unsupported, "`while` is not supported")),
-    ("tchecker/bubble-sort-8.tck", Rejected(Kind::Unsupported, "`while` is not supported")),
+    ("tchecker/bubble-sort-1.tck", TooBig("nested `while` loops over an array: the symbolic encoding runs them over every value of the variables, not just the reachable ones, past the budget")),
+    ("tchecker/bubble-sort-2.tck", TooBig("nested `while` loops over an array: the symbolic encoding runs them over every value of the variables, not just the reachable ones, past the budget")),
+    ("tchecker/bubble-sort-3.tck", TooBig("nested `while` loops over an array: the symbolic encoding runs them over every value of the variables, not just the reachable ones, past the budget")),
+    ("tchecker/bubble-sort-4.tck", TooBig("nested `while` loops over an array: the symbolic encoding runs them over every value of the variables, not just the reachable ones, past the budget")),
+    ("tchecker/bubble-sort-5.tck", TooBig("nested `while` loops over an array: the symbolic encoding runs them over every value of the variables, not just the reachable ones, past the budget")),
+    ("tchecker/bubble-sort-6.tck", TooBig("nested `while` loops over an array: the symbolic encoding runs them over every value of the variables, not just the reachable ones, past the budget")),
+    ("tchecker/bubble-sort-7.tck", TooBig("nested `while` loops over an array: the symbolic encoding runs them over every value of the variables, not just the reachable ones, past the budget")),
+    ("tchecker/bubble-sort-8.tck", TooBig("nested `while` loops over an array: the symbolic encoding runs them over every value of the variables, not just the reachable ones, past the budget")),
     ("tchecker/expr-01.tck", Imports),
     ("tchecker/expr-02.tck", Imports),
     ("tchecker/expr-03.tck", Imports),
@@ -86,15 +86,15 @@ const CASES: &[(&str, Outcome)] = &[
     ("tchecker/expr-06.tck", RightlyRejected(Kind::Model, "expected an array element")),
     ("tchecker/expr-07.tck", RightlyRejected(Kind::Model, "expected an array element")),
     ("tchecker/expr-08.tck", Imports),
-    ("tchecker/local-array-1.tck", Rejected(Kind::Unsupported, "`while` is not supported")),
-    ("tchecker/local-array-2.tck", RightlyRejected(Kind::Unsupported, "`while` is not supported")),
-    ("tchecker/local-array-3.tck", RightlyRejected(Kind::Unsupported, "`while` is not supported")),
-    ("tchecker/local-array-4.tck", Rejected(Kind::Unsupported, "`while` is not supported")),
+    ("tchecker/local-array-1.tck", Rejected(Kind::Unsupported, "local arrays is not supported")),
+    ("tchecker/local-array-2.tck", RightlyRejected(Kind::Model, "`tmp` is declared twice")),
+    ("tchecker/local-array-3.tck", RightlyRejected(Kind::Unsupported, "local arrays is not supported")),
+    ("tchecker/local-array-4.tck", Rejected(Kind::Unsupported, "local arrays is not supported")),
     ("tchecker/parsing-01.tck", RightlyRejected(Kind::Model, "`l0` is declared twice")),
     ("tchecker/parsing-02.tck", RightlyRejected(Kind::Model, "unknown event `a1`")),
     ("tchecker/simple-loop-1.tck", Imports),
     ("tchecker/stuck-process-1.tck", Imports),
-    ("tchecker/stuck-process-2.tck", Rejected(Kind::Unsupported, "a second initial location")),
+    ("tchecker/stuck-process-2.tck", Imports),
     ("tchecker/stuck-process-3.tck", Imports),
     ("tchecker/syracuse-1.tck", Imports),
     ("tchecker/syracuse-2.tck", Imports),
@@ -102,8 +102,8 @@ const CASES: &[(&str, Outcome)] = &[
     ("tchecker/syracuse-4.tck", Imports),
     ("tchecker/syracuse-5.tck", Imports),
     ("tchecker/syracuse-5b.tck", Imports),
-    ("tchecker/syracuse-6.tck", Rejected(Kind::Unsupported, "`while` is not supported")),
-    ("tchecker/syracuse-7.tck", Rejected(Kind::Unsupported, "`while` is not supported")),
+    ("tchecker/syracuse-6.tck", TooBig("nested `while` loops over an array: the symbolic encoding runs them over every value of the variables, not just the reachable ones, past the budget")),
+    ("tchecker/syracuse-7.tck", TooBig("nested `while` loops over an array: the symbolic encoding runs them over every value of the variables, not just the reachable ones, past the budget")),
     // TChecker's test/bugfixes.
     ("tchecker/bug-002.tck", Imports),
     ("tchecker/bug-003a.tck", Imports),
@@ -111,9 +111,9 @@ const CASES: &[(&str, Outcome)] = &[
     ("tchecker/bug-009.tck", Imports),
     ("tchecker/bug-045.tck", Imports),
     ("tchecker/bug-046.tck", RightlyRejected(Kind::Model, "expected an array element")),
-    ("tchecker/bug-052.tck", Rejected(Kind::Unsupported, "assigning a clock from another clock")),
+    ("tchecker/bug-052.tck", Imports),
     ("tchecker/memleak-01.tck", RightlyRejected(Kind::Model, "`i` is declared twice")),
-    ("tchecker/fischer_2.txt", Rejected(Kind::Unsupported, "a sync vector with more than two strong constraints")),
+    ("tchecker/fischer_2.txt", Imports),
     // TChecker's examples/ generators, run with small parameters.
     ("tchecker/gen-critical-region_2_10.tck", Imports),
     ("tchecker/gen-fddi_2.tck", TooBig("7 clocks with constants up to 120: the symbolic reachability takes 30 to 45 s")),
@@ -124,15 +124,15 @@ const CASES: &[(&str, Outcome)] = &[
     ("tchecker/gen-job-shop_2_2_3_10_1.tck", Imports),
     ("tchecker/gen-leader-election_3_5.tck", Imports),
     ("tchecker/gen-leader-election-async_3_5.tck", Rejected(Kind::Model, "unknown variable or clock `out3`")),
-    ("tchecker/gen-parallel_3.tck", Rejected(Kind::Unsupported, "a sync vector with more than two strong constraints")),
+    ("tchecker/gen-parallel_3.tck", Imports),
     ("tchecker/gen-parallel-b_3.tck", Imports),
     // uppaal-to-tchecker's own tests.
     ("uppaal/test-00.xml", Imports),
-    ("uppaal/test-01.xml", Rejected(Kind::Unsupported, "clock arrays")),
-    ("uppaal/test-02.xml", Rejected(Kind::Unsupported, "array typedefs")),
-    ("uppaal/test-03.xml", Rejected(Kind::Unsupported, "array typedefs")),
+    ("uppaal/test-01.xml", Rejected(Kind::Unsupported, "a clock array element (`ALL_CLOCKS[..]`) with a computed index outside")),
+    ("uppaal/test-02.xml", Rejected(Kind::Syntax, "initialised with a list")),
+    ("uppaal/test-03.xml", Rejected(Kind::Syntax, "initialised with a list")),
     ("uppaal/test-04.xml", Imports),
-    ("uppaal/decl-07.xml", Rejected(Kind::Unsupported, "reference parameters")),
+    ("uppaal/decl-07.xml", Imports),
     // uppaal-py's test models.
     ("uppaal/uppaalpy-bench-ntas-big_nta.xml", Rejected(Kind::Unsupported, "the diagonal clock constraint")),
     ("uppaal/uppaalpy-bench-ntas-small_nta.xml", Imports),
@@ -147,7 +147,7 @@ const CASES: &[(&str, Outcome)] = &[
     ("uppaal/uppaalpy-good_nta-good_nta_5.xml", Imports),
     ("uppaal/uppaalpy-nta_xml_files-big_nta.xml", Rejected(Kind::Unsupported, "the diagonal clock constraint")),
     ("uppaal/uppaalpy-nta_xml_files-test3.xml", TooBig("6 Fischer processes (52M states): the explicit checker needs more than 3M states")),
-    ("uppaal/uppaalpy-nta_xml_files-test4.xml", Rejected(Kind::Syntax, "expected an expression")),
+    ("uppaal/uppaalpy-nta_xml_files-test4.xml", TooBig("the symbolic reachability passes 8M BDD nodes within 30 s")),
     ("uppaal/uppaalpy-path_concatenation-test00.xml", Imports),
     ("uppaal/uppaalpy-path_concatenation-test01.xml", Imports),
     ("uppaal/uppaalpy-path_concatenation-test02.xml", Imports),
@@ -354,6 +354,17 @@ fn labels(file: &str) -> Vec<String> {
 }
 
 /// `E<>` of a state carrying all of `labels` (the file's label queries).
+/// `E<> p` with its expected verdict `r`, as reachability from *some*
+/// initial state, which is what `tck-reach` answers: clocksmith's `E<> p`,
+/// like any CTL formula, holds when it holds in every initial state, so on
+/// a network with several it asks `A[] not p` and expects the opposite.
+fn from_some_initial_state(net: &Network, query: &str, r: bool) -> (String, bool) {
+    match (net.initial_state_count() > 1, query.strip_prefix("E<> ")) {
+        (true, Some(p)) => (format!("A[] not ({p})"), !r),
+        _ => (query.to_string(), r),
+    }
+}
+
 fn label_query(model: &Model, labels: &[String]) -> String {
     let parts: Vec<String> = labels
         .iter()
@@ -423,6 +434,7 @@ fn known(file: &str, model: &Model) -> Known {
     if let (Some(r), false) = (exp.reachable, labels.is_empty()) {
         let q = label_query(model, &labels);
         if !r || closed {
+            let (q, r) = from_some_initial_state(net, &q, r);
             k.queries.push((q, r, format!("tck-reach: REACHABLE {r}")));
         } else {
             k.not_comparable
@@ -441,8 +453,8 @@ fn known(file: &str, model: &Model) -> Known {
         ));
         for f in &all {
             if closed {
-                k.queries
-                    .push((format!("E<> {f}"), true, "tck-reach's graph".to_string()));
+                let (q, r) = from_some_initial_state(net, &format!("E<> {f}"), true);
+                k.queries.push((q, r, "tck-reach's graph".to_string()));
             } else {
                 k.not_comparable
                     .push(format!("E<> {f}: a state of the dense-time graph"));

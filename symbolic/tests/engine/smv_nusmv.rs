@@ -250,7 +250,10 @@ fn random_networks_agree_with_nusmv() {
 /// locations stop clocks.
 #[test]
 fn random_networks_with_stopwatches_agree_with_nusmv() {
-    let config = GenConfig::with_stopwatches();
+    let config = GenConfig {
+        stopwatches: true,
+        ..GenConfig::for_nusmv()
+    };
     let mut exported = 0;
     for seed in 0..40 {
         let case = gen_case(seed, &config);
