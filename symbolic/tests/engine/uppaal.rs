@@ -1557,6 +1557,31 @@ fn reference_parameters_of_templates_are_bound_at_instantiation() {
 }
 
 #[test]
+fn chained_and_bitwise_compound_assignments_are_read_as_in_c() {
+    // Leader election models write `msg.src = msg.dst = 0;`, gossip ones
+    // `secrets |= newInfo;`.
+    let global = "int[0,15] a = 0; int[0,15] b = 1; int[0,15] c = 2;\n\
+        void f() { a = b = c = 5; c |= 10; b &lt;&lt;= 1; a ^= 3; a &amp;= 7; }";
+    let xml = skeleton(
+        global,
+        "",
+        "<label kind=\"assignment\">f()</label>",
+        "system P;",
+        "E&lt;&gt; P.B",
+    );
+    let m = uppaal::import(&xml).unwrap_or_else(|e| panic!("{e}"));
+    let (_, verdicts) = answers(
+        &m.network,
+        &[
+            "E<> P.B && a == 6 && b == 10 && c == 15",
+            "E<> P.B && a == 5",
+            "A[] (P.B imply b == 10)",
+        ],
+    );
+    assert_eq!(verdicts, [true, false, true]);
+}
+
+#[test]
 fn variables_named_like_query_keywords_are_variables() {
     // UPPAAL's genosc demo has an `A`; utap's tests an `A` and a `B`.
     let xml = r#"<nta><declaration>int[0,3] A = 0; int[0,3] E = 1;</declaration>

@@ -237,6 +237,38 @@ impl<'d, 'i> Importer<'d, 'i> {
     /// One expression statement, with `++` and `--` inside it where C
     /// allows them (`list[len++] = e`, `x = --n`): see [`increments`].
     pub(super) fn expr_stmts(&mut self, label: Label<'_>, t: &Text) -> Result<Vec<ast::Stmt>> {
+        // C's chained assignment `a = b = e` is `b = e; a = b`.
+        if let [first, .., last] = assignments(&t.text)[..] {
+            let mut out = Vec::new();
+            let mut end = t.text.len();
+            let mut at = last;
+            let mut marks = assignments(&t.text);
+            marks.pop();
+            loop {
+                let start = marks.last().map_or(0, |m| m + 1);
+                let piece = Text {
+                    text: format!("{} = {}", &t.text[start..at], &t.text[at + 1..end]),
+                    at: t.at + start,
+                };
+                out.extend(self.expr_stmts(label, &piece)?);
+                if at == first {
+                    break;
+                }
+                end = at;
+                at = marks.pop().unwrap_or(first);
+            }
+            return Ok(out);
+        }
+        // C's bitwise compound assignments, `x |= e` as `x = x | (e)`.
+        if let Some((at, op)) = bitwise_compound(&t.text) {
+            let target = &t.text[..at];
+            let value = &t.text[at + op.len() + 1..];
+            let piece = Text {
+                text: format!("{target} = {target} {op} ({value})"),
+                at: t.at,
+            };
+            return self.expr_stmts(label, &piece);
+        }
         let Some(inc) = increments(&t.text) else {
             return Ok(vec![self.expr_stmt(label, t)?]);
         };
@@ -1355,6 +1387,73 @@ struct Increments {
 /// binds each value to a fresh local (`_x_0`, `_x_1`, …) before the
 /// statement, writes the last one back to the variable, and reads the
 /// locals in the statement instead of the variable.
+/// The offsets of the plain assignments `=` of a statement's text outside
+/// brackets (not `==`, `<=`, `+=` and the like, nor UPPAAL's `:=`).
+fn assignments(text: &str) -> Vec<usize> {
+    let b = text.as_bytes();
+    let mut depth = 0i32;
+    let mut out = Vec::new();
+    for (i, &c) in b.iter().enumerate() {
+        match c {
+            b'(' | b'[' | b'{' => depth += 1,
+            b')' | b']' | b'}' => depth -= 1,
+            b'=' if depth == 0 => {
+                let before = i.checked_sub(1).map(|k| b[k]);
+                let after = b.get(i + 1).copied();
+                let operator = matches!(
+                    before,
+                    Some(b'=' | b'<' | b'>' | b'!' | b'+' | b'-' | b'*' | b'/' | b'%' | b'&')
+                        | Some(b'|' | b'^' | b':')
+                );
+                if !operator && after != Some(b'=') {
+                    out.push(i);
+                }
+            }
+            _ => {}
+        }
+    }
+    out
+}
+
+/// The first bitwise compound assignment of a statement's text outside
+/// brackets: its offset and operator (`|`, `&`, `^`, `<<`, `>>`).
+fn bitwise_compound(text: &str) -> Option<(usize, &'static str)> {
+    let b = text.as_bytes();
+    let mut depth = 0i32;
+    for (i, &c) in b.iter().enumerate() {
+        match c {
+            b'(' | b'[' | b'{' => depth += 1,
+            b')' | b']' | b'}' => depth -= 1,
+            _ if depth != 0 => {}
+            _ => {
+                let rest = &text[i..];
+                for op in ["<<", ">>"] {
+                    if rest.starts_with(op)
+                        && rest[2..].starts_with('=')
+                        && !rest[3..].starts_with('=')
+                    {
+                        let shifted = i.checked_sub(1).map(|k| b[k]);
+                        if !matches!(shifted, Some(b'<' | b'>')) {
+                            return Some((i, op));
+                        }
+                    }
+                }
+                let op = match c {
+                    b'|' => "|",
+                    b'&' => "&",
+                    b'^' => "^",
+                    _ => continue,
+                };
+                let doubled = i.checked_sub(1).map(|k| b[k]) == Some(c);
+                if !doubled && rest[1..].starts_with('=') && !rest[2..].starts_with('=') {
+                    return Some((i, op));
+                }
+            }
+        }
+    }
+    None
+}
+
 fn increments(text: &str) -> Option<Increments> {
     let code = without_comments(text);
     let bytes = code.as_bytes();
