@@ -1582,6 +1582,27 @@ fn chained_and_bitwise_compound_assignments_are_read_as_in_c() {
 }
 
 #[test]
+fn for_headers_with_comma_expressions_are_read_as_in_c() {
+    // As in the Herschel-Planck scheduling models: `for (i=0,j=0; ..; i++,j=i)`.
+    let global = "int[0,20] s = 0; int[0,9] last = 0;\n\
+        void f() { int i; int j; for (i = 0, j = 3; i &lt; 3; i++, j = j + 1) { s = s + j - i; } last = j; }";
+    let xml = skeleton(
+        global,
+        "",
+        "<label kind=\"assignment\">f()</label>",
+        "system P;",
+        "E&lt;&gt; P.B",
+    );
+    let m = uppaal::import(&xml).unwrap_or_else(|e| panic!("{e}"));
+    // Each round adds j - i = 3; the loop ends with i = 3 and j = 6.
+    let (_, verdicts) = answers(
+        &m.network,
+        &["A[] (P.B imply s == 9 && last == 6)", "E<> P.B"],
+    );
+    assert_eq!(verdicts, [true, true]);
+}
+
+#[test]
 fn variables_named_like_query_keywords_are_variables() {
     // UPPAAL's genosc demo has an `A`; utap's tests an `A` and a `B`.
     let xml = r#"<nta><declaration>int[0,3] A = 0; int[0,3] E = 1;</declaration>

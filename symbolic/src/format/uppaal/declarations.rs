@@ -128,8 +128,11 @@ pub(super) enum CStmt {
         declared: Option<TypeSpec>,
         var: String,
         init: Text,
+        /// The header's further initialisations (`, j = 0`).
+        more_init: Vec<Text>,
         cond: Text,
-        step: Text,
+        /// The steps, in order (`i++, j = i`).
+        step: Vec<Text>,
         body: Box<CStmt>,
         at: usize,
     },
@@ -580,12 +583,18 @@ fn stmt(p: P<'_>) -> CStmt {
                         _ => (None, first.as_str().to_string()),
                     };
                     let init = text_of(h.next().expect("init"));
+                    let more_init = h
+                        .next()
+                        .map_or(Vec::new(), |m| m.into_inner().map(text_of).collect());
                     let cond = text_of(h.next().expect("cond"));
-                    let step = text_of(h.next().expect("step"));
+                    let step = h
+                        .next()
+                        .map_or(Vec::new(), |m| m.into_inner().map(text_of).collect());
                     CStmt::ForC {
                         declared,
                         var,
                         init,
+                        more_init,
                         cond,
                         step,
                         body,

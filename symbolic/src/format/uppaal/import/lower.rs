@@ -1204,6 +1204,7 @@ impl<'d, 'i> Importer<'d, 'i> {
                 declared,
                 var,
                 init,
+                more_init,
                 cond,
                 step,
                 body,
@@ -1212,7 +1213,7 @@ impl<'d, 'i> Importer<'d, 'i> {
                 label,
                 declared.as_ref(),
                 var,
-                (init, cond, step),
+                (init, more_init, cond, step),
                 body,
                 *at,
                 out,
@@ -1232,7 +1233,7 @@ impl<'d, 'i> Importer<'d, 'i> {
         label: Label<'_>,
         declared: Option<&TypeSpec>,
         var: &str,
-        (init, cond, step): (&Text, &Text, &Text),
+        (init, more_init, cond, step): (&Text, &[Text], &Text, &[Text]),
         body: &CStmt,
         at: usize,
         out: &mut Vec<ast::Stmt>,
@@ -1251,11 +1252,24 @@ impl<'d, 'i> Importer<'d, 'i> {
         self.scopes.push();
         self.scopes.insert(var, Entry::Local);
         let c = self.expr(label, cond);
-        let s = self.expr_stmt(label, step);
+        let mut more = Vec::new();
+        for t in more_init {
+            let r = self.expr_stmts(label, t);
+            more.extend(r.inspect_err(|_| self.scopes.pop())?);
+        }
+        let mut steps = Vec::new();
+        for t in step {
+            let r = self.expr_stmts(label, t);
+            steps.extend(r.inspect_err(|_| self.scopes.pop())?);
+        }
         let b = self.scoped(label, body);
         self.scopes.pop();
-        let (c, s, b) = (c?, s?, b?);
-        if let Some((hi, bound)) = self.constant_range(var, &lo, &c, &s, &b).filter(|_| local) {
+        let (c, b) = (c?, b?);
+        let simple = match (&more[..], &steps[..]) {
+            ([], [s]) => self.constant_range(var, &lo, &c, s, &b),
+            _ => None,
+        };
+        if let Some((hi, bound)) = simple.filter(|_| local) {
             out.push(ast::Stmt::For {
                 name: var.to_string(),
                 lo: lo.clone(),
@@ -1272,7 +1286,7 @@ impl<'d, 'i> Importer<'d, 'i> {
             return Ok(());
         }
         let mut body = b;
-        body.push(s);
+        body.extend(steps);
         let run = ast::Stmt::While {
             cond: c,
             body,
@@ -1282,13 +1296,14 @@ impl<'d, 'i> Importer<'d, 'i> {
             // The declared variable is visible in the loop only.
             out.push(ast::Stmt::If {
                 cond: ast::Expr::Bool(true),
-                then: vec![
-                    ast::Stmt::Let {
-                        name: var.to_string(),
-                        value: lo,
-                    },
-                    run,
-                ],
+                then: vec![ast::Stmt::Let {
+                    name: var.to_string(),
+                    value: lo,
+                }]
+                .into_iter()
+                .chain(more)
+                .chain([run])
+                .collect(),
                 otherwise: Vec::new(),
             });
         } else {
@@ -1297,6 +1312,7 @@ impl<'d, 'i> Importer<'d, 'i> {
                 op: ast::AssignOp::Set,
                 value: lo,
             });
+            out.extend(more);
             out.push(run);
         }
         Ok(())
