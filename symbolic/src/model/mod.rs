@@ -631,6 +631,9 @@ pub struct Network {
     /// Per process: names visible in its scope, used to resolve query names.
     pub(crate) scopes: Vec<resolve::Scope>,
     pub(crate) global_scope: resolve::Scope,
+    /// Whether assignments convert between integers and booleans (see
+    /// [`NetworkBuilder::c_conversions`]).
+    pub(crate) c_conversions: bool,
 }
 
 /// A checker keeps its network in an [`Arc`](std::sync::Arc): given a

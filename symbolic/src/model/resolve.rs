@@ -922,9 +922,18 @@ impl<'a> Resolver<'a> {
             _ => return Err(not_assignable("expression", target.to_string())),
         };
         let (value, found) = self.expr(&rhs)?;
-        if found != ty {
-            return Err(self.mismatch(ty, found, &rhs));
-        }
+        let value = match (found, ty) {
+            _ if found == ty => value,
+            (Type::Int, Type::Bool) if self.net.c_conversions => {
+                Expr::Binary(BinOp::Ne, Box::new(value), Box::new(Expr::Const(0)))
+            }
+            (Type::Bool, Type::Int) if self.net.c_conversions => Expr::Cond(
+                Box::new(value),
+                Box::new(Expr::Const(1)),
+                Box::new(Expr::Const(0)),
+            ),
+            _ => return Err(self.mismatch(ty, found, &rhs)),
+        };
         Ok(Stmt::Assign { target: lv, value })
     }
 

@@ -1603,6 +1603,28 @@ fn for_headers_with_comma_expressions_are_read_as_in_c() {
 }
 
 #[test]
+fn assignments_convert_between_integers_and_booleans_as_in_c() {
+    // UPPAAL's query-semantics model writes `b = 1`, its boxes demo `n = true`.
+    let xml = skeleton(
+        "bool b = false; bool z = true; int[0,3] n = 0;",
+        "",
+        "<label kind=\"assignment\">b = 2, z = 0, n = true</label>",
+        "system P;",
+        "E&lt;&gt; P.B",
+    );
+    let m = uppaal::import(&xml).unwrap_or_else(|e| panic!("{e}"));
+    let (_, verdicts) = answers(&m.network, &["A[] (P.B imply b && !z && n == 1)"]);
+    assert_eq!(verdicts, [true]);
+    // The builder's own networks keep the types apart.
+    let mut builder = clocksmith_symbolic::model::NetworkBuilder::new();
+    builder.boolean("b", false);
+    let p = builder.automaton("P");
+    p.location("A").initial();
+    p.edge("A", "A").update("b = 1");
+    assert!(builder.build().is_err());
+}
+
+#[test]
 fn variables_named_like_query_keywords_are_variables() {
     // UPPAAL's genosc demo has an `A`; utap's tests an `A` and a `B`.
     let xml = r#"<nta><declaration>int[0,3] A = 0; int[0,3] E = 1;</declaration>

@@ -500,6 +500,7 @@ pub struct NetworkBuilder {
     system: Vec<Instance>,
     channel_priorities: Vec<Vec<String>>,
     process_priorities: Vec<Vec<String>>,
+    c_conversions: bool,
 }
 
 impl NetworkBuilder {
@@ -606,6 +607,15 @@ impl NetworkBuilder {
         self
     }
 
+    /// Lets an assignment convert between integers and booleans as C (and
+    /// UPPAAL) does: an integer assigned to a boolean is `e != 0`, a boolean
+    /// assigned to an integer is 1 or 0. Off by default, where such an
+    /// assignment is a type error; importers of C-like languages turn it on.
+    pub fn c_conversions(&mut self) -> &mut Self {
+        self.c_conversions = true;
+        self
+    }
+
     /// Validates everything and builds the network.
     pub fn build(&self) -> Result<Network, ModelError> {
         let mut net = Network {
@@ -622,6 +632,7 @@ impl NetworkBuilder {
             reduction: None,
             scopes: Vec::new(),
             global_scope: Scope::default(),
+            c_conversions: self.c_conversions,
         };
         let mut global = Scope::default();
         declare(&mut net, &mut global, None, "", &self.decls)?;

@@ -134,6 +134,7 @@ pub fn import(xml: &str) -> Result<Model> {
         .map(|(name, len)| Action::Table(name.clone(), vec![0; *len as usize]));
     globals.splice(0..0, tables);
     let mut b = NetworkBuilder::new();
+    b.c_conversions();
     apply_actions!(b, &globals);
     for d in defs.iter().filter(|d| !d.has_references()) {
         emit(&mut b, d, &d.name, &[]);
