@@ -123,7 +123,7 @@ const CASES: &[(&str, Outcome)] = &[
     ("tchecker/gen-gps-mc_2_2_3_10.tck", Imports),
     ("tchecker/gen-job-shop_2_2_3_10_1.tck", Imports),
     ("tchecker/gen-leader-election_3_5.tck", Imports),
-    ("tchecker/gen-leader-election-async_3_5.tck", Rejected(Kind::Model, "unknown variable or clock `out3`")),
+    ("tchecker/gen-leader-election-async_3_5.tck", Imports),
     ("tchecker/gen-parallel_3.tck", Imports),
     ("tchecker/gen-parallel-b_3.tck", Imports),
     // uppaal-to-tchecker's own tests.

@@ -21,7 +21,17 @@ struct Grammar;
 pub fn import(text: &str) -> Result<Model, ImportError> {
     let mut file = Grammar::parse(Rule::file, text).map_err(syntax_error)?;
     let mut reader = Reader::default();
-    for decl in file.next().into_iter().flat_map(Pair::into_inner) {
+    let decls: Vec<Pair<Rule>> = file.next().into_iter().flat_map(Pair::into_inner).collect();
+    // TChecker reads attributes once the whole system is declared, so an
+    // attribute may name a variable declared further down: the
+    // declarations of names come first, then locations, edges and syncs.
+    let (attributed, named): (Vec<_>, Vec<_>) = decls.into_iter().partition(|d| {
+        matches!(
+            d.as_rule(),
+            Rule::location_decl | Rule::edge_decl | Rule::sync_decl
+        )
+    });
+    for decl in named.into_iter().chain(attributed) {
         reader.declaration(decl)?;
     }
     reader.finish()
