@@ -239,19 +239,31 @@ impl<'a> Resolver<'a> {
     /// Resolves `e`, which must be a boolean.
     pub(crate) fn boolean(&mut self, e: &ast::Expr) -> Result<Expr, ModelError> {
         let (r, t) = self.expr(e)?;
-        if t != Type::Bool {
-            return Err(self.mismatch(Type::Bool, t, e));
-        }
-        Ok(r)
+        self.convert(r, t, Type::Bool, e)
     }
 
     /// Resolves `e`, which must be an integer.
     pub(crate) fn integer(&mut self, e: &ast::Expr) -> Result<Expr, ModelError> {
         let (r, t) = self.expr(e)?;
-        if t != Type::Int {
-            return Err(self.mismatch(Type::Int, t, e));
-        }
-        Ok(r)
+        self.convert(r, t, Type::Int, e)
+    }
+
+    /// `r`, of type `found`, as a `want`: itself, or with
+    /// [`NetworkBuilder::c_conversions`](super::NetworkBuilder::c_conversions)
+    /// an integer as `r != 0` and a boolean as 1 or 0; else a type error.
+    fn convert(&self, r: Expr, found: Type, want: Type, e: &ast::Expr) -> Result<Expr, ModelError> {
+        Ok(match (found, want) {
+            _ if found == want => r,
+            (Type::Int, Type::Bool) if self.net.c_conversions => {
+                Expr::Binary(BinOp::Ne, Box::new(r), Box::new(Expr::Const(0)))
+            }
+            (Type::Bool, Type::Int) if self.net.c_conversions => Expr::Cond(
+                Box::new(r),
+                Box::new(Expr::Const(1)),
+                Box::new(Expr::Const(0)),
+            ),
+            _ => return Err(self.mismatch(want, found, e)),
+        })
     }
 
     /// Resolves `e` and requires a value known now.
@@ -335,23 +347,23 @@ impl<'a> Resolver<'a> {
             ast::Expr::Binary(op, a, b) => {
                 let (ra, ta) = self.expr(a)?;
                 let (rb, tb) = self.expr(b)?;
+                let (mut ra, mut rb) = (ra, rb);
                 let result = if op.is_arithmetic() || op.is_bitwise() {
-                    for (t, x) in [(ta, a), (tb, b)] {
-                        if t != Type::Int {
-                            return Err(self.mismatch(Type::Int, t, x));
-                        }
-                    }
+                    ra = self.convert(ra, ta, Type::Int, a)?;
+                    rb = self.convert(rb, tb, Type::Int, b)?;
                     Type::Int
                 } else if op.is_logical() {
-                    for (t, x) in [(ta, a), (tb, b)] {
-                        if t != Type::Bool {
-                            return Err(self.mismatch(Type::Bool, t, x));
-                        }
-                    }
+                    ra = self.convert(ra, ta, Type::Bool, a)?;
+                    rb = self.convert(rb, tb, Type::Bool, b)?;
                     Type::Bool
                 } else {
                     let ordered = !matches!(op, BinOp::Eq | BinOp::Ne);
-                    if ta != tb || (ordered && ta != Type::Int) {
+                    let mixed = ta != tb || (ordered && ta != Type::Int);
+                    if mixed && self.net.c_conversions {
+                        // As C: compared as integers.
+                        ra = self.convert(ra, ta, Type::Int, a)?;
+                        rb = self.convert(rb, tb, Type::Int, b)?;
+                    } else if mixed {
                         return Err(self.mismatch(
                             format!(
                                 "two integers{}",
@@ -922,18 +934,7 @@ impl<'a> Resolver<'a> {
             _ => return Err(not_assignable("expression", target.to_string())),
         };
         let (value, found) = self.expr(&rhs)?;
-        let value = match (found, ty) {
-            _ if found == ty => value,
-            (Type::Int, Type::Bool) if self.net.c_conversions => {
-                Expr::Binary(BinOp::Ne, Box::new(value), Box::new(Expr::Const(0)))
-            }
-            (Type::Bool, Type::Int) if self.net.c_conversions => Expr::Cond(
-                Box::new(value),
-                Box::new(Expr::Const(1)),
-                Box::new(Expr::Const(0)),
-            ),
-            _ => return Err(self.mismatch(ty, found, &rhs)),
-        };
+        let value = self.convert(value, found, ty, &rhs)?;
         Ok(Stmt::Assign { target: lv, value })
     }
 

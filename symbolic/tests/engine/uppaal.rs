@@ -743,9 +743,9 @@ fn builder_errors_map_back_to_their_lines() {
             plain(
                 "",
                 "int[0,3] k;\nbool b;",
-                "<label kind=\"guard\">b + 1 &gt; 0</label>",
+                "<label kind=\"guard\">b[1] &gt; 0</label>",
             ),
-            "b + 1",
+            "b[1]",
         ),
         (
             plain(
@@ -1605,16 +1605,22 @@ fn for_headers_with_comma_expressions_are_read_as_in_c() {
 #[test]
 fn assignments_convert_between_integers_and_booleans_as_in_c() {
     // UPPAAL's query-semantics model writes `b = 1`, its boxes demo `n = true`.
+    // Comparisons and operators too (`active == true` in boxes, with
+    // `int[0,1] active`).
     let xml = skeleton(
-        "bool b = false; bool z = true; int[0,3] n = 0;",
+        "bool b = false; bool z = true; int[0,3] n = 0; int[0,1] active = 1;",
         "",
-        "<label kind=\"assignment\">b = 2, z = 0, n = true</label>",
+        "<label kind=\"guard\">active == true &amp;&amp; n + true == 1 &amp;&amp; (active &amp;&amp; !b)</label>\n\
+         <label kind=\"assignment\">b = 2, z = 0, n = true</label>",
         "system P;",
         "E&lt;&gt; P.B",
     );
     let m = uppaal::import(&xml).unwrap_or_else(|e| panic!("{e}"));
-    let (_, verdicts) = answers(&m.network, &["A[] (P.B imply b && !z && n == 1)"]);
-    assert_eq!(verdicts, [true]);
+    let (_, verdicts) = answers(
+        &m.network,
+        &["A[] (P.B imply b && !z && n == 1)", "E<> P.B"],
+    );
+    assert_eq!(verdicts, [true, true]);
     // The builder's own networks keep the types apart.
     let mut builder = clocksmith_symbolic::model::NetworkBuilder::new();
     builder.boolean("b", false);
