@@ -1434,37 +1434,39 @@ fn assignments(text: &str) -> Vec<usize> {
 /// The first bitwise compound assignment of a statement's text outside
 /// brackets: its offset and operator (`|`, `&`, `^`, `<<`, `>>`).
 fn bitwise_compound(text: &str) -> Option<(usize, &'static str)> {
+    // Bytes, not chars: every operator is ASCII, and slicing bytes cannot
+    // split a character.
     let b = text.as_bytes();
+    let at = |k: usize| b.get(k).copied();
     let mut depth = 0i32;
     for (i, &c) in b.iter().enumerate() {
         match c {
             b'(' | b'[' | b'{' => depth += 1,
             b')' | b']' | b'}' => depth -= 1,
             _ if depth != 0 => {}
-            _ => {
-                let rest = &text[i..];
-                for op in ["<<", ">>"] {
-                    if rest.starts_with(op)
-                        && rest[2..].starts_with('=')
-                        && !rest[3..].starts_with('=')
-                    {
-                        let shifted = i.checked_sub(1).map(|k| b[k]);
-                        if !matches!(shifted, Some(b'<' | b'>')) {
-                            return Some((i, op));
-                        }
-                    }
-                }
-                let op = match c {
-                    b'|' => "|",
-                    b'&' => "&",
-                    b'^' => "^",
-                    _ => continue,
-                };
-                let doubled = i.checked_sub(1).map(|k| b[k]) == Some(c);
-                if !doubled && rest[1..].starts_with('=') && !rest[2..].starts_with('=') {
-                    return Some((i, op));
+            b'<' | b'>' => {
+                let shift = at(i + 1) == Some(c) && at(i + 2) == Some(b'=');
+                let first = i.checked_sub(1).and_then(at) != Some(c);
+                if shift && first && at(i + 3) != Some(b'=') {
+                    return Some((i, if c == b'<' { "<<" } else { ">>" }));
                 }
             }
+            b'|' | b'&' | b'^' => {
+                let doubled = i.checked_sub(1).and_then(at) == Some(c);
+                if !doubled && at(i + 1) == Some(b'=') && at(i + 2) != Some(b'=') {
+                    return Some((
+                        i,
+                        if c == b'|' {
+                            "|"
+                        } else if c == b'&' {
+                            "&"
+                        } else {
+                            "^"
+                        },
+                    ));
+                }
+            }
+            _ => {}
         }
     }
     None
