@@ -1297,6 +1297,7 @@ fn queries_are_read_one_by_one() {
         "/* reachability */ E&lt;&gt; P.A",
         "E[&lt;=10; 100](max: 1)",
         "E[ true U P.B ]",
+        "sat: Scenario",
     ];
     let formulas: String = queries
         .iter()
@@ -1310,7 +1311,7 @@ fn queries_are_read_one_by_one() {
         .iter()
         .map(|q| (q.text.as_str(), q.problem.as_deref()))
         .collect();
-    assert_eq!(got.len(), 8, "the heading is no query: {got:?}");
+    assert_eq!(got.len(), 9, "the heading is no query: {got:?}");
     let problem = |i: usize| {
         got[i]
             .1
@@ -1338,6 +1339,11 @@ fn queries_are_read_one_by_one() {
         problem(6)
     );
     assert_eq!(got[7].1, None);
+    assert!(
+        problem(8).contains("a live sequence chart scenario query (`sat`)"),
+        "{}",
+        problem(8)
+    );
     let mut c = SymbolicChecker::new(&m.network).unwrap();
     for q in m.queries.iter().filter(|q| q.is_checkable()) {
         let v = c

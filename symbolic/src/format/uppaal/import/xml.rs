@@ -841,8 +841,11 @@ impl<'d, 'i> Importer<'d, 'i> {
 
 /// The kinds of UPPAAL query that clocksmith does not check, by the word
 /// they start with.
-const QUERY_KINDS: [(&str, &str); 8] = [
+const QUERY_KINDS: [(&str, &str); 11] = [
     ("Pr", "statistical"),
+    ("sat", "live sequence chart scenario"),
+    ("minE", "strategy expectation"),
+    ("maxE", "strategy expectation"),
     ("simulate", "statistical simulation"),
     ("control", "strategy synthesis"),
     ("acontrol", "strategy synthesis"),
