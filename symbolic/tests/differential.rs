@@ -176,6 +176,11 @@ impl Checker for FreshPerQuery<'_> {
     fn reachable_states(&mut self) -> Result<BigUint, CheckError> {
         self.checker()?.reachable_states()
     }
+    fn explored_states(
+        &mut self,
+    ) -> Result<(BigUint, clocksmith_symbolic::check::StateSpace), CheckError> {
+        self.checker()?.explored_states()
+    }
     fn synthesize_formula(&mut self, text: &str, f: &Formula) -> Result<Synthesis, CheckError> {
         self.checker()?.synthesize_formula(text, f)
     }

@@ -54,24 +54,42 @@ pub(crate) struct CheckArgs {
     /// Quantify over time-divergent runs only (infinitely many ticks).
     #[arg(long)]
     pub time_divergence: bool,
-    /// Hold each clock at 0 where it is reset before it is next read
-    /// (same verdicts; the state counts are of the reduced space).
+    /// Also count the reachable states of the full space (the semantics'
+    /// own, without the active-clock reduction): `reachable_states`.
     #[arg(long)]
+    pub count: bool,
+    /// Check on the active-clock reduced space: each clock held at 0 where
+    /// it is reset before it is next read (the default; same verdicts and
+    /// traces as on the full space, `explored_states` counts the reduced
+    /// space).
+    #[arg(long, conflicts_with = "full_space")]
     pub active_clocks: bool,
-    /// How the symbolic engine computes the reachable set (same sets).
-    #[arg(long, value_enum, default_value_t = ReachabilityArg::Bfs)]
-    pub reachability: ReachabilityArg,
-    /// Worker threads of the symbolic engine's BDD package.
-    #[arg(long, value_name = "N", default_value_t = 1,
+    /// Check on the full space, without the active-clock reduction (same
+    /// verdicts and traces; more work).
+    #[arg(long)]
+    pub full_space: bool,
+    /// How the symbolic engine computes the reachable set (same sets); by
+    /// default chosen from the model's clocks.
+    #[arg(long, value_enum)]
+    pub reachability: Option<ReachabilityArg>,
+    /// Worker threads of the symbolic engine's BDD package; by default
+    /// chosen from the cores and the model's size.
+    #[arg(long, value_name = "N",
           value_parser = clap::value_parser!(u32).range(1..=64))]
-    pub threads: u32,
+    pub threads: Option<u32>,
+    /// Entries of the symbolic engine's BDD apply cache (at most 2^30); by
+    /// default chosen from the model's size.
+    #[arg(long, value_name = "N",
+          value_parser = clap::value_parser!(u64).range(1..=(1 << 30)))]
+    pub cache: Option<u64>,
     /// Give up on a query after this many seconds.
     #[arg(long, value_name = "SECONDS")]
     pub timeout: Option<f64>,
     /// The explicit engine's limit on stored states.
     #[arg(long, value_name = "N")]
     pub max_states: Option<usize>,
-    /// The symbolic engine's limit on BDD nodes.
+    /// The symbolic engine's limit on BDD nodes; by default as many as fit
+    /// in half the available memory.
     #[arg(long, value_name = "N")]
     pub max_nodes: Option<usize>,
 }
@@ -109,7 +127,7 @@ pub(crate) enum Engine {
 /// `--reachability`: [`clocksmith::symbolic::Reachability`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum ReachabilityArg {
-    /// Breadth-first, one layer per transition (the default).
+    /// Breadth-first, one layer per transition.
     Bfs,
     /// Partitions applied one after the other within an iteration.
     Chaining,

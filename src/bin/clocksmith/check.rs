@@ -2,7 +2,9 @@
 
 use crate::args::{CheckArgs, Engine};
 use crate::load;
-use clocksmith::check::{CheckError, Checker, ExprValue, Options, TraceKind, ValueBound};
+use clocksmith::check::{
+    BigUint, CheckError, Checker, ExprValue, Options, StateSpace, TraceKind, ValueBound,
+};
 use clocksmith::ctl::Question;
 use clocksmith::explicit::ExplicitChecker;
 use clocksmith::model::Network;
@@ -19,11 +21,15 @@ use std::time::{Duration, Instant};
 struct Report {
     model: String,
     engine: Engine,
-    /// A number, or a decimal string when it does not fit in 64 bits.
-    reachable_states: Value,
-    /// Which space `reachable_states` counts: `full`, or `active-clocks`
-    /// with the reduction on.
+    /// The states of the space the checks explore (a number, or a decimal
+    /// string when it does not fit in 64 bits).
+    explored_states: Value,
+    /// Which space `explored_states` counts: `active-clocks` (the reduced
+    /// space, the default), or `full` with `--full-space`.
     space: &'static str,
+    /// With `--count`: the reachable states of the full space.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    reachable_states: Option<Value>,
     queries: Vec<QueryReport>,
 }
 
@@ -71,6 +77,16 @@ struct StepReport {
     state: Map<String, Value>,
 }
 
+/// The state counts of a run.
+struct Counts {
+    /// The states of the space the checks explore.
+    explored: BigUint,
+    /// Which space that is.
+    space: StateSpace,
+    /// With `--count`: the full space's.
+    reachable: Option<BigUint>,
+}
+
 /// What checking one query gave.
 enum Outcome {
     Verdict {
@@ -89,8 +105,19 @@ pub(crate) fn run(args: &CheckArgs) -> Result<ExitCode, String> {
     let progress = Progress::new();
 
     let mut checker = make_checker(args, net).map_err(|e| explain(net, &e))?;
-    progress.say("reachable states");
-    let reachable = checker.reachable_states().map_err(|e| explain(net, &e))?;
+    progress.say("explored states");
+    let explored = checker.explored_states().map_err(|e| explain(net, &e))?;
+    let reachable = if args.count {
+        progress.say("reachable states of the full space");
+        Some(checker.reachable_states().map_err(|e| explain(net, &e))?)
+    } else {
+        None
+    };
+    let counts = Counts {
+        explored: explored.0,
+        space: explored.1,
+        reachable,
+    };
 
     let mut results = Vec::new();
     for (i, query) in queries.iter().enumerate() {
@@ -120,9 +147,9 @@ pub(crate) fn run(args: &CheckArgs) -> Result<ExitCode, String> {
     progress.done();
 
     if args.json {
-        print_json(args, net, &reachable, &results)?;
+        print_json(args, net, &counts, &results)?;
     } else {
-        print_table(args, net, &reachable, &results);
+        print_table(args, net, &counts, &results);
     }
     let failed = results
         .iter()
@@ -145,7 +172,7 @@ fn make_checker<'n>(
 ) -> Result<Box<dyn Checker + 'n>, CheckError> {
     let mut options = Options::new()
         .time_divergence(args.time_divergence)
-        .active_clocks(args.active_clocks);
+        .active_clocks(!args.full_space);
     if let Some(s) = args.timeout {
         // A timeout too large (or infinite) to represent means none.
         if let Ok(d) = Duration::try_from_secs_f64(s.max(0.0)) {
@@ -160,13 +187,20 @@ fn make_checker<'n>(
     }
     Ok(match args.engine {
         Engine::Explicit => Box::new(ExplicitChecker::with_options(net, options)?),
-        Engine::Symbolic => Box::new(SymbolicChecker::with_options(
-            net,
-            options,
-            SymbolicOptions::default()
-                .reachability(args.reachability.into())
-                .threads(args.threads),
-        )?),
+        Engine::Symbolic => {
+            let mut symbolic = SymbolicOptions::default();
+            if let Some(r) = args.reachability {
+                symbolic = symbolic.reachability(r.into());
+            }
+            if let Some(n) = args.threads {
+                symbolic = symbolic.threads(n);
+            }
+            if let Some(n) = args.cache {
+                // At most 2^30 (the parser's range), which fits a usize.
+                symbolic = symbolic.cache_capacity(usize::try_from(n).unwrap_or(usize::MAX));
+            }
+            Box::new(SymbolicChecker::with_options(net, options, symbolic)?)
+        }
     })
 }
 
@@ -184,18 +218,21 @@ fn explain(net: &Network, e: &CheckError) -> String {
 fn print_table(
     args: &CheckArgs,
     net: &Network,
-    reachable: &num_bigint::BigUint,
+    counts: &Counts,
     results: &[(String, Outcome, f64)],
 ) {
-    let of = if args.active_clocks {
-        " (active-clock reduced space)"
-    } else {
-        ""
+    let of = match counts.space {
+        StateSpace::ActiveClocks => " (active-clock reduced space)",
+        StateSpace::Full => " (full space)",
     };
     println!(
-        "{}: {reachable} reachable states{of}",
-        args.input.model.display()
+        "{}: {} explored states{of}",
+        args.input.model.display(),
+        counts.explored
     );
+    if let Some(n) = &counts.reachable {
+        println!("{n} reachable states in the full space");
+    }
     if results.is_empty() {
         println!("no queries: the file has none and none were given with -q");
     }
@@ -230,13 +267,9 @@ fn print_table(
 fn print_json(
     args: &CheckArgs,
     net: &Network,
-    reachable: &num_bigint::BigUint,
+    counts: &Counts,
     results: &[(String, Outcome, f64)],
 ) -> Result<(), String> {
-    let reachable_states = match u64::try_from(reachable) {
-        Ok(n) => Value::from(n),
-        Err(_) => Value::from(reachable.to_string()),
-    };
     let queries = results
         .iter()
         .map(|(text, outcome, seconds)| match outcome {
@@ -273,8 +306,9 @@ fn print_json(
     let report = Report {
         model: args.input.model.display().to_string(),
         engine: args.engine,
-        reachable_states,
-        space: space_name(args),
+        explored_states: count_value(&counts.explored),
+        space: space_name(counts.space),
+        reachable_states: counts.reachable.as_ref().map(count_value),
         queries,
     };
     let text = serde_json::to_string(&report).map_err(|e| e.to_string())?;
@@ -300,12 +334,19 @@ fn value_report(args: &CheckArgs, net: &Network, v: &ExprValue) -> ValueReport {
     }
 }
 
-/// The state space the counts are of.
-fn space_name(args: &CheckArgs) -> &'static str {
-    if args.active_clocks {
-        "active-clocks"
-    } else {
-        "full"
+/// A count as a JSON number, or a decimal string beyond 64 bits.
+fn count_value(n: &BigUint) -> Value {
+    match u64::try_from(n) {
+        Ok(n) => Value::from(n),
+        Err(_) => Value::from(n.to_string()),
+    }
+}
+
+/// The state space a count is of, as the JSON names it.
+fn space_name(space: StateSpace) -> &'static str {
+    match space {
+        StateSpace::ActiveClocks => "active-clocks",
+        StateSpace::Full => "full",
     }
 }
 

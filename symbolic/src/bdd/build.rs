@@ -35,6 +35,17 @@ impl Backend {
         }
     }
 
+    /// Memory per BDD node, in bytes, for a node budget made from a memory
+    /// budget: OxiDD's table slot and unique-table share; biodivine's
+    /// 10-byte nodes, whose diagrams are copied rather than shared.
+    #[must_use]
+    pub(crate) fn bytes_per_node(self) -> u64 {
+        match self {
+            Backend::Oxidd => oxidd_backend::BYTES_PER_NODE,
+            Backend::Biodivine => 16,
+        }
+    }
+
     /// The backends this build can use, [`Backend::Oxidd`] first.
     pub fn compiled_in() -> impl Iterator<Item = Backend> {
         Backend::ALL.into_iter().filter(|b| b.is_compiled_in())
@@ -109,6 +120,10 @@ impl BddOptions {
     }
 }
 
+/// [`Manager::tidy`] leaves tables of up to this many nodes (about 200 MiB
+/// with OxiDD) to OxiDD's own collector.
+pub(crate) const TIDY_FLOOR: usize = 1 << 23;
+
 /// At most this many renamings are remembered by [`Manager::rename`] before
 /// the memory is cleared; encoders use a handful.
 pub(super) const RENAMING_MEMORY: usize = 64;
@@ -143,11 +158,12 @@ impl Manager {
         let inner = match options.backend {
             Backend::Oxidd => {
                 check_vars(Backend::Oxidd, num_vars, oxidd_backend::MAX_VARS)?;
+                let threads = oxidd_backend::startable_threads(options.threads.max(1))?;
                 ManagerRepr::Oxidd(OxiddManager::new(
                     num_vars,
                     node_capacity,
                     options.cache_capacity,
-                    options.threads,
+                    threads,
                 )?)
             }
             #[cfg(feature = "biodivine")]
@@ -166,6 +182,7 @@ impl Manager {
         Ok(Manager {
             num_vars,
             node_capacity,
+            tidy_above: std::sync::atomic::AtomicUsize::new(TIDY_FLOOR),
             inner,
             renamings: Mutex::new(HashMap::new()),
         })
@@ -199,6 +216,26 @@ impl Manager {
     #[must_use]
     pub(crate) fn live_nodes(&self) -> Option<usize> {
         self.engine().live_nodes()
+    }
+
+    /// Collects garbage when the node table holds twice as many nodes as
+    /// after the last collection (and at least [`TIDY_FLOOR`]). OxiDD
+    /// collects by itself only when its table is 95% full; with a node
+    /// budget sized by the machine's memory that would let dead nodes take
+    /// most of it. Called between fixpoint iterations, where the amortised
+    /// cost is one pass per doubling.
+    pub(crate) fn tidy(&self) {
+        use std::sync::atomic::Ordering::Relaxed;
+        let Some(stored) = self.live_nodes() else {
+            return;
+        };
+        if stored <= self.tidy_above.load(Relaxed) {
+            return;
+        }
+        self.engine().collect_garbage();
+        let kept = self.live_nodes().unwrap_or(stored);
+        self.tidy_above
+            .store(kept.saturating_mul(2).max(TIDY_FLOOR), Relaxed);
     }
 
     #[cfg(test)]

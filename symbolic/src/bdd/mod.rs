@@ -182,6 +182,10 @@ pub(crate) enum BddError {
     /// another backend) was passed to this manager.
     #[error("a BDD handle from another manager was passed to this one")]
     ForeignHandle,
+    /// Not even one worker thread of OxiDD's pool could be started (the
+    /// system refused the thread or its stack).
+    #[error("cannot start a BDD worker thread: {0}")]
+    NoWorkerThread(String),
 }
 
 /// Owner of the variables `0..num_vars` and of the node table; every
@@ -192,6 +196,8 @@ pub(crate) enum BddError {
 pub(crate) struct Manager {
     num_vars: u32,
     node_capacity: usize,
+    /// Stored nodes above which [`Manager::tidy`] collects garbage.
+    tidy_above: std::sync::atomic::AtomicUsize,
     inner: ManagerRepr,
     /// Renamings prepared by [`Manager::rename`], keyed by their pairs, so
     /// that repeated renames with the same pairs share apply-cache entries.

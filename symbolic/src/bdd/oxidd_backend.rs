@@ -34,6 +34,56 @@ use super::{
 /// of node index, less the terminal).
 pub(super) const MAX_NODE_CAPACITY: usize = (1 << 31) - 2;
 
+/// Memory per node of the table, in bytes: a 16-byte slot and its share
+/// of the unique table, which grows by doubling.
+pub(super) const BYTES_PER_NODE: u64 = 32;
+
+/// How many of `wanted` worker threads OxiDD can start: `wanted`, or 1
+/// where the system refuses that many threads with OxiDD's stacks (OxiDD
+/// itself panics when its pool cannot be built), or an error where it
+/// refuses even one.
+pub(super) fn startable_threads(wanted: u32) -> Result<u32, BddError> {
+    startable_threads_with(wanted, oxidd_stack_size())
+}
+
+/// [`startable_threads`] for threads of `stack` bytes of stack.
+pub(super) fn startable_threads_with(wanted: u32, stack: usize) -> Result<u32, BddError> {
+    if wanted > 1 && can_start(wanted, stack).is_ok() {
+        return Ok(wanted);
+    }
+    can_start(1, stack).map_err(|e| BddError::NoWorkerThread(e.to_string()))?;
+    Ok(1)
+}
+
+/// The stack size of OxiDD's worker threads: `OXIDD_STACK_SIZE` bytes, 1
+/// GiB by default (as `oxidd-manager-index` reads it).
+fn oxidd_stack_size() -> usize {
+    std::env::var("OXIDD_STACK_SIZE")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(1 << 30)
+}
+
+/// Whether `n` threads with `stack` bytes of stack each can be started
+/// (they end at once).
+fn can_start(n: u32, stack: usize) -> std::io::Result<()> {
+    let mut started = Vec::new();
+    let mut result = Ok(());
+    for _ in 0..n {
+        match std::thread::Builder::new().stack_size(stack).spawn(|| ()) {
+            Ok(h) => started.push(h),
+            Err(e) => {
+                result = Err(e);
+                break;
+            }
+        }
+    }
+    for h in started {
+        let _ = h.join();
+    }
+    result
+}
+
 /// The most variables we let one OxiDD manager have; far beyond any
 /// encoding, small enough that the per-level tables stay affordable.
 pub(super) const MAX_VARS: u32 = 1 << 20;
@@ -72,7 +122,12 @@ impl OxiddManager {
         if num_vars as usize > node_capacity {
             return Err(out_of_nodes);
         }
-        let mref = oxidd::bcdd::new_manager(node_capacity, cache_capacity, threads.max(1));
+        // OxiDD panics when its worker pool cannot be built after all
+        // (`startable_threads` found that it could); that is an error here.
+        let mref = std::panic::catch_unwind(|| {
+            oxidd::bcdd::new_manager(node_capacity, cache_capacity, threads.max(1))
+        })
+        .map_err(|_| BddError::NoWorkerThread("OxiDD could not build its thread pool".into()))?;
         let made = mref.with_manager_exclusive(|manager| {
             manager.add_vars(num_vars);
             let vars = (0..num_vars)

@@ -397,3 +397,29 @@ fn module_example() -> Result<(), BddError> {
     );
     Ok(())
 }
+
+#[test]
+fn worker_threads_that_cannot_start_are_an_error_not_a_panic() {
+    use super::oxidd_backend::startable_threads_with;
+    assert_eq!(startable_threads_with(2, 1 << 16), Ok(2));
+    assert_eq!(startable_threads_with(1, 1 << 16), Ok(1));
+    // No system gives a thread a stack of half the address space.
+    let err = startable_threads_with(4, usize::MAX / 2).unwrap_err();
+    assert!(matches!(err, BddError::NoWorkerThread(_)), "{err}");
+}
+
+#[test]
+fn tidy_collects_once_the_table_has_grown() {
+    let m = Manager::new(40, &BddOptions::small()).unwrap();
+    // Below the floor nothing is collected.
+    let before = m.gc_count();
+    m.tidy();
+    assert_eq!(m.gc_count(), before);
+    let set = some_current_set(&m, 20, 64, 7);
+    drop(set);
+    m.tidy_above.store(0, std::sync::atomic::Ordering::Relaxed);
+    m.tidy();
+    assert!(m.gc_count() > before, "a table above its mark is collected");
+    let mark = m.tidy_above.load(std::sync::atomic::Ordering::Relaxed);
+    assert!(mark >= build::TIDY_FLOOR);
+}

@@ -118,10 +118,12 @@ pub use value::{ExprValue, ValueBound};
 /// What a question is about, and the limits on the work of answering it;
 /// shared by the checkers.
 ///
-/// `time_divergence` and `active_clocks` choose the question (which runs
-/// count, which space is counted); [`Limits`] only bound the work, and an
-/// answer given within them is the same as without them.
-#[derive(Clone, Debug, Default)]
+/// `time_divergence` chooses the question (which runs count);
+/// `active_clocks` chooses the space the answers are computed on (the
+/// verdicts and traces are the same either way, only the work and the
+/// [`Verdict::reachable_states`] count differ); [`Limits`] only bound the
+/// work, and an answer given within them is the same as without them.
+#[derive(Clone, Debug)]
 #[non_exhaustive]
 #[must_use]
 pub struct Options {
@@ -131,23 +133,31 @@ pub struct Options {
     /// Active-clock reduction (UPPAAL's): a clock that, from its process's
     /// location, is reset before it is next read on every path is held at 0
     /// (see [`crate::model::ActiveClocks`]; the clocks a query reads are
-    /// kept). Verdicts are the same; the reachable-state counts are of the
-    /// reduced space, which can be far smaller; traces are shown in the full
-    /// space. Off by default.
+    /// kept). Verdicts are the same; the counts of a verdict
+    /// ([`Verdict::reachable_states`]) and of
+    /// [`Checker::count_satisfying`] and [`Checker::explored_states`] are of
+    /// the reduced space, which can be far smaller; traces are shown in the
+    /// full space. [`Checker::reachable_states`] counts the full space
+    /// whatever this is. **On by default**; [`Options::full_space`] turns
+    /// it off, so that every answer is computed on the full space.
     pub active_clocks: bool,
     /// Bounds on the work of a check.
     pub limits: Limits,
 }
 
 /// Bounds on the work of a check: reaching one ends the check with
-/// [`CheckError::Limit`], never with a wrong answer. None by default.
+/// [`CheckError::Limit`], never with a wrong answer. None by default,
+/// except that the symbolic checker without [`Limits::max_nodes`] bounds
+/// its BDDs by a share of the machine's available memory
+/// ([`Limit::Memory`]).
 #[derive(Clone, Debug, Default)]
 #[non_exhaustive]
 #[must_use]
 pub struct Limits {
     /// The explicit checker's limit on stored states.
     pub max_states: Option<usize>,
-    /// The symbolic checker's limit on BDD nodes.
+    /// The symbolic checker's limit on BDD nodes; without one, a memory
+    /// limit (half the available memory, see [`Limit::Memory`]).
     pub max_nodes: Option<usize>,
     /// Give up after this long.
     pub timeout: Option<Duration>,
@@ -155,10 +165,27 @@ pub struct Limits {
     pub cancel: Option<Arc<AtomicBool>>,
 }
 
+/// The active-clock reduction on, no time divergence, no limits.
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            time_divergence: false,
+            active_clocks: true,
+            limits: Limits::default(),
+        }
+    }
+}
+
 impl Options {
-    /// Default options.
+    /// Default options: the active-clock reduction on, no time
+    /// divergence, no limits.
     pub fn new() -> Self {
         Self::default()
+    }
+    /// Every answer computed on the full space: the active-clock reduction
+    /// off ([`Options::active_clocks`]).
+    pub fn full_space(self) -> Self {
+        self.active_clocks(false)
     }
     /// Sets [`Options::time_divergence`].
     pub fn time_divergence(mut self, on: bool) -> Self {
@@ -429,10 +456,31 @@ pub enum Limit {
     States(usize),
     /// [`Limits::max_nodes`] (or the BDD manager's capacity).
     Nodes(usize),
+    /// The default limit on BDD nodes, without [`Limits::max_nodes`]: a
+    /// share of the memory available when the checker was made, in bytes
+    /// (the nodes of one state space, as many as fit in it).
+    Memory(u64),
     /// [`Limits::timeout`].
     Timeout(Duration),
     /// [`Limits::cancel`].
     Cancelled,
+}
+
+/// "memory limit: 5.5 GiB", "node limit: 1000 nodes", "timeout: 2 s".
+impl std::fmt::Display for Limit {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Limit::States(n) => write!(f, "state limit: {n} states"),
+            Limit::Nodes(n) => write!(f, "node limit: {n} BDD nodes"),
+            Limit::Memory(bytes) => write!(
+                f,
+                "memory limit: {:.1} GiB of BDD nodes",
+                *bytes as f64 / (1u64 << 30) as f64
+            ),
+            Limit::Timeout(d) => write!(f, "timeout: {} s", d.as_secs_f64()),
+            Limit::Cancelled => f.write_str("cancelled"),
+        }
+    }
 }
 
 /// Why a check gave no verdict.
@@ -446,7 +494,7 @@ pub enum CheckError {
     #[error("model error: {}", .0.fault.kind)]
     Fault(Box<FaultReport>),
     /// A work limit was reached.
-    #[error("work limit reached ({limit:?}) {progress}")]
+    #[error("work limit reached ({limit}) {progress}")]
     Limit {
         /// Which one.
         limit: Limit,
@@ -499,12 +547,24 @@ pub trait Checker {
     }
 
     /// The number of reachable states satisfying `f` (a stronger answer than
-    /// the verdict, used to compare engines).
+    /// the verdict, used to compare engines), in the space `f` is checked on:
+    /// the reduced one under [`Options::active_clocks`].
     fn count_satisfying(&mut self, f: &Formula) -> Result<BigUint, CheckError>;
 
-    /// The number of reachable states, with the model's own clock caps
+    /// The number of reachable states of the full space (the semantics of
+    /// DESIGN.md, whatever [`Options::active_clocks`] says), with the
+    /// model's own clock caps
     /// ([`Semantics::model_caps`](crate::semantics::Semantics::model_caps)).
+    /// Under the reduction this explores a space no verdict needs: it is
+    /// computed only when asked for.
     fn reachable_states(&mut self) -> Result<BigUint, CheckError>;
+
+    /// The number of states of the space the checks explore, with the
+    /// model's own clock caps, and which space that is: the full space, or
+    /// the active-clock reduced one ([`Options::active_clocks`], keeping no
+    /// clock for a query; a query reading clocks keeps those, so its
+    /// [`Verdict::reachable_states`] may be larger).
+    fn explored_states(&mut self) -> Result<(BigUint, StateSpace), CheckError>;
 
     /// The parameter valuations for which `query` holds in the initial
     /// state (see [the module docs](crate::check#parameters-and-what-a-check-means)).

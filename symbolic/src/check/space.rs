@@ -23,8 +23,18 @@ pub(crate) struct SpaceKey {
 }
 
 impl SpaceKey {
-    /// The model's own space, for questions without a query
-    /// (`reachable_states()` and the like).
+    /// The model's full space, with its own caps: what
+    /// `reachable_states()` counts, whatever the options.
+    pub(crate) fn full(net: &Network) -> SpaceKey {
+        SpaceKey {
+            caps: Semantics::model_caps(net),
+            reduction: None,
+        }
+    }
+
+    /// The model's own space under `options`, for questions without a
+    /// query (`explored_states()`): reduced, keeping no clock, under
+    /// [`Options::active_clocks`].
     pub(crate) fn model(net: &Network, options: &Options) -> SpaceKey {
         SpaceKey {
             caps: Semantics::model_caps(net),

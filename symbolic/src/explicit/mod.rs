@@ -67,7 +67,9 @@ mod value;
 mod witness;
 
 use crate::check::space::{SpaceCache, SpaceKey};
-use crate::check::{valuation_of, CheckError, Checker, Options, Stats, Synthesis, Verdict};
+use crate::check::{
+    valuation_of, CheckError, Checker, Options, StateSpace, Stats, Synthesis, Verdict,
+};
 use crate::ctl::{Formula, QueryError, ValueQuery};
 use crate::model::{ModelError, Network, Valuation};
 use crate::semantics::Semantics;
@@ -201,7 +203,8 @@ impl ExplicitChecker {
         &self.current.caps
     }
 
-    /// The number of edges of the reachable graph (distinct pairs of states
+    /// The number of edges of the reachable graph of the full space
+    /// (whatever [`Options::active_clocks`] says: distinct pairs of states
     /// joined by a transition, a time-lock's self-loop included).
     pub fn reachable_edges(&mut self) -> Result<usize, CheckError> {
         if !self.sweep.is_empty() {
@@ -209,11 +212,11 @@ impl ExplicitChecker {
         }
         let options = self.options.clone();
         let mut budget = Budget::new(&options);
-        let key = SpaceKey::model(&self.net, &self.options);
+        let key = SpaceKey::full(&self.net);
         Ok(self.graph(&key, &mut budget)?.1.edges())
     }
 
-    /// The number of reachable time-locks: states without any successor
+    /// The number of reachable time-locks of the full space: states without any successor
     /// (no action and no tick), which paths treat as looping on themselves.
     pub fn time_locked_states(&mut self) -> Result<usize, CheckError> {
         if !self.sweep.is_empty() {
@@ -221,7 +224,7 @@ impl ExplicitChecker {
         }
         let options = self.options.clone();
         let mut budget = Budget::new(&options);
-        let key = SpaceKey::model(&self.net, &self.options);
+        let key = SpaceKey::full(&self.net);
         Ok(self.graph(&key, &mut budget)?.1.timelock.count())
     }
 
@@ -341,8 +344,21 @@ impl Checker for ExplicitChecker {
         }
         let options = self.options.clone();
         let mut budget = Budget::new(&options);
-        let key = SpaceKey::model(&self.net, &self.options);
+        let key = SpaceKey::full(&self.net);
         Ok(BigUint::from(self.graph(&key, &mut budget)?.1.len()))
+    }
+
+    fn explored_states(&mut self) -> Result<(BigUint, StateSpace), CheckError> {
+        let key = SpaceKey::model(&self.net, &self.options);
+        if !self.sweep.is_empty() {
+            let counts = self.each(|c| c.explored_states())?;
+            let n = counts.into_iter().map(|(_, (n, _))| n).sum();
+            return Ok((n, key.space()));
+        }
+        let options = self.options.clone();
+        let mut budget = Budget::new(&options);
+        let n = BigUint::from(self.graph(&key, &mut budget)?.1.len());
+        Ok((n, key.space()))
     }
 
     fn synthesize_formula(&mut self, text: &str, f: &Formula) -> Result<Synthesis, CheckError> {

@@ -2,14 +2,15 @@
 //! its reachable set, and checks formulas as fixpoints inside it.
 
 use super::eval::{holds_initially, sat};
-use super::options::SymbolicOptions;
+use super::options::{Reachability, SymbolicOptions, Tuning};
 use super::reach::{Reach, Search};
 use super::witness::{with_query_faults, Extractor};
 use super::work::{work_error, Fail, Work};
 use crate::bdd::BddOptions;
 use crate::check::space::{SpaceCache, SpaceKey};
 use crate::check::{
-    valuation_of, CheckError, Checker, Options, Stats, Synthesis, TraceKind, Verdict,
+    valuation_of, CheckError, Checker, Limit, Options, StateSpace, Stats, Synthesis, TraceKind,
+    Verdict,
 };
 use crate::ctl::{Formula, ValueQuery};
 use crate::encode::expr::Evaluator;
@@ -100,6 +101,10 @@ pub struct SymbolicChecker {
     /// Figures of the work done outside checks (encoding, reachability)
     /// since the last verdict, added to the next verdict's stats.
     pending: Stats,
+    /// Without [`Limits::max_nodes`](crate::check::Limits::max_nodes): the
+    /// memory each encoding's BDD nodes may take, in bytes (a share of the
+    /// machine's, see `machine.rs`), `None` where it is unknown.
+    memory_limit: Option<u64>,
 }
 
 /// How many encodings a checker without a node limit keeps: the model's
@@ -127,6 +132,11 @@ impl SymbolicChecker {
         };
         let net = net.into();
         let current = SpaceKey::model(&net, &options);
+        // The kept encodings share the memory budget.
+        let memory_limit = match options.limits.max_nodes {
+            Some(_) => None,
+            None => super::machine::memory_budget().map(|b| b / kept as u64),
+        };
         let mut c = SymbolicChecker {
             net,
             options,
@@ -134,9 +144,11 @@ impl SymbolicChecker {
             current: current.clone(),
             models: SpaceCache::new(kept),
             pending: Stats::default(),
+            memory_limit,
         };
         let work = Work::new(&c.options);
-        c.ensure_model(&current)?;
+        let made = c.ensure_model(&current).map(|_| ());
+        c.in_memory_terms(made)?;
         c.pending = Stats {
             seconds: work.start.elapsed().as_secs_f64(),
             iterations: work.iterations,
@@ -172,15 +184,54 @@ impl SymbolicChecker {
         }
     }
 
-    fn bdd_options(&self) -> BddOptions {
+    /// The BDD manager's options for an encoding of `state_bits` bits per
+    /// state: the tuning's, each one left unset chosen from the encoding
+    /// and the machine; the node budget [`Limits::max_nodes`](crate::check::Limits::max_nodes), or as many
+    /// nodes as fit in the memory limit.
+    fn bdd_options(&self, state_bits: u32) -> BddOptions {
+        let tuning = &self.symbolic.tuning;
+        let cache = tuning
+            .cache_capacity
+            .unwrap_or_else(|| Tuning::chosen_cache_capacity(state_bits));
+        let threads = tuning
+            .threads
+            .unwrap_or_else(|| Tuning::chosen_threads(state_bits, super::machine::cores()));
         let mut o = BddOptions::default()
             .with_backend(self.symbolic.backend)
-            .with_cache_capacity(self.symbolic.tuning.cache_capacity)
-            .with_threads(self.symbolic.tuning.threads);
+            .with_cache_capacity(cache)
+            .with_threads(threads);
         if let Some(n) = self.options.limits.max_nodes {
+            o = o.with_node_capacity(n);
+        } else if let Some(n) = self.memory_nodes() {
             o = o.with_node_capacity(n);
         }
         o
+    }
+
+    /// The node budget the memory limit gives, if there is one.
+    fn memory_nodes(&self) -> Option<usize> {
+        let bytes = self.memory_limit?;
+        let nodes = bytes / self.symbolic.backend.bytes_per_node();
+        Some(usize::try_from(nodes).unwrap_or(usize::MAX))
+    }
+
+    /// `r` with a node limit that the memory limit set reported as that
+    /// ("memory limit: 3.7 GiB of BDD nodes").
+    fn in_memory_terms<T>(&self, r: Result<T, CheckError>) -> Result<T, CheckError> {
+        match (r, self.memory_limit, self.memory_nodes()) {
+            (
+                Err(CheckError::Limit {
+                    limit: Limit::Nodes(n),
+                    progress,
+                }),
+                Some(bytes),
+                Some(budget),
+            ) if n == budget.min(BddOptions::MAX_NODE_CAPACITY) => Err(CheckError::Limit {
+                limit: Limit::Memory(bytes),
+                progress,
+            }),
+            (r, _, _) => r,
+        }
     }
 
     /// The encoding for `key`, made if it is not kept; `key` becomes the
@@ -204,11 +255,15 @@ impl SymbolicChecker {
     fn encode(&self, key: &SpaceKey) -> Result<Encoded, CheckError> {
         let net = Rc::new(key.network(&self.net));
         let layout = Layout::new(&net, &key.caps, &self.symbolic.order);
-        let opts = self.bdd_options();
+        let opts = self.bdd_options(layout.bits);
         let manager = crate::bdd::Manager::new(2 * layout.bits, &opts).map_err(|e| match e {
             crate::bdd::BddError::OutOfNodes { limit } => CheckError::Limit {
                 limit: crate::check::Limit::Nodes(limit),
                 progress: "(creating the BDD manager)".into(),
+            },
+            crate::bdd::BddError::NoWorkerThread(why) => CheckError::Limit {
+                limit: Limit::Memory(self.memory_limit.unwrap_or(0)),
+                progress: format!("(creating the BDD manager: {why})"),
             },
             e => CheckError::Internal(format!("cannot create the BDD manager: {e}")),
         })?;
@@ -245,11 +300,16 @@ impl SymbolicChecker {
         work: &mut Work,
     ) -> Result<(), CheckError> {
         let time_div = self.options.time_divergence;
-        let symbolic = self.symbolic.clone();
+        let mut symbolic = self.symbolic.clone();
         let model = self.ensure_model(key)?;
         if model.reach.is_some() {
             return Ok(());
         }
+        let strategy = symbolic
+            .tuning
+            .reachability
+            .unwrap_or_else(|| Reachability::chosen_for(&model.net, &key.caps));
+        symbolic.tuning.reachability = Some(strategy);
         let net = model.net.clone();
         let net: &Network = &net;
         let m = &model.enc.manager;
@@ -363,20 +423,20 @@ impl Checker for SymbolicChecker {
     fn check_formula(&mut self, text: &str, f: &Formula) -> Result<Verdict, CheckError> {
         let key = SpaceKey::query(&self.net, f, &self.options);
         let r = self.verdict(&key, text, f);
-        key.lift_fault(&self.net, r)
+        self.in_memory_terms(key.lift_fault(&self.net, r))
     }
 
     fn check_value(&mut self, text: &str, q: &ValueQuery) -> Result<Verdict, CheckError> {
         let key = SpaceKey::value(&self.net, q, &self.options);
         let r = self.values(&key, text, q);
-        key.lift_fault(&self.net, r)
+        self.in_memory_terms(key.lift_fault(&self.net, r))
     }
 
     fn holds_formula(&mut self, _text: &str, f: &Formula) -> Result<bool, CheckError> {
         let mut work = Work::new(&self.options);
         let key = SpaceKey::query(&self.net, f, &self.options);
         let r = self.run_check(&key, f, &mut work, Want::Holds);
-        let (_, holds, _) = key.lift_fault(&self.net, r)?;
+        let (_, holds, _) = self.in_memory_terms(key.lift_fault(&self.net, r))?;
         // As a verdict would, it takes the figures of the work before it.
         let _ = self.finish_stats(&work);
         Ok(holds)
@@ -386,7 +446,7 @@ impl Checker for SymbolicChecker {
         let mut work = Work::new(&self.options);
         let key = SpaceKey::query(&self.net, f, &self.options);
         let r = self.run_check(&key, f, &mut work, Want::Set);
-        let (s, _, _) = key.lift_fault(&self.net, r)?;
+        let (s, _, _) = self.in_memory_terms(key.lift_fault(&self.net, r))?;
         let s = s.ok_or_else(|| CheckError::Internal("no satisfaction set".into()))?;
         let model = self.model(&key)?;
         model
@@ -397,15 +457,13 @@ impl Checker for SymbolicChecker {
     }
 
     fn reachable_states(&mut self) -> Result<BigUint, CheckError> {
-        let mut work = Work::new(&self.options);
+        let key = SpaceKey::full(&self.net);
+        self.count_space(&key)
+    }
+
+    fn explored_states(&mut self) -> Result<(BigUint, StateSpace), CheckError> {
         let key = SpaceKey::model(&self.net, &self.options);
-        let r = self.ensure_reach(&key, &mut work);
-        self.pending.seconds += work.start.elapsed().as_secs_f64();
-        self.pending.iterations += work.iterations;
-        self.pending.peak_nodes = self.pending.peak_nodes.max(work.peak_nodes);
-        key.lift_fault(&self.net, r)?;
-        let n = self.reachable_count(&key);
-        key.lift_fault(&self.net, n)
+        Ok((self.count_space(&key)?, key.space()))
     }
 
     /// One fixpoint over all valuations at once: the parameters are state
@@ -419,7 +477,7 @@ impl Checker for SymbolicChecker {
     fn synthesize_formula(&mut self, text: &str, f: &Formula) -> Result<Synthesis, CheckError> {
         let key = SpaceKey::query(&self.net, f, &self.options);
         let r = self.synthesis(&key, text, f);
-        key.lift_fault(&self.net, r)
+        self.in_memory_terms(key.lift_fault(&self.net, r))
     }
 
     fn check_valuation_formula(
@@ -432,7 +490,8 @@ impl Checker for SymbolicChecker {
         let mut work = Work::new(&self.options);
         let key = SpaceKey::query(&self.net, f, &self.options);
         let r = self.check_from(&key, f, &mut work, std::slice::from_ref(v), true);
-        let (_, holds, reachable_states, trace) = key.lift_fault(&self.net, r)?;
+        let (_, holds, reachable_states, trace) =
+            self.in_memory_terms(key.lift_fault(&self.net, r))?;
         let stats = self.finish_stats(&work);
         self.verdict_of(&key, text, holds, reachable_states, trace, stats)
     }
@@ -479,6 +538,19 @@ impl SymbolicChecker {
         self.models
             .get(key)
             .ok_or_else(|| CheckError::Internal("no model".into()))
+    }
+
+    /// The number of states reachable in `key`'s space, computed if needed
+    /// (its work added to the next verdict's figures).
+    fn count_space(&mut self, key: &SpaceKey) -> Result<BigUint, CheckError> {
+        let mut work = Work::new(&self.options);
+        let r = self.ensure_reach(key, &mut work);
+        self.pending.seconds += work.start.elapsed().as_secs_f64();
+        self.pending.iterations += work.iterations;
+        self.pending.peak_nodes = self.pending.peak_nodes.max(work.peak_nodes);
+        self.in_memory_terms(key.lift_fault(&self.net, r))?;
+        let n = self.reachable_count(key);
+        key.lift_fault(&self.net, n)
     }
 
     /// The number of states reachable in `key`'s space (computed).

@@ -7,7 +7,8 @@
 //! parts, each in its own file:
 //!
 //! - `options`: [`SymbolicOptions`], the engine's tuning (none of it changes
-//!   an answer);
+//!   an answer), and how what is left unset is chosen;
+//! - `machine`: the memory and cores the defaults are chosen from;
 //! - `checker`: the checker, its kept encodings, the [`Checker`](crate::check::Checker) impl;
 //! - `reach`: the reachable set (breadth-first, chained or delay-closed);
 //! - `eval`: formulas to satisfaction sets, one case per operator;
@@ -21,6 +22,7 @@
 mod checker;
 mod eval;
 mod fixpoint;
+mod machine;
 mod options;
 mod reach;
 mod synthesis;

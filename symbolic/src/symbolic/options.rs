@@ -1,8 +1,10 @@
-//! The symbolic engine's options. None of them changes a verdict or a
+//! The symbolic engine's options, and how those left unset are chosen
+//! from the model and the machine. None of them changes a verdict or a
 //! count: they choose how the answers are computed.
 
-use crate::bdd::{Backend, BddOptions};
+use crate::bdd::Backend;
 use crate::encode::OrderHint;
+use crate::model::Network;
 use crate::relation::{PreImage, BLIND_FRONTIER_NODES};
 
 /// Options of the symbolic engine: the BDD library, the variable order, and
@@ -28,20 +30,31 @@ pub struct SymbolicOptions {
 /// pre-image method, the apply cache, the worker threads and the
 /// projection threshold. Each setting affects time and memory only: the
 /// verdicts, counts and traces are the same.
+///
+/// The strategy, the cache and the threads are `None` by default: chosen
+/// from the model and the machine when the checker needs them (see each
+/// field); setting one forces it.
 #[derive(Clone, Debug, PartialEq, Eq)]
 #[non_exhaustive]
 #[must_use]
 pub struct Tuning {
-    /// How the reachable set is computed.
-    pub reachability: Reachability,
+    /// How the reachable set is computed. By default chosen for each state
+    /// space: [`Reachability::DelayClosed`] where clocks run long between
+    /// actions, [`Reachability::Bfs`] elsewhere (see
+    /// [`Reachability::chosen_for`]).
+    pub reachability: Option<Reachability>,
     /// How pre-images are computed.
     pub pre_image: PreImage,
     /// Entries of the BDD apply cache (OxiDD's; biodivine sizes its own).
     /// At most 2³⁰; a larger value is an error when the checker is made.
-    pub cache_capacity: usize,
+    /// By default from the size of the encoding
+    /// ([`Tuning::chosen_cache_capacity`]).
+    pub cache_capacity: Option<usize>,
     /// BDD worker threads (OxiDD's), from 1 to 64; more is an error when
-    /// the checker is made.
-    pub threads: u32,
+    /// the checker is made. By default from the cores
+    /// ([`Tuning::chosen_threads`]). Where the system will not start that
+    /// many threads, one is used.
+    pub threads: Option<u32>,
     /// Breadth-first frontiers (of [`Reachability::Bfs`] and
     /// [`Reachability::DelayClosed`]) of more than this many BDD nodes give
     /// the transitions that overwrite bits they never read (Fischer's `id`
@@ -54,10 +67,10 @@ pub struct Tuning {
 impl Default for Tuning {
     fn default() -> Self {
         Tuning {
-            reachability: Reachability::default(),
+            reachability: None,
             pre_image: PreImage::default(),
-            cache_capacity: BddOptions::DEFAULT_CACHE_CAPACITY,
-            threads: 1,
+            cache_capacity: None,
+            threads: None,
             blind_frontier_nodes: BLIND_FRONTIER_NODES,
         }
     }
@@ -88,6 +101,27 @@ pub enum Reachability {
     DelayClosed,
 }
 
+impl Reachability {
+    /// The strategy for a space of `net` with the clock caps `caps` (the
+    /// largest value each clock takes): [`Reachability::DelayClosed`] where
+    /// some clock runs to 8 or more, so that a
+    /// breadth-first search would spend most of its layers on ticks
+    /// between actions; [`Reachability::Bfs`] elsewhere, whose layers also
+    /// give the witnesses of later queries directly.
+    pub fn chosen_for(net: &Network, caps: &[i64]) -> Reachability {
+        let _ = net;
+        if caps.iter().any(|&c| c >= DELAY_CLOSED_CAP) {
+            Reachability::DelayClosed
+        } else {
+            Reachability::Bfs
+        }
+    }
+}
+
+/// The clock cap from which [`Reachability::chosen_for`] closes layers
+/// under time passing.
+pub(super) const DELAY_CLOSED_CAP: i64 = 8;
+
 impl SymbolicOptions {
     /// Default options.
     pub fn new() -> Self {
@@ -115,7 +149,7 @@ impl SymbolicOptions {
     }
     /// Sets [`Tuning::reachability`].
     pub fn reachability(mut self, r: Reachability) -> Self {
-        self.tuning.reachability = r;
+        self.tuning.reachability = Some(r);
         self
     }
     /// Sets [`Tuning::blind_frontier_nodes`].
@@ -125,12 +159,12 @@ impl SymbolicOptions {
     }
     /// Sets [`Tuning::cache_capacity`].
     pub fn cache_capacity(mut self, entries: usize) -> Self {
-        self.tuning.cache_capacity = entries;
+        self.tuning.cache_capacity = Some(entries);
         self
     }
     /// Sets [`Tuning::threads`].
     pub fn threads(mut self, n: u32) -> Self {
-        self.tuning.threads = n;
+        self.tuning.threads = Some(n);
         self
     }
 }
@@ -142,7 +176,7 @@ impl Tuning {
     }
     /// Sets [`Tuning::reachability`].
     pub fn reachability(mut self, r: Reachability) -> Self {
-        self.reachability = r;
+        self.reachability = Some(r);
         self
     }
     /// Sets [`Tuning::pre_image`].
@@ -152,17 +186,44 @@ impl Tuning {
     }
     /// Sets [`Tuning::cache_capacity`].
     pub fn cache_capacity(mut self, entries: usize) -> Self {
-        self.cache_capacity = entries;
+        self.cache_capacity = Some(entries);
         self
     }
     /// Sets [`Tuning::threads`].
     pub fn threads(mut self, n: u32) -> Self {
-        self.threads = n;
+        self.threads = Some(n);
         self
     }
     /// Sets [`Tuning::blind_frontier_nodes`].
     pub fn blind_frontier_nodes(mut self, nodes: usize) -> Self {
         self.blind_frontier_nodes = nodes;
         self
+    }
+}
+
+impl Tuning {
+    /// The apply cache for an encoding of `state_bits` bits per state, in
+    /// entries: 2¹⁶ for small encodings (a manager allocates and clears its
+    /// whole cache when it is made, and tests make thousands), 2²⁰ up to
+    /// 64 bits, 2²² beyond (Fischer from N = 8 on, whose frontiers have
+    /// millions of nodes).
+    pub fn chosen_cache_capacity(state_bits: u32) -> usize {
+        match state_bits {
+            0..=24 => 1 << 16,
+            25..=64 => 1 << 20,
+            _ => 1 << 22,
+        }
+    }
+
+    /// Worker threads for an encoding of `state_bits` bits per state on a
+    /// machine with `cores` cores: one for encodings of up to 64 bits,
+    /// whose operations are too small to split; beyond, one per core, at
+    /// most 4 (OxiDD splits only the top of a recursion).
+    pub fn chosen_threads(state_bits: u32, cores: u32) -> u32 {
+        if state_bits <= 64 {
+            1
+        } else {
+            cores.clamp(1, 4)
+        }
     }
 }

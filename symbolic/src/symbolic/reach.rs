@@ -166,7 +166,8 @@ impl Search<'_> {
         let mut frontier = init.clone();
         let mut layers = vec![init.clone()];
         let mut done = false;
-        let found = match options.tuning.reachability {
+        // The checker has chosen the strategy when the tuning left it open.
+        let found = match options.tuning.reachability.unwrap_or_default() {
             Reachability::Bfs => None,
             Reachability::Chaining => Some(chained(enc, rel, &init, work)?),
             Reachability::DelayClosed => {

@@ -75,6 +75,7 @@ impl Work {
         if let Some(n) = m.live_nodes() {
             self.peak_nodes = self.peak_nodes.max(n as u64);
         }
+        m.tidy();
         let over = self.deadline.is_some_and(|d| Instant::now() >= d);
         let cancelled = self
             .options

@@ -81,6 +81,9 @@ impl Checker for Failed<'_> {
     fn reachable_states(&mut self) -> Result<BigUint, CheckError> {
         Err(self.error.clone())
     }
+    fn explored_states(&mut self) -> Result<(BigUint, crate::check::StateSpace), CheckError> {
+        Err(self.error.clone())
+    }
     fn synthesize_formula(&mut self, _: &str, _: &Formula) -> Result<Synthesis, CheckError> {
         Err(self.error.clone())
     }
@@ -99,6 +102,8 @@ impl Checker for Failed<'_> {
 pub enum Question {
     /// [`Checker::reachable_states`].
     ReachableStates,
+    /// [`Checker::explored_states`].
+    ExploredStates,
     /// [`Checker::check_formula`]: the verdict, or the reachable count it reports.
     Verdict {
         /// Index of the query in the case.
@@ -167,6 +172,7 @@ impl fmt::Display for Disagreement {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match &self.question {
             Question::ReachableStates => write!(f, "engines disagree on reachable_states()")?,
+            Question::ExploredStates => write!(f, "engines disagree on explored_states()")?,
             Question::Verdict { index, query } => write!(
                 f,
                 "engines disagree on the verdict of query #{index} `{query}`"
@@ -328,6 +334,32 @@ pub fn compare(
         "reachable_states()",
     )?;
     out.reachable_states = results.iter().find_map(|r| r.as_ref().ok().cloned());
+
+    // The space the checks explore (the reduced one under the
+    // active-clock reduction): the same count and the same space.
+    let explored: Vec<_> = engines
+        .iter_mut()
+        .map(|(_, c)| c.explored_states())
+        .collect();
+    for (name, r) in names.iter().zip(&explored) {
+        fault_trace_ok(
+            net,
+            name,
+            r,
+            std::slice::from_ref(&model_caps),
+            "explored_states()",
+        )?;
+    }
+    let answers_explored: Vec<Answer> = explored
+        .iter()
+        .map(|r| answer_of(r, |(n, space)| format!("{n} ({space:?})")))
+        .collect();
+    out.inconclusive |= !agree(
+        Question::ExploredStates,
+        &names,
+        &answers_explored,
+        "explored_states()",
+    )?;
     out.fault_depth = answers.iter().find_map(|a| match a {
         Answer::Fault(d) => Some(*d),
         _ => None,

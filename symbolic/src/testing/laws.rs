@@ -211,7 +211,8 @@ fn same(a: &(Answer, Answer), b: &(Answer, Answer)) -> bool {
 /// Checks every law (only the [`fair`](Law::fair) ones when
 /// `time_divergence`) for `p` and `q` on one checker of `net`, plus two
 /// consistency checks: `count(p) + count(not p) == count(p or not p)`, and
-/// `count(true) == reachable_states()`. Model errors must be reported
+/// `count(true) == explored_states()` (both count the space the checks
+/// explore: the reduced one under the active-clock reduction). Model errors must be reported
 /// alike on both sides; a work limit leaves a law unchecked. Returns how
 /// many laws were checked.
 pub fn check_laws(
@@ -265,12 +266,12 @@ pub fn check_laws(
         checked += 1;
     }
     let t = Query::Atom(Expr::Bool(true));
-    if let (Some(Ok(a)), Ok(b)) = (count(checker, &t), checker.reachable_states()) {
+    if let (Some(Ok(a)), Ok((b, _))) = (count(checker, &t), checker.explored_states()) {
         if a != b {
             return Err(LawViolation {
-                law: "count(true) == reachable_states()".into(),
+                law: "count(true) == explored_states()".into(),
                 lhs: "true".into(),
-                rhs: "reachable_states()".into(),
+                rhs: "explored_states()".into(),
                 lhs_answer: a.to_string(),
                 rhs_answer: b.to_string(),
             });

@@ -345,6 +345,9 @@ impl Checker for Fake<'_> {
     fn reachable_states(&mut self) -> Result<BigUint, CheckError> {
         Ok(BigUint::from(self.shape()))
     }
+    fn explored_states(&mut self) -> Result<(BigUint, crate::check::StateSpace), CheckError> {
+        Ok((BigUint::from(self.shape()), crate::check::StateSpace::Full))
+    }
     fn synthesize_formula(
         &mut self,
         text: &str,
@@ -462,6 +465,9 @@ impl Checker for Faulty<'_> {
         self.fault()
     }
     fn reachable_states(&mut self) -> Result<BigUint, CheckError> {
+        self.fault()
+    }
+    fn explored_states(&mut self) -> Result<(BigUint, crate::check::StateSpace), CheckError> {
         self.fault()
     }
     fn synthesize_formula(
