@@ -34,13 +34,15 @@ use clocksmith_symbolic::model::{Network, Valuation};
 use clocksmith_symbolic::symbolic::Backend;
 use clocksmith_symbolic::symbolic::PreImage;
 use clocksmith_symbolic::symbolic::Reachability;
-use clocksmith_symbolic::symbolic::{SymbolicChecker, SymbolicOptions};
+use clocksmith_symbolic::symbolic::{GoalSearch, SymbolicChecker, SymbolicOptions};
 use clocksmith_symbolic::syntax::ast::{BinOp, Expr, Path, ProcRef, Query};
 use clocksmith_symbolic::testing::{
     cases_from_env, compare_engines, first_seed_from_env, run_campaign, run_case, Case, DeclDesc,
     Engine, GenConfig, InstanceDesc, LocationDesc, NetDesc, TemplateDesc,
 };
 use num_bigint::BigUint;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Arc;
 
 /// Default number of cases per test (four tests: 2,000 cases in all).
 const CASES: u64 = 500;
@@ -264,6 +266,146 @@ fn engines_agree_with_priorities() {
         Options::new().active_clocks(true).time_divergence(true),
         true,
     );
+}
+
+/// The symbolic checker with goal-directed checks (`Options::goal_directed`)
+/// by `search`, a fresh one for every verdict (a reachable set kept from
+/// an earlier question would answer instead), held to the full check: a
+/// goal-directed verdict must have the full check's verdict and the very
+/// same trace, and a model error the same report; it then takes the full
+/// check's count (it has none of its own). Every other question goes to
+/// the full checker. `answered` counts the verdicts the goal-directed
+/// search gave.
+struct GoalDirected<'n> {
+    net: &'n Network,
+    options: Options,
+    symbolic: SymbolicOptions,
+    full: SymbolicChecker,
+    answered: Arc<AtomicUsize>,
+}
+
+impl Checker for GoalDirected<'_> {
+    fn network(&self) -> &Network {
+        self.net
+    }
+    fn check_formula(&mut self, text: &str, f: &Formula) -> Result<Verdict, CheckError> {
+        let options = self.options.clone().goal_directed(true);
+        let mut c = SymbolicChecker::with_options(self.net, options, self.symbolic.clone())?;
+        let goal = c.check_formula(text, f);
+        let full = self.full.check_formula(text, f);
+        let differ = |g: &dyn std::fmt::Debug, v: &dyn std::fmt::Debug| {
+            Err(CheckError::Internal(format!(
+                "goal-directed check of {text} gave {g:?}, the full check {v:?}"
+            )))
+        };
+        match (goal, full) {
+            (Ok(mut g), Ok(v)) => {
+                if (g.holds, &g.trace) != (v.holds, &v.trace) {
+                    return differ(&(g.holds, &g.trace), &(v.holds, &v.trace));
+                }
+                if g.stats.direction.is_some() {
+                    self.answered.fetch_add(1, Ordering::Relaxed);
+                }
+                g.reachable_states = v.reachable_states;
+                Ok(g)
+            }
+            (Err(g), Err(v)) if format!("{g:?}") == format!("{v:?}") => Err(g),
+            (g, v) => differ(&g, &v),
+        }
+    }
+    fn check_value(
+        &mut self,
+        text: &str,
+        q: &clocksmith_symbolic::ctl::ValueQuery,
+    ) -> Result<Verdict, CheckError> {
+        self.full.check_value(text, q)
+    }
+    fn count_satisfying(&mut self, f: &Formula) -> Result<BigUint, CheckError> {
+        self.full.count_satisfying(f)
+    }
+    fn reachable_states(&mut self) -> Result<BigUint, CheckError> {
+        self.full.reachable_states()
+    }
+    fn synthesize_formula(&mut self, text: &str, f: &Formula) -> Result<Synthesis, CheckError> {
+        self.full.synthesize_formula(text, f)
+    }
+    fn check_valuation_formula(
+        &mut self,
+        text: &str,
+        f: &Formula,
+        v: &Valuation,
+    ) -> Result<Verdict, CheckError> {
+        self.full.check_valuation_formula(text, f, v)
+    }
+}
+
+/// Goal-directed checks forward, backward and interleaved against the
+/// explicit checker and the full symbolic check, on queries one operator
+/// deep (so that many are `E<> p`, `A[] p` or their negations), on the
+/// full and the reduced space, with model errors as often as by default.
+#[test]
+fn goal_directed_checks_agree() {
+    let config = GenConfig {
+        query_depth: 1,
+        queries: 8,
+        ..GenConfig::default()
+    };
+    for options in [Options::new(), Options::new().active_clocks(true)] {
+        let answered = Arc::new(AtomicUsize::new(0));
+        let mut engines = vec![Engine::new("explicit", {
+            let options = options.clone();
+            move |net| {
+                Ok(Box::new(ExplicitChecker::with_options(
+                    net,
+                    options.clone(),
+                )?))
+            }
+        })];
+        let mut searches = vec![
+            GoalSearch::Forward,
+            GoalSearch::Backward,
+            GoalSearch::Interleaved,
+        ];
+        if Backend::Biodivine.is_compiled_in() {
+            searches.push(GoalSearch::Interleaved);
+        }
+        for (i, search) in searches.into_iter().enumerate() {
+            let mut symbolic = symbolic_options(false).goal(search);
+            if i == 3 {
+                symbolic = symbolic.backend(Backend::Biodivine);
+            }
+            let (options, answered) = (options.clone(), answered.clone());
+            engines.push(Engine::new(
+                format!(
+                    "symbolic, goal-directed {search:?} ({:?})",
+                    symbolic.backend
+                ),
+                move |net| {
+                    let full =
+                        SymbolicChecker::with_options(net, options.clone(), symbolic.clone())?;
+                    Ok(Box::new(GoalDirected {
+                        net,
+                        options: options.clone(),
+                        symbolic: symbolic.clone(),
+                        full,
+                        answered: answered.clone(),
+                    }))
+                },
+            ));
+        }
+        let (first, cases) = (first_seed_from_env(), cases_from_env(CASES / 2));
+        match run_campaign(first, cases, &config, &engines) {
+            Ok(stats) => eprintln!(
+                "{options:?}: {stats}; {} verdicts goal-directed",
+                answered.load(Ordering::Relaxed)
+            ),
+            Err(failure) => panic!("{failure}"),
+        }
+        assert!(
+            answered.load(Ordering::Relaxed) > cases as usize,
+            "the goal-directed search answered few verdicts"
+        );
+    }
 }
 
 // ---- regressions: shrunk cases from failed campaigns, pasted as tests ----

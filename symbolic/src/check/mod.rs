@@ -137,6 +137,16 @@ pub struct Options {
     pub active_clocks: bool,
     /// Bounds on the work of a check.
     pub limits: Limits,
+    /// Lets the symbolic checker answer `E<> p` and `A[] p` (and their
+    /// negations) at the top of a query without the whole reachable set,
+    /// by a search for the target (forward, backward, or both:
+    /// [`crate::symbolic::GoalSearch`]) where that set is not known yet.
+    /// Verdicts, traces and model errors are the same; the verdict's
+    /// [`Verdict::reachable_states`] is then 0, not counted, unless the
+    /// set was computed anyway ([`Stats::direction`] says which side
+    /// answered). Off by default, so that every verdict counts; checks
+    /// that give no count ([`Checker::holds_formula`]) always may.
+    pub goal_directed: bool,
 }
 
 /// Bounds on the work of a check: reaching one ends the check with
@@ -163,6 +173,11 @@ impl Options {
     /// Sets [`Options::time_divergence`].
     pub fn time_divergence(mut self, on: bool) -> Self {
         self.time_divergence = on;
+        self
+    }
+    /// Sets [`Options::goal_directed`].
+    pub fn goal_directed(mut self, on: bool) -> Self {
+        self.goal_directed = on;
         self
     }
     /// Sets [`Options::active_clocks`].
@@ -249,6 +264,21 @@ pub struct Stats {
     pub iterations: u64,
     /// Peak live BDD nodes (symbolic; 0 for the explicit checker).
     pub peak_nodes: u64,
+    /// Which side of a goal-directed check (symbolic, see
+    /// [`Options::goal_directed`]) found the answer; `None` when the
+    /// answer came from the whole reachable set.
+    pub direction: Option<Direction>,
+}
+
+/// The side of a goal-directed search that found its answer: forward
+/// layers from the initial state, or a backward fixpoint from the target.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum Direction {
+    /// Forward layers from the initial state.
+    Forward,
+    /// A backward fixpoint from the target.
+    Backward,
 }
 
 impl Stats {

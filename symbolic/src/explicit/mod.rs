@@ -380,6 +380,7 @@ impl Checker for ExplicitChecker {
             seconds: start.elapsed().as_secs_f64(),
             iterations,
             peak_nodes: 0,
+            direction: None,
         };
         let total = self.net.valuation_count();
         Ok(Synthesis::new(
@@ -441,6 +442,7 @@ impl ExplicitChecker {
             seconds: start.elapsed().as_secs_f64(),
             iterations,
             peak_nodes: 0,
+            direction: None,
         };
         let count = BigUint::from(graph.len());
         let trace = match trace {
@@ -478,6 +480,7 @@ impl ExplicitChecker {
             seconds: start.elapsed().as_secs_f64(),
             iterations,
             peak_nodes: 0,
+            direction: None,
         };
         let mut verdict = Verdict::new(&self.net, text, holds, count, trace, stats);
         verdict.space = space;

@@ -102,6 +102,7 @@ impl ExplicitChecker {
             seconds: start.elapsed().as_secs_f64(),
             iterations,
             peak_nodes: 0,
+            direction: None,
         };
         let mut verdict = Verdict::of_values(&self.net, text, values, count, stats);
         verdict.space = key.space();
@@ -145,6 +146,7 @@ impl ExplicitChecker {
             seconds: start.elapsed().as_secs_f64(),
             iterations,
             peak_nodes: 0,
+            direction: None,
         };
         let mut verdict = Verdict::of_values(&self.net, text, values, count, stats);
         verdict.space = space.unwrap_or_default();

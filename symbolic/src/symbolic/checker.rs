@@ -141,6 +141,7 @@ impl SymbolicChecker {
             seconds: work.start.elapsed().as_secs_f64(),
             iterations: work.iterations,
             peak_nodes: work.peak_nodes,
+            direction: None,
         };
         Ok(c)
     }
@@ -278,6 +279,7 @@ impl SymbolicChecker {
             seconds: pending.seconds + work.start.elapsed().as_secs_f64(),
             iterations: pending.iterations + work.iterations,
             peak_nodes: pending.peak_nodes.max(work.peak_nodes),
+            direction: work.direction,
         }
     }
 
@@ -291,6 +293,9 @@ impl SymbolicChecker {
         want: Want,
     ) -> Result<(Option<StateSet>, bool, Option<Evidence>), CheckError> {
         let want_trace = matches!(want, Want::Trace | Want::Reaching);
+        if let Some((holds, trace)) = self.goal_directed(key, f, work, want)? {
+            return Ok((None, holds, trace));
+        }
         self.ensure_reach(key, work)?;
         let caps = &key.caps;
         let how = self.symbolic.tuning.pre_image;
@@ -448,8 +453,16 @@ impl SymbolicChecker {
         f: &Formula,
     ) -> Result<Verdict, CheckError> {
         let mut work = Work::new(&self.options);
+        // Without goal-directed checks every verdict counts its space.
+        if !self.options.goal_directed {
+            self.ensure_reach(key, &mut work)?;
+        }
         let (_, holds, trace) = self.run_check(key, f, &mut work, Want::Trace)?;
-        let reachable_states = self.reachable_count(key)?;
+        let reachable_states = if work.direction.is_some() {
+            BigUint::default()
+        } else {
+            self.reachable_count(key)?
+        };
         let stats = self.finish_stats(&work);
         self.verdict_of(key, text, holds, reachable_states, trace, stats)
     }

@@ -12,6 +12,9 @@
 //! - `reach`: the reachable set (breadth-first, chained or delay-closed);
 //! - `eval`: formulas to satisfaction sets, one case per operator;
 //! - `fixpoint`: one function per CTL operator, its recurrence in its doc;
+//! - `goal`: `E<> p` and `A[] p` at the top of a query answered by a
+//!   search for the target (forward, backward or both) instead of the whole
+//!   reachable set ([`GoalSearch`], [`Options::goal_directed`](crate::check::Options::goal_directed));
 //! - `witness`: witnesses and counterexamples read off the BDD layers,
 //!   replayed on the explicit semantics before they are returned;
 //! - `synthesis`: parameter synthesis as one fixpoint over all valuations;
@@ -21,6 +24,7 @@
 mod checker;
 mod eval;
 mod fixpoint;
+mod goal;
 mod options;
 mod reach;
 mod synthesis;
@@ -32,4 +36,5 @@ pub use crate::bdd::Backend;
 pub use crate::encode::OrderHint;
 pub use crate::relation::PreImage;
 pub use checker::{Diagnostics, SymbolicChecker};
+pub use goal::GoalSearch;
 pub use options::{Reachability, SymbolicOptions, Tuning};

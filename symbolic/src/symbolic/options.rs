@@ -1,6 +1,7 @@
 //! The symbolic engine's options. None of them changes a verdict or a
 //! count: they choose how the answers are computed.
 
+use super::goal::GoalSearch;
 use crate::bdd::{Backend, BddOptions};
 use crate::encode::OrderHint;
 use crate::relation::{PreImage, BLIND_FRONTIER_NODES};
@@ -49,6 +50,9 @@ pub struct Tuning {
     /// bits: the same layers, computed from smaller sets. 0 uses the
     /// projections always, `usize::MAX` never.
     pub blind_frontier_nodes: usize,
+    /// How `E<> p` and `A[] p` at the top of a query are searched when
+    /// goal-directed checks are allowed and the reachable set is not known.
+    pub goal: GoalSearch,
 }
 
 impl Default for Tuning {
@@ -59,6 +63,7 @@ impl Default for Tuning {
             cache_capacity: BddOptions::DEFAULT_CACHE_CAPACITY,
             threads: 1,
             blind_frontier_nodes: BLIND_FRONTIER_NODES,
+            goal: GoalSearch::default(),
         }
     }
 }
@@ -131,6 +136,11 @@ impl SymbolicOptions {
     /// Sets [`Tuning::threads`].
     pub fn threads(mut self, n: u32) -> Self {
         self.tuning.threads = n;
+        self
+    }
+    /// Sets [`Tuning::goal`].
+    pub fn goal(mut self, search: GoalSearch) -> Self {
+        self.tuning.goal = search;
         self
     }
 }

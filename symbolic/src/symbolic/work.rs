@@ -1,7 +1,7 @@
 //! The work limits and figures of one check, and why a computation stopped.
 
 use crate::bdd::{BddError, Manager};
-use crate::check::{CheckError, Limit, Options};
+use crate::check::{CheckError, Direction, Limit, Options};
 use crate::encode::EncodeError;
 use crate::model::Expr;
 use crate::relation::StateSet;
@@ -53,6 +53,8 @@ pub(super) struct Work {
     pub peak_nodes: u64,
     /// What the check is doing, for the progress text.
     pub doing: String,
+    /// The side of a goal-directed search that answered, if one did.
+    pub direction: Option<Direction>,
 }
 
 impl Work {
@@ -65,6 +67,7 @@ impl Work {
             iterations: 0,
             peak_nodes: 0,
             doing: "encoding".into(),
+            direction: None,
         }
     }
 
