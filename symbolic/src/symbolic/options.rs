@@ -2,6 +2,7 @@
 //! from the model and the machine. None of them changes a verdict or a
 //! count: they choose how the answers are computed.
 
+use super::goal::GoalSearch;
 use crate::bdd::Backend;
 use crate::encode::OrderHint;
 use crate::model::Network;
@@ -62,6 +63,9 @@ pub struct Tuning {
     /// bits: the same layers, computed from smaller sets. 0 uses the
     /// projections always, `usize::MAX` never.
     pub blind_frontier_nodes: usize,
+    /// How `E<> p` and `A[] p` at the top of a query are searched when
+    /// goal-directed checks are allowed and the reachable set is not known.
+    pub goal: GoalSearch,
 }
 
 impl Default for Tuning {
@@ -72,6 +76,7 @@ impl Default for Tuning {
             cache_capacity: None,
             threads: None,
             blind_frontier_nodes: BLIND_FRONTIER_NODES,
+            goal: GoalSearch::default(),
         }
     }
 }
@@ -165,6 +170,11 @@ impl SymbolicOptions {
     /// Sets [`Tuning::threads`].
     pub fn threads(mut self, n: u32) -> Self {
         self.tuning.threads = Some(n);
+        self
+    }
+    /// Sets [`Tuning::goal`].
+    pub fn goal(mut self, search: GoalSearch) -> Self {
+        self.tuning.goal = search;
         self
     }
 }
