@@ -662,7 +662,12 @@ impl<'a> Resolver<'a> {
             "abs" => Some((Builtin::Abs, 1)),
             _ => None,
         };
-        let shadowed = self.lookup(&ast::Path::plain(name)).is_ok();
+        // Only a declared function hides a builtin: a local or variable
+        // named `max` is not called.
+        let shadowed = matches!(
+            self.lookup(&ast::Path::plain(name)),
+            Ok(Lookup::Entity(Entity::Function(_) | Entity::LaterFunction))
+        );
         if let (Some((b, arity)), false) = (builtin, shadowed) {
             if args.len() != arity {
                 return Err(ModelError::WrongArity {
@@ -897,6 +902,9 @@ impl<'a> Resolver<'a> {
                     self.note_write()?;
                     (LValue::Var(v), self.net.var(v).ty)
                 }
+                Lookup::Entity(Entity::Array(a)) if op == ast::AssignOp::Set => {
+                    return self.whole_array(a, value)
+                }
                 Lookup::Entity(ent) => return Err(not_assignable(ent.kind(), path.to_string())),
                 Lookup::Location(..) => return Err(not_assignable("location", path.to_string())),
             },
@@ -936,6 +944,65 @@ impl<'a> Resolver<'a> {
         let (value, found) = self.expr(&rhs)?;
         let value = self.convert(value, found, ty, &rhs)?;
         Ok(Stmt::Assign { target: lv, value })
+    }
+
+    /// `a = value` for the array `a` and an array or table `value` of the
+    /// same length: one assignment per element, in order, each converted
+    /// to the element's type and range-checked like any other.
+    fn whole_array(&mut self, a: ArrayId, value: &ast::Expr) -> Result<Stmt, ModelError> {
+        let target = self.net.array(a).clone();
+        let source = match value {
+            ast::Expr::Name(path) => match self.lookup(path)? {
+                Lookup::Entity(Entity::Array(b)) => {
+                    let b = self.net.array(b);
+                    let elements = (0..i64::from(b.len)).filter_map(|k| b.element(k));
+                    Some(
+                        elements
+                            .map(|v| (Expr::Var(v), self.net.var(v).ty))
+                            .collect::<Vec<_>>(),
+                    )
+                }
+                Lookup::Entity(Entity::Table(t)) => Some(
+                    self.net
+                        .table(t)
+                        .values
+                        .iter()
+                        .map(|&v| (Expr::Const(v), Type::Int))
+                        .collect(),
+                ),
+                _ => None,
+            },
+            _ => None,
+        };
+        let Some(source) = source else {
+            return Err(ModelError::NotAssignable {
+                at: self.at.clone(),
+                kind: "array",
+                name: target.name,
+            });
+        };
+        if source.len() != target.len as usize {
+            return Err(self.mismatch(
+                format!("an array of {} elements", target.len),
+                format!("one of {}", source.len()),
+                value,
+            ));
+        }
+        self.note_write()?;
+        let mut assignments = Vec::new();
+        let elements = (0..i64::from(target.len)).filter_map(|k| target.element(k));
+        for (element, (v, found)) in elements.zip(source) {
+            let ty = self.net.var(element).ty;
+            assignments.push(Stmt::Assign {
+                target: LValue::Var(element),
+                value: self.convert(v, found, ty, value)?,
+            });
+        }
+        Ok(Stmt::If {
+            cond: Expr::Const(1),
+            then: assignments,
+            otherwise: Vec::new(),
+        })
     }
 
     fn note_write(&mut self) -> Result<(), ModelError> {

@@ -1710,32 +1710,113 @@ fn functions_with_reference_parameters_are_inlined() {
     );
     assert_eq!(verdicts, [true, false, true, false]);
 
-    // What cannot be inlined is named, with its line.
-    let cases = [
+    // A call with side effects inside an expression is named, with its line.
+    let xml = walk(
+        "int[0,9] n;\nint inc(int &amp;x) { x++; return x; }",
+        "",
+        &[("n == inc(n)", "")],
+        &[],
+        "system P;",
+    );
+    match import_error(&xml) {
+        ImportError::Unsupported {
+            line, construct, ..
+        } => {
+            assert!(construct.contains("inside an expression"), "{construct}");
+            assert!(construct.contains("assigns `n`"), "{construct}");
+            assert_eq!(line, line_of(&xml, "n == inc"));
+        }
+        e => panic!("{e}"),
+    }
+    let xml = walk(
+        "int[0,9] n;\nvoid inc(int &amp;x) { x++; }",
+        "",
+        &[("", "n = inc(n)")],
+        &[],
+        "system P;",
+    );
+    assert!(
+        import_error(&xml).to_string().contains("without result"),
+        "a `void` function gives no value"
+    );
+}
+
+#[test]
+fn functions_with_reference_parameters_return_values() {
+    // `worse` reads a struct by `const` reference in guards; `poll` shifts
+    // a queue and returns its head; `find` returns from inside a loop;
+    // `big(q[k])` binds the reference at the call, with a computed index;
+    // `bump` assigns its reference and returns, called for its value and
+    // as a statement.
+    let global = "typedef struct { int[0,9] leader; int[0,9] hops; } msg_t;\n\
+        msg_t shared = {2, 1};\nint[0,9] leader = 2;\nint[0,9] hops;\n\
+        int[0,9] q[4] = {3, 1, 2, 0};\nint[0,3] len = 3;\nint[0,9] got;\n\
+        int[0,3] k = 1;\nint[-1,3] at;\n\
+        bool worse(const msg_t &amp;m) {\n  return m.leader &gt; leader || \
+          m.leader == leader &amp;&amp; m.hops &gt; hops;\n}\n\
+        int poll(int &amp;qq[4]) {\n  int t = qq[0];\n  int i = 0;\n\
+          while (qq[i] != 0) { qq[i] = qq[i + 1]; i++; }\n  len--;\n  return t;\n}\n\
+        int find(int &amp;a[4], int v) {\n  for (i : int[0,3]) { if (a[i] == v) return i; }\n\
+          return -1;\n}\n\
+        bool big(int &amp;c) { if (c &gt; 1) return true; return false; }\n\
+        int bump(int &amp;x) { x++; return x; }";
+    let steps = [
+        ("worse(shared)", "got = poll(q)"),
         (
-            "int[0,9] n;\nint get(int &amp;x) { return x; }",
-            "",
-            "int get",
-            "return a value",
+            "got == 3 &amp;&amp; q[0] == 1 &amp;&amp; q[1] == 2 &amp;&amp; q[2] == 0 \
+             &amp;&amp; len == 2 &amp;&amp; big(q[k])",
+            "at = find(q, 2), k = bump(k)",
         ),
         (
-            "int[0,9] n;\nvoid inc(int &amp;x) { x++; }",
-            "n == inc(n)",
-            "n == inc",
-            "inside an expression",
+            "at == 1 &amp;&amp; k == 2 &amp;&amp; !big(q[k]) &amp;&amp; find(q, 7) == -1",
+            "bump(k)",
+        ),
+        ("k == 3", ""),
+    ];
+    let never = [("L0", "Bad", "!worse(shared)", "")];
+    let m = uppaal::import(&walk(global, "", &steps, &never, "system P;"))
+        .unwrap_or_else(|e| panic!("{e}"));
+    let (_, verdicts) = answers(
+        &m.network,
+        &[
+            "E<> P.L4",
+            "E<> P.Bad",
+            "A[] (P.L4 imply got == 3 && at == 1)",
+        ],
+    );
+    assert_eq!(verdicts, [true, false, true]);
+}
+
+#[test]
+fn whole_arrays_are_assigned_element_by_element() {
+    let global = "const int P[3] = {4, 5, 6};\nint[0,9] p[3];\nint[0,9] r[3];\n\
+        bool f[2];\nbool g[2] = {true, false};\n\
+        void init() {\n  p = P;\n  r = p;\n}";
+    let steps = [
+        ("", "init(), f = g"),
+        (
+            "p[0] == 4 &amp;&amp; p[2] == 6 &amp;&amp; r[1] == 5 &amp;&amp; f[0] &amp;&amp; !f[1]",
+            "",
         ),
     ];
-    for (global, guard, needle, construct) in cases {
-        let xml = walk(global, "", &[(guard, "")], &[], "system P;");
-        match import_error(&xml) {
-            ImportError::Unsupported {
-                line, construct: c, ..
-            } => {
-                assert!(c.contains(construct), "`{c}` should name {construct}");
-                assert_eq!(line, line_of(&xml, needle), "{construct}");
-            }
-            e => panic!("{construct}: {e}"),
+    let m = uppaal::import(&walk(global, "", &steps, &[], "system P;"))
+        .unwrap_or_else(|e| panic!("{e}"));
+    let (_, verdicts) = answers(&m.network, &["E<> P.L2", "E<> P.L1 && r[2] != 6"]);
+    assert_eq!(verdicts, [true, false]);
+    // Arrays of different lengths are a type error, with the line.
+    let xml = walk(
+        "const int P[2] = {4, 5};\nint[0,9] p[3];",
+        "",
+        &[("", "p = P")],
+        &[],
+        "system P;",
+    );
+    match import_error(&xml) {
+        ImportError::Model { line, error } => {
+            assert!(error.to_string().contains("3 elements"), "{error}");
+            assert_eq!(line, line_of(&xml, "p = P"));
         }
+        e => panic!("{e}"),
     }
 }
 

@@ -411,6 +411,36 @@ impl<'d, 'i> Importer<'d, 'i> {
                 return self.inline_call(label, t, k, &args);
             }
         }
+        if let ast::Stmt::Assign {
+            target,
+            op,
+            value: ast::Expr::Call(f, args),
+        } = &*s
+        {
+            if let Some(Entry::Inline(k)) = self.scopes.get(f) {
+                let (k, args, target, op) = (*k, args.clone(), target.clone(), *op);
+                let mut target = target;
+                self.specialize_calls(label, t, &mut target)?;
+                let then = self.inline_value_call(label, t, k, &args, &target, op)?;
+                return Ok(ast::Stmt::If {
+                    cond: ast::Expr::Bool(true),
+                    then,
+                    otherwise: Vec::new(),
+                });
+            }
+        }
+        match s {
+            ast::Stmt::Assign { target, value, .. } => {
+                self.specialize_calls(label, t, target)?;
+                self.specialize_calls(label, t, value)?;
+            }
+            ast::Stmt::Call(_, args) => {
+                for a in args {
+                    self.specialize_calls(label, t, a)?;
+                }
+            }
+            _ => {}
+        }
         let s = self.flatten_stmt(label, t, s)?;
         self.check_stmt(label, t, &s)?;
         Ok(s)
@@ -586,6 +616,18 @@ impl<'d, 'i> Importer<'d, 'i> {
         label: Label<'d>,
         lines: &mut HashMap<String, usize>,
     ) -> Result<Vec<Action>> {
+        let outer = std::mem::replace(&mut self.decl_depth, self.scopes.depth());
+        let r = self.declarations_here(decls, label, lines);
+        self.decl_depth = outer;
+        r
+    }
+
+    fn declarations_here(
+        &mut self,
+        decls: &[Decl],
+        label: Label<'d>,
+        lines: &mut HashMap<String, usize>,
+    ) -> Result<Vec<Action>> {
         let mut out = Vec::new();
         for d in decls {
             match d {
@@ -642,11 +684,13 @@ impl<'d, 'i> Importer<'d, 'i> {
                         self.inline_function(label, returns, name, params, body, *at)?;
                         continue;
                     }
-                    out.push(Action::Function(
-                        self.function(label, returns, name, params, body)?,
-                    ));
+                    let f = self.function(label, returns, name, params, body)?;
+                    // The functions made for calls in its body come first.
+                    out.extend(self.specialized.drain(..).map(Action::Function));
+                    out.push(Action::Function(f));
                 }
             }
+            out.extend(self.specialized.drain(..).map(Action::Function));
         }
         Ok(out)
     }
@@ -957,8 +1001,8 @@ impl<'d, 'i> Importer<'d, 'i> {
         Ok(spec.body(body?))
     }
 
-    /// Keeps the `void` function `name` with reference parameters for
-    /// inlining at its calls.
+    /// Keeps the function `name` with reference parameters for inlining
+    /// at its calls.
     fn inline_function(
         &mut self,
         label: Label<'d>,
@@ -966,17 +1010,9 @@ impl<'d, 'i> Importer<'d, 'i> {
         name: &str,
         params: &[Param],
         body: &[CStmt],
-        at: usize,
+        _at: usize,
     ) -> Result<()> {
-        let why = "a function with reference parameters is inlined where it is called: \
-                   it returns nothing and has no `return`";
-        if !matches!(returns.base, Base::Void) || returns_anywhere(body) {
-            return Err(label.unsupported(
-                at,
-                "functions with reference parameters that return a value or use `return`",
-                why,
-            ));
-        }
+        self.result_type(label, returns)?;
         for p in params.iter().filter(|p| !p.reference) {
             self.param_type(label, p)?;
         }
@@ -984,15 +1020,31 @@ impl<'d, 'i> Importer<'d, 'i> {
         self.inline.push(super::InlineFunction {
             name: name.to_string(),
             label,
+            returns: returns.clone(),
             params: params.to_vec(),
             body: body.to_vec(),
         });
         Ok(())
     }
 
+    /// The result type of a function: `None` for `void`.
+    fn result_type(&self, label: Label<'_>, returns: &TypeSpec) -> Result<Option<Type>> {
+        match self.scalar(label, returns)? {
+            Scalar::Int(..) => Ok(Some(Type::Int)),
+            Scalar::Bool => Ok(Some(Type::Bool)),
+            Scalar::Void => Ok(None),
+            _ => Err(label.unsupported(
+                returns.at,
+                "functions returning clocks or channels",
+                "a function returns an int, a bool or nothing",
+            )),
+        }
+    }
+
     /// The call statement `f(args)` of an inlined function: its body in a
     /// block of its own, value parameters as locals, references bound to
-    /// the arguments (whose indices are evaluated where they are used).
+    /// the arguments (whose indices are evaluated where they are used),
+    /// and `return` turned into structured control flow.
     fn inline_call(
         &mut self,
         label: Label<'_>,
@@ -1000,30 +1052,64 @@ impl<'d, 'i> Importer<'d, 'i> {
         k: usize,
         args: &[ast::Expr],
     ) -> Result<ast::Stmt> {
+        let (mut block, body) = self.inline_body(label, t, k, args)?;
+        let (name, returns) = (
+            self.inline[k].name.clone(),
+            returns_anywhere(&self.inline[k].body),
+        );
+        if returns {
+            let n = self.fresh_id();
+            let done = format!("_{name}_done{n}");
+            let result = format!("_{name}_result{n}");
+            block.push(ast::Stmt::Let {
+                name: result.clone(),
+                value: self.zero(k)?,
+            });
+            block.push(ast::Stmt::Let {
+                name: done.clone(),
+                value: ast::Expr::Bool(false),
+            });
+            block.extend(structured(body, &result, &done));
+        } else {
+            block.extend(body);
+        }
+        Ok(ast::Stmt::If {
+            cond: ast::Expr::Bool(true),
+            then: block,
+            otherwise: Vec::new(),
+        })
+    }
+
+    /// A number not used before in fresh names.
+    fn fresh_id(&mut self) -> usize {
+        self.fresh += 1;
+        self.fresh
+    }
+
+    /// The default value of the result of inlined function `k`.
+    fn zero(&self, k: usize) -> Result<ast::Expr> {
+        let f = &self.inline[k];
+        Ok(match self.result_type(f.label, &f.returns)? {
+            Some(Type::Bool) => ast::Expr::Bool(false),
+            _ => ast::Expr::Int(0),
+        })
+    }
+
+    /// The body of inlined function `k` called with `args`: the statements
+    /// binding its value parameters (to be run first, in the block of the
+    /// body) and the body with its references bound.
+    fn inline_body(
+        &mut self,
+        label: Label<'_>,
+        t: &Text,
+        k: usize,
+        args: &[ast::Expr],
+    ) -> Result<(Vec<ast::Stmt>, Vec<ast::Stmt>)> {
         let f = self.inline[k].clone();
-        if self.inlining.contains(&k) {
-            return Err(label.unsupported(
-                t.at,
-                &format!(
-                    "recursion through `{}`, a function with reference parameters",
-                    f.name
-                ),
-                "its calls are inlined",
-            ));
-        }
-        if args.len() != f.params.len() {
-            return Err(label.model(
-                t.at,
-                ModelError::WrongArity {
-                    at: label.what.into(),
-                    name: f.name.clone(),
-                    expected: f.params.len(),
-                    found: args.len(),
-                },
-            ));
-        }
+        self.inline_checks(label, t, k, args.len())?;
         let mut block = Vec::new();
         let mut bindings = Vec::new();
+        let mut values = Vec::new();
         for (p, a) in f.params.iter().zip(args) {
             if p.reference {
                 bindings.push((
@@ -1036,12 +1122,23 @@ impl<'d, 'i> Importer<'d, 'i> {
             } else {
                 let value = self.flatten(label, t, a)?;
                 self.check_expr(label, t, &value)?;
+                // Bound to fresh names first, so that no argument reads a
+                // parameter bound before it.
+                let n = self.fresh_id();
+                let temp = format!("_{}_{}{n}", f.name, p.name);
                 block.push(ast::Stmt::Let {
-                    name: p.name.clone(),
+                    name: temp.clone(),
                     value,
                 });
+                values.push((p.name.clone(), temp));
                 bindings.push((p.name.clone(), Entry::Local));
             }
+        }
+        for (name, temp) in values {
+            block.push(ast::Stmt::Let {
+                name,
+                value: ast::Expr::name(temp),
+            });
         }
         self.scopes.push();
         for (name, entry) in bindings {
@@ -1051,12 +1148,276 @@ impl<'d, 'i> Importer<'d, 'i> {
         let body = self.stmts(f.label, &f.body);
         self.inlining.pop();
         self.scopes.pop();
-        block.extend(body?);
-        Ok(ast::Stmt::If {
-            cond: ast::Expr::Bool(true),
-            then: block,
-            otherwise: Vec::new(),
-        })
+        Ok((block, body?))
+    }
+
+    /// Recursion and arity of a call of inlined function `k`.
+    fn inline_checks(&self, label: Label<'_>, t: &Text, k: usize, found: usize) -> Result<()> {
+        let f = &self.inline[k];
+        if self.inlining.contains(&k) {
+            return Err(label.unsupported(
+                t.at,
+                &format!(
+                    "recursion through `{}`, a function with reference parameters",
+                    f.name
+                ),
+                "its calls are inlined",
+            ));
+        }
+        if found != f.params.len() {
+            return Err(label.model(
+                t.at,
+                ModelError::WrongArity {
+                    at: label.what.into(),
+                    name: f.name.clone(),
+                    expected: f.params.len(),
+                    found,
+                },
+            ));
+        }
+        Ok(())
+    }
+
+    /// `target = f(args)` for inlined function `f` (number `k`): the body
+    /// run in a block of its own with `return e` storing `e` in a fresh
+    /// local, then the assignment of that local.
+    fn inline_value_call(
+        &mut self,
+        label: Label<'_>,
+        t: &Text,
+        k: usize,
+        args: &[ast::Expr],
+        target: &ast::Expr,
+        op: ast::AssignOp,
+    ) -> Result<Vec<ast::Stmt>> {
+        let f = &self.inline[k];
+        if self.result_type(f.label, &f.returns)?.is_none() {
+            return Err(label.model(
+                t.at,
+                ModelError::TypeMismatch {
+                    at: label.what.into(),
+                    expected: "a function returning a value".into(),
+                    found: "a function without result".into(),
+                    expr: ast::Expr::Call(f.name.clone(), args.to_vec()).to_string(),
+                },
+            ));
+        }
+        let name = f.name.clone();
+        let n = self.fresh_id();
+        let result = format!("_{name}_result{n}");
+        let done = format!("_{name}_done{n}");
+        let zero = self.zero(k)?;
+        let (mut block, body) = self.inline_body(label, t, k, args)?;
+        block.push(ast::Stmt::Let {
+            name: done.clone(),
+            value: ast::Expr::Bool(false),
+        });
+        block.extend(structured(body, &result, &done));
+        let assign = ast::Stmt::Assign {
+            target: target.clone(),
+            op,
+            value: ast::Expr::name(&result),
+        };
+        self.scopes.push();
+        self.scopes.insert(&result, Entry::Local);
+        let assign = self
+            .flatten_stmt(label, t, &assign)
+            .and_then(|a| self.check_stmt(label, t, &a).map(|()| a));
+        self.scopes.pop();
+        let assign = assign?;
+        Ok(vec![
+            ast::Stmt::Let {
+                name: result,
+                value: zero,
+            },
+            ast::Stmt::If {
+                cond: ast::Expr::Bool(true),
+                then: block,
+                otherwise: Vec::new(),
+            },
+            assign,
+        ])
+    }
+
+    /// Parses and lowers an expression like [`expr`](Self::expr), with each
+    /// call of a function with reference parameters replaced by a call of
+    /// a function made for it (see [`specialized_call`](Self::specialized_call)).
+    pub(super) fn expr_calls(&mut self, label: Label<'_>, t: &Text) -> Result<ast::Expr> {
+        self.precheck(label, t)?;
+        self.no_increments(label, t)?;
+        let mut e = self.parse_expanded(label, t)?;
+        self.specialize_calls(label, t, &mut e)?;
+        let e = self.flatten(label, t, &e)?;
+        self.check_expr(label, t, &e)?;
+        Ok(e)
+    }
+
+    /// Replaces, innermost first, each call in `e` of a function with
+    /// reference parameters by a call of a function made for it.
+    fn specialize_calls(&mut self, label: Label<'_>, t: &Text, e: &mut ast::Expr) -> Result<()> {
+        match e {
+            ast::Expr::Int(_) | ast::Expr::Bool(_) | ast::Expr::Name(_) => Ok(()),
+            ast::Expr::Index(a, b) | ast::Expr::Binary(_, a, b) => {
+                self.specialize_calls(label, t, a)?;
+                self.specialize_calls(label, t, b)
+            }
+            ast::Expr::Unary(_, a) => self.specialize_calls(label, t, a),
+            ast::Expr::Cond(c, a, b) => {
+                self.specialize_calls(label, t, c)?;
+                self.specialize_calls(label, t, a)?;
+                self.specialize_calls(label, t, b)
+            }
+            ast::Expr::Quantified { range, body, .. } => {
+                if let ast::QuantRange::Bounds(lo, hi) = range {
+                    self.specialize_calls(label, t, lo)?;
+                    self.specialize_calls(label, t, hi)?;
+                }
+                self.specialize_calls(label, t, body)
+            }
+            ast::Expr::Call(name, args) => {
+                for a in args.iter_mut() {
+                    self.specialize_calls(label, t, a)?;
+                }
+                if let Some(Entry::Inline(k)) = self.scopes.get(name) {
+                    let k = *k;
+                    *e = self.specialized_call(label, t, k, args)?;
+                }
+                Ok(())
+            }
+        }
+    }
+
+    /// A call of inlined function `k` inside an expression, as a call of
+    /// a function made for it: the references bound to the arguments, each
+    /// computed index of an argument (`q[i]` for `T &q`) passed as an extra
+    /// parameter, so that it is evaluated once, at the call, as UPPAAL
+    /// binds a reference. The function must not assign anything but its
+    /// locals: UPPAAL's expressions have no side effects.
+    fn specialized_call(
+        &mut self,
+        label: Label<'_>,
+        t: &Text,
+        k: usize,
+        args: &[ast::Expr],
+    ) -> Result<ast::Expr> {
+        let f = self.inline[k].clone();
+        self.inline_checks(label, t, k, args.len())?;
+        let Some(ret) = self.result_type(f.label, &f.returns)? else {
+            return Err(label.model(
+                t.at,
+                ModelError::TypeMismatch {
+                    at: label.what.into(),
+                    expected: "a function returning a value".into(),
+                    found: "a function without result".into(),
+                    expr: ast::Expr::Call(f.name.clone(), args.to_vec()).to_string(),
+                },
+            ));
+        };
+        let n = self.fresh_id();
+        let name = format!("{}#{n}", f.name);
+        let mut spec = FunctionSpec::new(&name).returns(ret);
+        let mut call_args = Vec::new();
+        for (p, a) in f.params.iter().zip(args) {
+            if !p.reference {
+                let ty = match self.param_type(f.label, p)? {
+                    Scalar::Bool => Type::Bool,
+                    _ => Type::Int,
+                };
+                spec = spec.param(&p.name, ty);
+                call_args.push(a.clone());
+            }
+        }
+        // The indices of the reference arguments, passed as `_ref0`, ….
+        let mut indices = Vec::new();
+        let bound: Vec<ast::Expr> = f
+            .params
+            .iter()
+            .zip(args)
+            .filter(|(p, _)| p.reference)
+            .map(|(_, a)| self.parametrize(a, &mut indices))
+            .collect();
+        self.scopes.push();
+        for j in 0..indices.len() {
+            self.scopes.insert(&format!("_ref{j}"), Entry::Local);
+        }
+        let depth = self.scopes.depth();
+        let body = self.specialized_body(label, t, k, &bound, depth);
+        self.scopes.pop();
+        let body = body?;
+        if let Some(var) = writes_outside(&body, &f.params) {
+            return Err(label.unsupported(
+                t.at,
+                &format!(
+                    "a call of `{}`, which assigns `{var}`, inside an expression",
+                    f.name
+                ),
+                "UPPAAL's expressions have no side effects; a function that assigns                  state is called as a statement or as `x = f(..)`",
+            ));
+        }
+        for j in 0..indices.len() {
+            spec = spec.param(&format!("_ref{j}"), Type::Int);
+        }
+        call_args.extend(indices);
+        self.scopes.insert_at(self.decl_depth, &name, Entry::Name);
+        self.specialized.push(spec.body(body));
+        Ok(ast::Expr::Call(name, call_args))
+    }
+
+    /// The body of inlined function `k` with its references bound to
+    /// `bound` (read in the first `depth` frames) and its value
+    /// parameters as locals.
+    fn specialized_body(
+        &mut self,
+        label: Label<'_>,
+        t: &Text,
+        k: usize,
+        bound: &[ast::Expr],
+        depth: usize,
+    ) -> Result<Vec<ast::Stmt>> {
+        let f = self.inline[k].clone();
+        let mut targets = Vec::new();
+        for a in bound {
+            targets.push(self.reference_in_call(label, t, a)?);
+        }
+        self.scopes.push();
+        let mut targets = targets.into_iter();
+        for p in &f.params {
+            let entry = match p.reference {
+                true => Entry::Alias {
+                    target: targets.next().unwrap_or(ast::Expr::Int(0)),
+                    depth,
+                },
+                false => Entry::Local,
+            };
+            self.scopes.insert(&p.name, entry);
+        }
+        self.inlining.push(k);
+        let body = self.stmts(f.label, &f.body);
+        self.inlining.pop();
+        self.scopes.pop();
+        body
+    }
+
+    /// `a` with each index that is not constant replaced by `_ref{j}`,
+    /// the index pushed on `indices` (fields are kept).
+    fn parametrize(&self, a: &ast::Expr, indices: &mut Vec<ast::Expr>) -> ast::Expr {
+        match a {
+            ast::Expr::Index(base, i) => {
+                let base = self.parametrize(base, indices);
+                let constant = super::shape::field_of(i).is_some()
+                    || first_variable(i, &self.scopes).is_none();
+                let i = match constant {
+                    true => (**i).clone(),
+                    false => {
+                        let name = format!("_ref{}", indices.len());
+                        indices.push((**i).clone());
+                        ast::Expr::name(name)
+                    }
+                };
+                ast::Expr::Index(Box::new(base), Box::new(i))
+            }
+            other => other.clone(),
+        }
     }
 
     fn stmts(&mut self, label: Label<'_>, body: &[CStmt]) -> Result<Vec<ast::Stmt>> {
@@ -1099,7 +1460,7 @@ impl<'d, 'i> Importer<'d, 'i> {
                 then,
                 otherwise,
             } => {
-                let cond = self.expr(label, cond)?;
+                let cond = self.expr_calls(label, cond)?;
                 let then = self.scoped(label, then)?;
                 let otherwise = match otherwise {
                     Some(o) => self.scoped(label, o)?,
@@ -1116,7 +1477,7 @@ impl<'d, 'i> Importer<'d, 'i> {
                 body,
                 do_while,
             } => {
-                let cond = self.expr(label, cond)?;
+                let cond = self.expr_calls(label, cond)?;
                 let body = self.scoped(label, body)?;
                 out.push(ast::Stmt::While {
                     cond,
@@ -1126,7 +1487,7 @@ impl<'d, 'i> Importer<'d, 'i> {
             }
             CStmt::Return { value } => {
                 let v = match value {
-                    Some(t) => Some(self.expr(label, t)?),
+                    Some(t) => Some(self.expr_calls(label, t)?),
                     None => None,
                 };
                 out.push(ast::Stmt::Return(v));
@@ -1157,7 +1518,7 @@ impl<'d, 'i> Importer<'d, 'i> {
                             )
                         }
                         (Scalar::Int(..) | Scalar::Bool, Some(Init::Expr(t))) => {
-                            self.expr(label, t)?
+                            self.expr_calls(label, t)?
                         }
                         (Scalar::Int(..), None) => ast::Expr::Int(0),
                         (Scalar::Bool, None) => ast::Expr::Bool(false),
@@ -1749,4 +2110,138 @@ fn returns_anywhere(body: &[CStmt]) -> bool {
         }
         _ => false,
     })
+}
+
+/// `body`, a function's body, with each `return e` storing `e` in the local
+/// `result` and setting the local `done`, and every statement after one
+/// that may return run only while `done` is false, so that the body ends
+/// where C's `return` leaves it. Loops that may return test `done` too.
+fn structured(body: Vec<ast::Stmt>, result: &str, done: &str) -> Vec<ast::Stmt> {
+    let not_done = || ast::Expr::Unary(ast::UnOp::Not, Box::new(ast::Expr::name(done)));
+    let mut out = Vec::new();
+    let mut rest = body.into_iter();
+    while let Some(s) = rest.next() {
+        let may_return = has_return(std::slice::from_ref(&s));
+        match s {
+            ast::Stmt::Return(value) => {
+                if let Some(v) = value {
+                    out.push(ast::Stmt::Assign {
+                        target: ast::Expr::name(result),
+                        op: ast::AssignOp::Set,
+                        value: v,
+                    });
+                }
+                out.push(ast::Stmt::Assign {
+                    target: ast::Expr::name(done),
+                    op: ast::AssignOp::Set,
+                    value: ast::Expr::Bool(true),
+                });
+                // What follows a `return` never runs.
+                return out;
+            }
+            ast::Stmt::If {
+                cond,
+                then,
+                otherwise,
+            } => out.push(ast::Stmt::If {
+                cond,
+                then: structured(then, result, done),
+                otherwise: structured(otherwise, result, done),
+            }),
+            ast::Stmt::While {
+                cond,
+                body,
+                do_while,
+            } if may_return => out.push(ast::Stmt::While {
+                cond: not_done().binary(ast::BinOp::And, cond),
+                body: structured(body, result, done),
+                do_while,
+            }),
+            ast::Stmt::For { name, lo, hi, body } if may_return => out.push(ast::Stmt::For {
+                name,
+                lo,
+                hi,
+                body: vec![ast::Stmt::If {
+                    cond: not_done(),
+                    then: structured(body, result, done),
+                    otherwise: Vec::new(),
+                }],
+            }),
+            other => out.push(other),
+        }
+        if may_return {
+            let rest: Vec<ast::Stmt> = rest.collect();
+            if !rest.is_empty() {
+                out.push(ast::Stmt::If {
+                    cond: not_done(),
+                    then: structured(rest, result, done),
+                    otherwise: Vec::new(),
+                });
+            }
+            break;
+        }
+    }
+    out
+}
+
+/// Whether lowered statements have a `return` anywhere.
+fn has_return(stmts: &[ast::Stmt]) -> bool {
+    stmts.iter().any(|s| match s {
+        ast::Stmt::Return(_) => true,
+        ast::Stmt::If {
+            then, otherwise, ..
+        } => has_return(then) || has_return(otherwise),
+        ast::Stmt::For { body, .. } | ast::Stmt::While { body, .. } => has_return(body),
+        _ => false,
+    })
+}
+
+/// The first name a lowered function body assigns that is neither one of
+/// its value parameters nor a local it declares.
+fn writes_outside(body: &[ast::Stmt], params: &[Param]) -> Option<String> {
+    let mut locals: Vec<String> = params
+        .iter()
+        .filter(|p| !p.reference)
+        .map(|p| p.name.clone())
+        .collect();
+    writes_outside_in(body, &mut locals)
+}
+
+fn writes_outside_in(body: &[ast::Stmt], locals: &mut Vec<String>) -> Option<String> {
+    let mark = locals.len();
+    let mut found = None;
+    for s in body {
+        found = match s {
+            ast::Stmt::Let { name, .. } => {
+                locals.push(name.clone());
+                None
+            }
+            ast::Stmt::Assign { target, .. } => {
+                let mut root = target;
+                while let ast::Expr::Index(a, _) = root {
+                    root = a;
+                }
+                match root {
+                    ast::Expr::Name(p) if p.process.is_none() && locals.contains(&p.name) => None,
+                    other => Some(other.to_string()),
+                }
+            }
+            ast::Stmt::If {
+                then, otherwise, ..
+            } => writes_outside_in(then, locals).or_else(|| writes_outside_in(otherwise, locals)),
+            ast::Stmt::For { name, body, .. } => {
+                locals.push(name.clone());
+                let r = writes_outside_in(body, locals);
+                locals.pop();
+                r
+            }
+            ast::Stmt::While { body, .. } => writes_outside_in(body, locals),
+            _ => None,
+        };
+        if found.is_some() {
+            break;
+        }
+    }
+    locals.truncate(mark);
+    found
 }

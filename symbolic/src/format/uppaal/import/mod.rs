@@ -108,6 +108,14 @@ impl Scopes {
             f.insert(name.to_string(), e);
         }
     }
+    /// Inserts `name` in frame `depth` (counted from 1, the global frame),
+    /// or the innermost frame when there are fewer.
+    fn insert_at(&mut self, depth: usize, name: &str, e: Entry) {
+        let k = depth.clamp(1, self.frames.len().max(1)) - 1;
+        if let Some(f) = self.frames.get_mut(k) {
+            f.insert(name.to_string(), e);
+        }
+    }
     fn get(&self, name: &str) -> Option<&Entry> {
         self.get_within(name, self.frames.len())
     }
@@ -228,15 +236,24 @@ struct Importer<'d, 'i> {
     /// The tables of zeros of function-local arrays, declared globally:
     /// name and length.
     local_tables: Vec<(String, i64)>,
+    /// Functions made for calls of functions with reference parameters
+    /// inside expressions (see `lower`), not yet added to the declarations.
+    specialized: Vec<FunctionSpec>,
+    /// The number of frames where declarations are being read now: the
+    /// frame the functions of `specialized` are declared in.
+    decl_depth: usize,
+    /// A counter for the names of fresh functions and locals.
+    fresh: usize,
 }
 
-/// A `void` function with reference parameters, kept as written: each call
-/// statement is replaced by its body with the references bound to the
-/// call's arguments.
+/// A function with reference parameters, kept as written: each call is
+/// replaced by its body with the references bound to the call's arguments
+/// (see `lower`).
 #[derive(Clone)]
 struct InlineFunction<'d> {
     name: String,
     label: Label<'d>,
+    returns: declarations::TypeSpec,
     params: Vec<declarations::Param>,
     body: Vec<declarations::CStmt>,
 }

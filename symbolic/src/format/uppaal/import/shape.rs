@@ -201,7 +201,7 @@ pub(super) fn fields_as_indices(text: &str) -> String {
 }
 
 /// The field a rewritten index names, if it is one.
-fn field_of(e: &ast::Expr) -> Option<&str> {
+pub(super) fn field_of(e: &ast::Expr) -> Option<&str> {
     match e {
         ast::Expr::Name(p) if p.process.is_none() => p.name.strip_prefix(FIELD),
         _ => None,

@@ -80,6 +80,9 @@ pub fn import(xml: &str) -> Result<Model> {
         inlining: Vec::new(),
         local_tables: Vec::new(),
         channel_priorities: None,
+        specialized: Vec::new(),
+        decl_depth: 1,
+        fresh: 0,
     };
     let mut globals = Vec::new();
     let mut global_lines = HashMap::new();
@@ -229,7 +232,12 @@ impl<'d, 'i> Importer<'d, 'i> {
             ..Default::default()
         };
         self.scopes.push();
+        let outer = std::mem::replace(&mut self.decl_depth, self.scopes.depth());
         let r = self.template_body(node, &mut def, bound);
+        // The functions made for calls in its labels belong to it.
+        def.actions
+            .extend(self.specialized.drain(..).map(Action::Function));
+        self.decl_depth = outer;
         self.scopes.pop();
         r.map(|()| def)
     }
@@ -310,7 +318,7 @@ impl<'d, 'i> Importer<'d, 'i> {
                         match l.attribute("kind") {
                             Some("invariant") if !label.text.trim().is_empty() => {
                                 let (t, stops) = self.invariant_rates(label, label.text)?;
-                                invariant = Some(self.expr(label, &t)?);
+                                invariant = Some(self.expr_calls(label, &t)?);
                                 stopped = stops;
                                 def.invariant_lines.insert(lname.clone(), label.line);
                             }
@@ -536,7 +544,7 @@ impl<'d, 'i> Importer<'d, 'i> {
             let label = self.label(n);
             if !label.text.trim().is_empty() {
                 e.lines.guard = Some(label.line);
-                e.guard = Some(self.expr(label, &whole(label))?);
+                e.guard = Some(self.expr_calls(label, &whole(label))?);
             }
         }
         if let Some(n) = sync {
