@@ -2203,3 +2203,64 @@ fn priorities_round_trip_and_unknown_channels_are_errors() {
         e => panic!("{e}"),
     }
 }
+
+#[test]
+fn constants_may_call_functions_with_constant_arguments() {
+    let global =
+        "int prio(int task) {\n  if (task == 0) return 0;\n  else return 10 - task + 1;\n}\n\
+        int sum_to(int n) { int s = 0; for (int i = 1; i &lt;= n; i++) s += i; return s; }\n\
+        const int A = prio(3);\nconst int S = sum_to(4);\nconst int T[2] = {A, prio(0)};\n\
+        int[0,20] x = A;";
+    let steps = [(
+        "x == 8 &amp;&amp; S == 10 &amp;&amp; T[0] == 8 &amp;&amp; T[1] == 0",
+        "",
+    )];
+    let m = uppaal::import(&walk(global, "", &steps, &[], "system P;"))
+        .unwrap_or_else(|e| panic!("{e}"));
+    let (_, verdicts) = answers(&m.network, &["E<> P.L1", "E<> x != 8"]);
+    assert_eq!(verdicts, [true, false]);
+    // A call that reads a variable is no constant.
+    let xml = walk(
+        "int[0,9] v;\nint get() { return v; }\nconst int B = get();",
+        "",
+        &[],
+        &[],
+        "system P;",
+    );
+    match import_error(&xml) {
+        ImportError::Model { line, error } => {
+            assert!(error.to_string().contains("get()"), "{error}");
+            assert_eq!(line, line_of(&xml, "const int B"));
+        }
+        e => panic!("{e}"),
+    }
+}
+
+#[test]
+fn arrays_and_structs_may_be_initialised_with_copies() {
+    let global = "typedef int values_t[3][2];\n\
+        const int values[3][2] = {{0, 10}, {5, 8}, {3, 6}};\nvalues_t v2 = values;\n\
+        typedef struct { int[0,9] a; int[0,9] b; } s_t;\nconst s_t S = {3, 4};\ns_t s2 = S;\n\
+        const int P[3] = {1, 2, 3};\nint[0,9] p[3] = P;";
+    let steps = [(
+        "v2[2][1] == 6 &amp;&amp; v2[1][0] == 5 &amp;&amp; s2.a == 3 &amp;&amp; s2.b == 4 \
+         &amp;&amp; p[2] == 3",
+        "",
+    )];
+    let m = uppaal::import(&walk(global, "", &steps, &[], "system P;"))
+        .unwrap_or_else(|e| panic!("{e}"));
+    let (_, verdicts) = answers(&m.network, &["E<> P.L1", "E<> P.L0 && v2[0] != 0"]);
+    assert_eq!(verdicts, [true, false]);
+    let cases = [
+        ("int[0,9] p[3] = 5;", "a list"),
+        (
+            "typedef int row_t[2];\nconst int Q[3][2] = {{1, 2}, {3, 4}, {5, 6}};\nrow_t m[2] = Q;",
+            "different type",
+        ),
+    ];
+    for (global, message) in cases {
+        let xml = walk(global, "", &[], &[], "system P;");
+        let e = import_error(&xml);
+        assert!(e.to_string().contains(message), "{e}");
+    }
+}

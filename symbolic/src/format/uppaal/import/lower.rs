@@ -709,12 +709,29 @@ impl<'d, 'i> Importer<'d, 'i> {
             Some(t) => Some(self.dim(label, t)?),
             None => None,
         };
+        let length = dim.as_ref().and_then(|len| self.eval(len));
+        let copied = |t: &Text| -> Result<Vec<Text>> {
+            // `int a[3] = b;`: a copy of `b`, element by element; reading
+            // `b[k]` checks that it has the elements.
+            let source = t.text.trim();
+            let plain = matches!(self.scopes.get(source), Some(Entry::Name));
+            match length {
+                Some(len) if plain => Ok((0..len)
+                    .map(|k| Text {
+                        text: format!("{source}[{k}]"),
+                        at: t.at,
+                    })
+                    .collect()),
+                _ => Err(label.syntax(
+                    t.at,
+                    "an array is initialised with a list `{ .. }` or an array of its type",
+                )),
+            }
+        };
         let list = |init: &Option<Init>| -> Result<Option<Vec<Text>>> {
             match init {
                 None => Ok(None),
-                Some(Init::Expr(t)) => {
-                    Err(label.syntax(t.at, "an array is initialised with a list `{ .. }`"))
-                }
+                Some(Init::Expr(t)) => copied(t).map(Some),
                 Some(Init::List(items, _)) => items
                     .iter()
                     .map(|i| match i {
@@ -742,9 +759,12 @@ impl<'d, 'i> Importer<'d, 'i> {
                         return Err(label.syntax(d.at, "a constant needs a value"));
                     };
                     let v = self.expr(label, &t)?;
-                    let entry = match self.eval(&v) {
-                        Some(k) => Entry::Const(k),
-                        None => Entry::Constant,
+                    let (entry, v) = match self.eval(&v) {
+                        // A call of a declared function is evaluated here:
+                        // the builder folds only operators.
+                        Some(k) => (Entry::Const(k), ast::Expr::Int(k)),
+                        None if self.calls_function(&v) => return Err(self.not_constant(label, &t)),
+                        None => (Entry::Constant, v),
                     };
                     self.scopes.insert(&name, entry);
                     return Ok(Some(Action::Constant(name, v)));
@@ -892,32 +912,53 @@ impl<'d, 'i> Importer<'d, 'i> {
 
     /// The value of a constant expression over the constants known so far.
     pub(super) fn eval(&self, e: &ast::Expr) -> Option<i64> {
+        self.eval_in(e, &mut Frame::default())
+    }
+
+    /// The value of `e` over the constants and the locals of `frame`; a
+    /// call of a declared function with constant arguments runs its body.
+    fn eval_in(&self, e: &ast::Expr, frame: &mut Frame) -> Option<i64> {
         use ast::{BinOp as B, Expr as E};
         Some(match e {
             E::Int(v) => *v,
             E::Bool(b) => *b as i64,
-            E::Name(p) if p.process.is_none() => self.scopes.consts(&p.name)?,
-            E::Unary(ast::UnOp::Neg, a) => self.eval(a)?.checked_neg()?,
-            E::Unary(ast::UnOp::Not, a) => (self.eval(a)? == 0) as i64,
+            E::Name(p) if p.process.is_none() => match frame.get(&p.name) {
+                Some(v) => v,
+                None => self.scopes.consts(&p.name)?,
+            },
+            E::Unary(ast::UnOp::Neg, a) => self.eval_in(a, frame)?.checked_neg()?,
+            E::Unary(ast::UnOp::Not, a) => (self.eval_in(a, frame)? == 0) as i64,
+            E::Unary(ast::UnOp::BitNot, a) => !self.eval_in(a, frame)?,
+            // Short-circuit, as the engines evaluate them.
+            E::Binary(B::And, a, b) => {
+                (self.eval_in(a, frame)? != 0 && self.eval_in(b, frame)? != 0) as i64
+            }
+            E::Binary(B::Or, a, b) => {
+                (self.eval_in(a, frame)? != 0 || self.eval_in(b, frame)? != 0) as i64
+            }
+            E::Binary(B::Imply, a, b) => {
+                (self.eval_in(a, frame)? == 0 || self.eval_in(b, frame)? != 0) as i64
+            }
             E::Binary(op, a, b) => {
-                let (x, y) = (self.eval(a)?, self.eval(b)?);
-                match op {
-                    B::And => (x != 0 && y != 0) as i64,
-                    B::Or => (x != 0 || y != 0) as i64,
-                    B::Imply => (x == 0 || y != 0) as i64,
-                    _ => crate::model::apply_binop(*op, x, y).ok()?,
-                }
+                let (x, y) = (self.eval_in(a, frame)?, self.eval_in(b, frame)?);
+                crate::model::apply_binop(*op, x, y).ok()?
             }
             E::Cond(c, a, b) => {
-                if self.eval(c)? != 0 {
-                    self.eval(a)?
+                if self.eval_in(c, frame)? != 0 {
+                    self.eval_in(a, frame)?
                 } else {
-                    self.eval(b)?
+                    self.eval_in(b, frame)?
                 }
             }
             E::Call(f, args) => {
-                let v: Option<Vec<i64>> = args.iter().map(|a| self.eval(a)).collect();
-                match (f.as_str(), v?.as_slice()) {
+                let mut v = Vec::new();
+                for a in args {
+                    v.push(self.eval_in(a, frame)?);
+                }
+                if let Some(Entry::Function(k)) = self.scopes.get(f) {
+                    return self.call_value(*k, &v, frame.depth);
+                }
+                match (f.as_str(), v.as_slice()) {
                     ("min", [a, b]) => *a.min(b),
                     ("max", [a, b]) => *a.max(b),
                     ("abs", [a]) => a.checked_abs()?,
@@ -926,6 +967,131 @@ impl<'d, 'i> Importer<'d, 'i> {
             }
             _ => return None,
         })
+    }
+
+    /// Whether `e` calls a declared function.
+    fn calls_function(&self, e: &ast::Expr) -> bool {
+        match e {
+            ast::Expr::Call(f, args) => {
+                matches!(self.scopes.get(f), Some(Entry::Function(_)))
+                    || args.iter().any(|a| self.calls_function(a))
+            }
+            ast::Expr::Index(a, b) | ast::Expr::Binary(_, a, b) => {
+                self.calls_function(a) || self.calls_function(b)
+            }
+            ast::Expr::Unary(_, a) => self.calls_function(a),
+            ast::Expr::Cond(c, a, b) => {
+                self.calls_function(c) || self.calls_function(a) || self.calls_function(b)
+            }
+            ast::Expr::Quantified { body, .. } => self.calls_function(body),
+            ast::Expr::Int(_) | ast::Expr::Bool(_) | ast::Expr::Name(_) => false,
+        }
+    }
+
+    /// The result of function `k` (see `Entry::Function`) called with
+    /// `args`, `None` when its body reads or writes anything but
+    /// constants, its parameters and locals, or does not end within
+    /// the loop bound; `depth` counts the calls around it.
+    fn call_value(&self, k: usize, args: &[i64], depth: usize) -> Option<i64> {
+        let (params, body) = self.bodies.get(k)?;
+        if params.len() != args.len() || depth > MAX_CONSTANT_CALLS {
+            return None;
+        }
+        let mut frame = Frame {
+            locals: params.iter().cloned().zip(args.iter().copied()).collect(),
+            depth: depth + 1,
+        };
+        match self.run(body, &mut frame)? {
+            Flow::Return(v) => v,
+            Flow::Next => None,
+        }
+    }
+
+    /// Runs lowered statements over `frame`; `None` when they are not
+    /// constant.
+    fn run(&self, stmts: &[ast::Stmt], frame: &mut Frame) -> Option<Flow> {
+        let mark = frame.locals.len();
+        let flow = self.run_each(stmts, frame);
+        frame.locals.truncate(mark);
+        flow
+    }
+
+    fn run_each(&self, stmts: &[ast::Stmt], frame: &mut Frame) -> Option<Flow> {
+        for s in stmts {
+            match s {
+                ast::Stmt::Let { name, value } => {
+                    let v = self.eval_in(value, frame)?;
+                    frame.locals.push((name.clone(), v));
+                }
+                ast::Stmt::Assign { target, op, value } => {
+                    let ast::Expr::Name(p) = target else {
+                        return None;
+                    };
+                    let old = frame.get(&p.name)?;
+                    let v = self.eval_in(value, frame)?;
+                    let v = match op.arithmetic() {
+                        None => v,
+                        Some(bin) => crate::model::apply_binop(bin, old, v).ok()?,
+                    };
+                    frame.set(&p.name, v);
+                }
+                ast::Stmt::If {
+                    cond,
+                    then,
+                    otherwise,
+                } => {
+                    let branch = if self.eval_in(cond, frame)? != 0 {
+                        then
+                    } else {
+                        otherwise
+                    };
+                    if let Flow::Return(v) = self.run(branch, frame)? {
+                        return Some(Flow::Return(v));
+                    }
+                }
+                ast::Stmt::For { name, lo, hi, body } => {
+                    let (lo, hi) = (self.eval_in(lo, frame)?, self.eval_in(hi, frame)?);
+                    if hi.checked_sub(lo)? >= i64::from(crate::model::MAX_LOOP_ITERATIONS) {
+                        return None;
+                    }
+                    for i in lo..=hi {
+                        frame.locals.push((name.clone(), i));
+                        let flow = self.run(body, frame);
+                        frame.locals.pop();
+                        if let Flow::Return(v) = flow? {
+                            return Some(Flow::Return(v));
+                        }
+                    }
+                }
+                ast::Stmt::While {
+                    cond,
+                    body,
+                    do_while,
+                } => {
+                    let mut first = *do_while;
+                    let mut rounds = 0;
+                    while first || self.eval_in(cond, frame)? != 0 {
+                        first = false;
+                        rounds += 1;
+                        if rounds > crate::model::MAX_LOOP_ITERATIONS {
+                            return None;
+                        }
+                        if let Flow::Return(v) = self.run(body, frame)? {
+                            return Some(Flow::Return(v));
+                        }
+                    }
+                }
+                ast::Stmt::Return(value) => {
+                    let v = match value {
+                        Some(e) => Some(self.eval_in(e, frame)?),
+                        None => None,
+                    };
+                    return Some(Flow::Return(v));
+                }
+                _ => return None,
+            }
+        }
+        Some(Flow::Next)
     }
 
     // -------------------------------------------------------------- functions
@@ -998,7 +1164,11 @@ impl<'d, 'i> Importer<'d, 'i> {
         }
         let body = result.and_then(|()| self.stmts(label, body));
         self.scopes.pop();
-        Ok(spec.body(body?))
+        let body = body?;
+        let names = params.iter().map(|p| p.name.clone()).collect();
+        self.scopes.insert(name, Entry::Function(self.bodies.len()));
+        self.bodies.push((names, body.clone()));
+        Ok(spec.body(body))
     }
 
     /// Keeps the function `name` with reference parameters for inlining
@@ -1722,6 +1892,40 @@ impl<'d, 'i> Importer<'d, 'i> {
             && first_variable(&bound, &self.scopes).is_none();
         (steps_by_one && constant && !assigns(body, var)).then_some((hi, bound))
     }
+}
+
+/// The most nested calls a constant's value is computed through.
+const MAX_CONSTANT_CALLS: usize = 64;
+
+/// The locals of a function run when the file is read (see
+/// [`Importer::call_value`]), innermost last, and the calls around it.
+#[derive(Default)]
+struct Frame {
+    locals: Vec<(String, i64)>,
+    depth: usize,
+}
+
+impl Frame {
+    fn get(&self, name: &str) -> Option<i64> {
+        self.locals
+            .iter()
+            .rev()
+            .find(|(n, _)| n == name)
+            .map(|(_, v)| *v)
+    }
+    fn set(&mut self, name: &str, v: i64) {
+        if let Some(slot) = self.locals.iter_mut().rev().find(|(n, _)| n == name) {
+            slot.1 = v;
+        }
+    }
+}
+
+/// How statements run when the file is read end.
+enum Flow {
+    /// They end; the next statement runs.
+    Next,
+    /// A `return`, with its value.
+    Return(Option<i64>),
 }
 
 /// How a statement's text uses a variable it increments or decrements, in

@@ -83,6 +83,10 @@ enum Entry {
     /// A function with reference parameters: its index in
     /// `Importer::inline`, its calls inlined.
     Inline(usize),
+    /// A function without reference parameters: its index in
+    /// `Importer::bodies`, where its lowered body is kept so that a call
+    /// with constant arguments can be evaluated when the file is read.
+    Function(usize),
 }
 
 /// Nested scopes of names: global, template, function, block.
@@ -244,6 +248,8 @@ struct Importer<'d, 'i> {
     decl_depth: usize,
     /// A counter for the names of fresh functions and locals.
     fresh: usize,
+    /// The functions of `Entry::Function`: parameter names and lowered body.
+    bodies: Vec<(Vec<String>, Vec<ast::Stmt>)>,
 }
 
 /// A function with reference parameters, kept as written: each call is

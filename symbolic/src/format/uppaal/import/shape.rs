@@ -200,6 +200,31 @@ pub(super) fn fields_as_indices(text: &str) -> String {
     out
 }
 
+/// Appends to `out`, as [`Importer::initial_values`] orders them, the
+/// element accesses of `source` (`v[0][1]`, `s.f`) that initialise a
+/// variable of `shape` copied from it, each an expression at `at`.
+fn copied_values(shape: &Shape, source: &str, at: usize, out: &mut [Vec<Option<Text>>]) {
+    match shape {
+        Shape::Leaf(_) => out[0].push(Some(Text {
+            text: source.to_string(),
+            at,
+        })),
+        Shape::Array(n, inner) => {
+            for i in 0..*n {
+                copied_values(inner, &format!("{source}[{i}]"), at, out);
+            }
+        }
+        Shape::Struct(fields) => {
+            let mut first = 0;
+            for (f, s) in fields {
+                let n = s.leaf_count();
+                copied_values(s, &format!("{source}.{f}"), at, &mut out[first..first + n]);
+                first += n;
+            }
+        }
+    }
+}
+
 /// The field a rewritten index names, if it is one.
 pub(super) fn field_of(e: &ast::Expr) -> Option<&str> {
     match e {
@@ -497,10 +522,23 @@ impl<'d, 'i> Importer<'d, 'i> {
                 )
             }
             (_, Some(Init::Expr(t))) => {
-                return Err(label.syntax(
-                    t.at,
-                    "an array or a struct is initialised with a list `{ .. }`",
-                ))
+                let e = self.parse_expanded(label, t)?;
+                let source = self.access(label, t, &e)?;
+                let Some(source) = source else {
+                    return Err(label.syntax(
+                        t.at,
+                        "an array or a struct is initialised with a list `{ .. }` \
+                         or a variable of its type",
+                    ));
+                };
+                if !shape.same_layout(&source.rest) {
+                    return Err(label.unsupported(
+                        t.at,
+                        "initialising an array or a struct with one of a different type",
+                        "both need the same fields and array lengths",
+                    ));
+                }
+                copied_values(shape, t.text.trim(), t.at, out);
             }
             (Shape::Array(n, inner), None) => {
                 for _ in 0..*n {

@@ -83,6 +83,7 @@ pub fn import(xml: &str) -> Result<Model> {
         specialized: Vec::new(),
         decl_depth: 1,
         fresh: 0,
+        bodies: Vec::new(),
     };
     let mut globals = Vec::new();
     let mut global_lines = HashMap::new();
