@@ -83,6 +83,10 @@ enum Entry {
     /// A function with reference parameters: its index in
     /// `Importer::inline`, its calls inlined.
     Inline(usize),
+    /// A function without reference parameters: its index in
+    /// `Importer::bodies`, where its lowered body is kept so that a call
+    /// with constant arguments can be evaluated when the file is read.
+    Function(usize),
 }
 
 /// Nested scopes of names: global, template, function, block.
@@ -105,6 +109,14 @@ impl Scopes {
     }
     fn insert(&mut self, name: &str, e: Entry) {
         if let Some(f) = self.frames.last_mut() {
+            f.insert(name.to_string(), e);
+        }
+    }
+    /// Inserts `name` in frame `depth` (counted from 1, the global frame),
+    /// or the innermost frame when there are fewer.
+    fn insert_at(&mut self, depth: usize, name: &str, e: Entry) {
+        let k = depth.clamp(1, self.frames.len().max(1)) - 1;
+        if let Some(f) = self.frames.get_mut(k) {
             f.insert(name.to_string(), e);
         }
     }
@@ -228,15 +240,26 @@ struct Importer<'d, 'i> {
     /// The tables of zeros of function-local arrays, declared globally:
     /// name and length.
     local_tables: Vec<(String, i64)>,
+    /// Functions made for calls of functions with reference parameters
+    /// inside expressions (see `lower`), not yet added to the declarations.
+    specialized: Vec<FunctionSpec>,
+    /// The number of frames where declarations are being read now: the
+    /// frame the functions of `specialized` are declared in.
+    decl_depth: usize,
+    /// A counter for the names of fresh functions and locals.
+    fresh: usize,
+    /// The functions of `Entry::Function`: parameter names and lowered body.
+    bodies: Vec<(Vec<String>, Vec<ast::Stmt>)>,
 }
 
-/// A `void` function with reference parameters, kept as written: each call
-/// statement is replaced by its body with the references bound to the
-/// call's arguments.
+/// A function with reference parameters, kept as written: each call is
+/// replaced by its body with the references bound to the call's arguments
+/// (see `lower`).
 #[derive(Clone)]
 struct InlineFunction<'d> {
     name: String,
     label: Label<'d>,
+    returns: declarations::TypeSpec,
     params: Vec<declarations::Param>,
     body: Vec<declarations::CStmt>,
 }
