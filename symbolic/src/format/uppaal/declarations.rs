@@ -107,6 +107,13 @@ pub(super) enum Decl {
     },
     /// `chan priority a, b[1] < default < c;`: the list, as written.
     ChanPriority { list: Text, at: usize },
+    /// A declaration read only to be rejected by name: `dynamic T(..);`
+    /// or `import "lib" { .. }`.
+    Unsupported {
+        construct: String,
+        why: &'static str,
+        at: usize,
+    },
 }
 
 /// A statement of a function body, as written.
@@ -506,6 +513,23 @@ fn decl(p: P<'_>) -> Decl {
                     text_of,
                 );
             Decl::ChanPriority { list, at }
+        }
+        Rule::dynamic_decl => {
+            let name = p.into_inner().nth(1).map_or("", |q| q.as_str());
+            Decl::Unsupported {
+                construct: format!("a dynamic template (`dynamic {name}`)"),
+                why: "clocksmith's networks have a fixed set of processes; \
+                      `spawn` and `exit` have no counterpart",
+                at,
+            }
+        }
+        Rule::import_decl => {
+            let lib = p.into_inner().nth(1).map_or("", |q| q.as_str());
+            Decl::Unsupported {
+                construct: format!("external functions: `import {lib}`"),
+                why: "clocksmith evaluates only functions written in the model",
+                at,
+            }
         }
         Rule::function => {
             let mut it = p.into_inner();

@@ -140,6 +140,7 @@ impl<'d, 'i> Importer<'d, 'i> {
 
     /// Parses `t` and expands the typedefs its quantifiers range over.
     pub(super) fn parse_expanded(&self, label: Label<'_>, t: &Text) -> Result<ast::Expr> {
+        reject_foreign_tokens(label, t)?;
         let mut e = syntax::parse_expr(&fields_as_indices(&t.text))
             .map_err(|e| label.syntax_error(t.at, &e))?;
         self.expand_types(&mut e)
@@ -389,6 +390,7 @@ impl<'d, 'i> Importer<'d, 'i> {
                 });
             }
         }
+        reject_foreign_tokens(label, t)?;
         let mut stmts = syntax::parse_stmts(&fields_as_indices(&t.text))
             .map_err(|e| label.syntax_error(t.at, &e))?;
         let [s] = stmts.as_mut_slice() else {
@@ -587,8 +589,16 @@ impl<'d, 'i> Importer<'d, 'i> {
         lines: &mut HashMap<String, usize>,
     ) -> Result<Vec<Action>> {
         let mut out = Vec::new();
+        // Named first: a network with dynamic processes or external code
+        // cannot be read whatever else its declarations hold.
+        for d in decls {
+            if let Decl::Unsupported { construct, why, at } = d {
+                return Err(label.unsupported(*at, construct, why));
+            }
+        }
         for d in decls {
             match d {
+                Decl::Unsupported { .. } => {}
                 Decl::ChanPriority { list, at } => {
                     if self.scopes.frames.len() > 1 {
                         return Err(label.unsupported(
@@ -726,6 +736,7 @@ impl<'d, 'i> Importer<'d, 'i> {
                             },
                         ));
                     }
+                    self.scopes.insert_table(&name, values.clone());
                     Action::Table(name.clone(), values)
                 }
                 (Scalar::Bool, None) => {
@@ -796,12 +807,12 @@ impl<'d, 'i> Importer<'d, 'i> {
                 (Scalar::Void, _) => return Err(label.syntax(d.at, "a variable cannot be `void`")),
             }
         };
-        let no_value = matches!(
-            action,
-            Action::Clock(_) | Action::Channel(..) | Action::ChannelArray(..)
-        );
-        if no_value && d.init.is_some() {
-            return Err(label.syntax(d.at, "clocks and channels have no initialiser"));
+        match (&action, &d.init) {
+            (Action::Clock(_), Some(init)) => self.clock_initialiser(label, d.at, init)?,
+            (Action::Channel(..) | Action::ChannelArray(..), Some(_)) => {
+                return Err(label.syntax(d.at, "channels have no initialiser"));
+            }
+            _ => {}
         }
         self.scopes.insert(&name, Entry::Name);
         Ok(Some(action))
@@ -809,21 +820,59 @@ impl<'d, 'i> Importer<'d, 'i> {
 
     /// An array's size: a constant expression, or a typedef of a bounded
     /// integer whose lower bound is 0 (`bool picked[id_t]`), whose values
-    /// are then the indices: `hi + 1` elements.
+    /// are then the indices: `hi + 1` elements. An array sized by a type
+    /// starting elsewhere is flattened (see `shape`), which reads its
+    /// indices from its lower bound.
     pub(super) fn dim(&self, label: Label<'_>, t: &Text) -> Result<ast::Expr> {
+        Ok(self.dim_bounds(label, t)?.1)
+    }
+
+    /// An array's first index and length: `0` and the size for a size
+    /// written as a number, the type's bounds for a size written as a
+    /// bounded integer type (UPPAAL indexes such an array by the type's
+    /// values).
+    pub(super) fn dim_bounds(&self, label: Label<'_>, t: &Text) -> Result<(ast::Expr, ast::Expr)> {
+        use ast::{BinOp, Expr};
         let name = t.text.trim();
-        let Some(Entry::Type(s)) = self.scopes.get(name) else {
-            return self.expr(label, t);
-        };
-        match s {
-            Scalar::Int(lo, hi) if self.eval(lo) == Some(0) => {
-                Ok(hi.clone().binary(ast::BinOp::Add, ast::Expr::Int(1)))
+        match self.scopes.get(name) {
+            Some(Entry::Type(Scalar::Int(lo, hi))) => {
+                let len = hi.clone().binary(BinOp::Sub, lo.clone());
+                Ok((lo.clone(), len.binary(BinOp::Add, Expr::Int(1))))
             }
-            _ => Err(label.unsupported(
+            Some(Entry::Type(_)) => Err(label.unsupported(
                 t.at + (t.text.len() - t.text.trim_start().len()),
-                &format!("an array sized by a type whose lower bound is not 0 (`[{name}]`)"),
-                "clocksmith's arrays are indexed from 0: size the array by a number, \
-                 or by a typedef `int[0, hi]`",
+                &format!("an array sized by a type other than a bounded integer (`[{name}]`)"),
+                "size the array by a number or by a typedef `int[lo, hi]`",
+            )),
+            _ => Ok((Expr::Int(0), self.expr(label, t)?)),
+        }
+    }
+
+    /// Whether the array size `t` is a bounded integer type whose lower
+    /// bound is not 0: such an array is flattened, its indices shifted.
+    pub(super) fn sized_by_offset_type(&self, t: &Text) -> bool {
+        match self.scopes.get(t.text.trim()) {
+            Some(Entry::Type(Scalar::Int(lo, _))) => self.eval(lo) != Some(0),
+            _ => false,
+        }
+    }
+
+    /// Checks the initialiser of a clock: UPPAAL's clocks start at 0, and
+    /// `clock x = 0;` says so; any other value is not supported.
+    pub(super) fn clock_initialiser(&self, label: Label<'_>, at: usize, init: &Init) -> Result<()> {
+        let zero = match init {
+            Init::Expr(t) if foreign_token(&t.text).is_none() => {
+                let e = self.expr(label, t)?;
+                self.eval(&e) == Some(0)
+            }
+            _ => false,
+        };
+        match zero {
+            true => Ok(()),
+            false => Err(label.unsupported(
+                at,
+                "a clock initial value other than 0",
+                "clocksmith's clocks all start at 0",
             )),
         }
     }
@@ -853,6 +902,13 @@ impl<'d, 'i> Importer<'d, 'i> {
             E::Int(v) => *v,
             E::Bool(b) => *b as i64,
             E::Name(p) if p.process.is_none() => self.scopes.consts(&p.name)?,
+            E::Index(t, i) => match &**t {
+                E::Name(p) if p.process.is_none() => {
+                    let values = self.scopes.table(&p.name)?;
+                    *values.get(usize::try_from(self.eval(i)?).ok()?)?
+                }
+                _ => return None,
+            },
             E::Unary(ast::UnOp::Neg, a) => self.eval(a)?.checked_neg()?,
             E::Unary(ast::UnOp::Not, a) => (self.eval(a)? == 0) as i64,
             E::Binary(op, a, b) => {
@@ -1749,4 +1805,65 @@ fn returns_anywhere(body: &[CStmt]) -> bool {
         }
         _ => false,
     })
+}
+
+/// The first token of UPPAAL's language that clocksmith's expressions do
+/// not have, outside comments: a non-integer literal (`0.02`) or the power
+/// operator `**`; its offset in `text` and what it is.
+pub(super) fn foreign_token(text: &str) -> Option<(usize, String, &'static str)> {
+    let code = without_comments(text);
+    let bytes = code.as_bytes();
+    let is_word = |c: u8| c.is_ascii_alphanumeric() || c == b'_';
+    let mut i = 0;
+    while i < bytes.len() {
+        let c = bytes[i];
+        if c == b'*' && bytes.get(i + 1) == Some(&b'*') {
+            return Some((
+                i,
+                "the power operator `**`".to_string(),
+                "clocksmith's expressions have no exponentiation; write the product out \
+                 or use the constant's value",
+            ));
+        }
+        let starts_number = c.is_ascii_digit() && (i == 0 || !is_word(bytes[i - 1]));
+        if starts_number {
+            let digits = bytes[i..].iter().take_while(|b| b.is_ascii_digit()).count();
+            let end = i + digits;
+            let fraction = bytes.get(end) == Some(&b'.')
+                && bytes.get(end + 1).is_some_and(|b| b.is_ascii_digit());
+            let exponent = matches!(bytes.get(end), Some(b'e' | b'E'))
+                && bytes
+                    .get(end + 1)
+                    .is_some_and(|b| b.is_ascii_digit() || *b == b'-');
+            if fraction || exponent {
+                let mut len = digits;
+                let mut sign_allowed = false;
+                while let Some(&b) = bytes.get(i + len) {
+                    let sign = sign_allowed && matches!(b, b'-' | b'+');
+                    if !(b.is_ascii_digit() || matches!(b, b'.' | b'e' | b'E') || sign) {
+                        break;
+                    }
+                    sign_allowed = matches!(b, b'e' | b'E');
+                    len += 1;
+                }
+                return Some((
+                    i,
+                    format!("a non-integer constant (`{}`)", &code[i..i + len]),
+                    "clocksmith's variables and clocks take integer values only",
+                ));
+            }
+            i = end;
+            continue;
+        }
+        i += 1;
+    }
+    None
+}
+
+/// An error for the first token of `t` that [`foreign_token`] finds.
+fn reject_foreign_tokens(label: Label<'_>, t: &Text) -> Result<()> {
+    match foreign_token(&t.text) {
+        Some((at, construct, why)) => Err(label.unsupported(t.at + at, &construct, why)),
+        None => Ok(()),
+    }
 }

@@ -89,19 +89,36 @@ enum Entry {
 #[derive(Clone, Debug, Default)]
 struct Scopes {
     frames: Vec<HashMap<String, Entry>>,
+    /// The values of the constant integer tables declared in each frame,
+    /// by model name, read by constant expressions (`WCET[1] * f / 100`).
+    tables: Vec<HashMap<String, Vec<i64>>>,
 }
 
 impl Scopes {
     fn new() -> Self {
         Scopes {
             frames: vec![HashMap::new()],
+            tables: vec![HashMap::new()],
         }
     }
     fn push(&mut self) {
         self.frames.push(HashMap::new());
+        self.tables.push(HashMap::new());
     }
     fn pop(&mut self) {
         self.frames.pop();
+        self.tables.pop();
+    }
+    fn insert_table(&mut self, name: &str, values: Vec<i64>) {
+        if let Some(f) = self.tables.last_mut() {
+            f.insert(name.to_string(), values);
+        }
+    }
+    /// The values of the constant table `name`, if a table of that name is
+    /// the innermost declaration of it.
+    fn table(&self, name: &str) -> Option<&[i64]> {
+        let depth = self.frames.iter().rposition(|f| f.contains_key(name))?;
+        self.tables.get(depth)?.get(name).map(Vec::as_slice)
     }
     fn insert(&mut self, name: &str, e: Entry) {
         if let Some(f) = self.frames.last_mut() {

@@ -39,8 +39,10 @@ const MAX_ELEMENTS: i64 = 1 << 16;
 pub(crate) enum Shape {
     /// A scalar type.
     Leaf(Scalar),
-    /// An array of a length known to the importer.
-    Array(i64, Box<Shape>),
+    /// An array of a length known to the importer, indexed from its
+    /// lower bound (0, or the first value of the type that sizes it:
+    /// `int a[T]` with `typedef int[1,5] T` is indexed by 1..5).
+    Array(i64, i64, Box<Shape>),
     /// A struct: its fields in order.
     Struct(Vec<(String, Shape)>),
 }
@@ -80,7 +82,7 @@ impl Shape {
                 dims: Vec::new(),
                 scalar: s.clone(),
             }],
-            Shape::Array(n, inner) => inner
+            Shape::Array(n, _, inner) => inner
                 .leaves()
                 .into_iter()
                 .map(|mut l| {
@@ -103,7 +105,7 @@ impl Shape {
     fn leaf_count(&self) -> usize {
         match self {
             Shape::Leaf(_) => 1,
-            Shape::Array(_, inner) => inner.leaf_count(),
+            Shape::Array(_, _, inner) => inner.leaf_count(),
             Shape::Struct(fields) => fields.iter().map(|(_, s)| s.leaf_count()).sum(),
         }
     }
@@ -111,7 +113,7 @@ impl Shape {
     fn elements(&self) -> i64 {
         match self {
             Shape::Leaf(_) => 1,
-            Shape::Array(n, inner) => n.saturating_mul(inner.elements()),
+            Shape::Array(n, _, inner) => n.saturating_mul(inner.elements()),
             Shape::Struct(fields) => fields
                 .iter()
                 .fold(0i64, |acc, (_, s)| acc.saturating_add(s.elements())),
@@ -129,7 +131,9 @@ impl Shape {
                     | (Scalar::Bool, Scalar::Bool)
                     | (Scalar::Clock, Scalar::Clock)
             ),
-            (Shape::Array(n, a), Shape::Array(m, b)) => n == m && a.same_layout(b),
+            (Shape::Array(n, lo, a), Shape::Array(m, lo2, b)) => {
+                n == m && lo == lo2 && a.same_layout(b)
+            }
             (Shape::Struct(a), Shape::Struct(b)) => {
                 a.len() == b.len()
                     && a.iter()
@@ -232,7 +236,7 @@ impl<'d, 'i> Importer<'d, 'i> {
             Base::Clock => !dims.is_empty(),
             _ => false,
         };
-        layout || dims.len() > 1
+        layout || dims.len() > 1 || dims.iter().any(|d| self.sized_by_offset_type(d))
     }
 
     /// The shape of `ty` with the array dimensions `dims` (outermost first).
@@ -257,11 +261,14 @@ impl<'d, 'i> Importer<'d, 'i> {
             _ => Shape::Leaf(self.scalar(label, ty)?),
         };
         for d in dims.iter().rev() {
-            let len = self.dim(label, d)?;
+            let (lo, len) = self.dim_bounds(label, d)?;
             let Some(n) = self.eval(&len).filter(|n| *n >= 0) else {
                 return Err(self.not_constant(label, d));
             };
-            shape = Shape::Array(n, Box::new(shape));
+            let Some(lo) = self.eval(&lo) else {
+                return Err(self.not_constant(label, d));
+            };
+            shape = Shape::Array(n, lo, Box::new(shape));
         }
         Ok(shape)
     }
@@ -296,7 +303,8 @@ impl<'d, 'i> Importer<'d, 'i> {
             let len = ast::Expr::Int(leaf.elements());
             let mut entry = Entry::Name;
             match (&leaf.scalar, constant) {
-                (Scalar::Int(..), true) => {
+                (Scalar::Int(..) | Scalar::Bool, true) => {
+                    let boolean = matches!(leaf.scalar, Scalar::Bool);
                     let mut table = Vec::new();
                     for v in &vals {
                         let Some(t) = v else {
@@ -304,23 +312,31 @@ impl<'d, 'i> Importer<'d, 'i> {
                         };
                         let e = self.expr(label, t)?;
                         match self.eval(&e) {
+                            Some(k) if boolean => table.push((k != 0) as i64),
                             Some(k) => table.push(k),
                             None => return Err(self.not_constant(label, t)),
                         }
                     }
+                    // A constant boolean is replaced by its value where it
+                    // is used; a table of booleans holds 0 and 1, which
+                    // convert to booleans as in C where they are read.
                     match (array, table.first()) {
+                        (false, Some(&k)) if boolean => entry = Entry::BoolConst(k != 0),
                         (false, Some(&k)) => {
                             entry = Entry::Const(k);
                             out.push(Action::Constant(name.clone(), ast::Expr::Int(k)));
                         }
-                        _ => out.push(Action::Table(name.clone(), table)),
+                        _ => {
+                            self.scopes.insert_table(&name, table.clone());
+                            out.push(Action::Table(name.clone(), table));
+                        }
                     }
                 }
                 (_, true) => {
                     return Err(label.unsupported(
                         d.at,
-                        "`const` structs and arrays with fields other than `int`",
-                        "clocksmith's constant tables hold integers",
+                        "`const` structs and arrays of clocks or channels",
+                        "constants are integers and booleans",
                     ))
                 }
                 (Scalar::Int(lo, hi), false) => {
@@ -354,22 +370,21 @@ impl<'d, 'i> Importer<'d, 'i> {
                         false => Action::Bool(name.clone(), init.first().copied().unwrap_or(false)),
                     });
                 }
-                (Scalar::Clock | Scalar::Chan(_), false) if vals.iter().any(Option::is_some) => {
-                    return Err(label.syntax(d.at, "clocks and channels have no initialiser"))
+                (Scalar::Clock, false) if vals.iter().any(Option::is_some) => {
+                    for v in vals.iter().flatten() {
+                        self.clock_initialiser(label, d.at, &Init::Expr(v.clone()))?;
+                    }
+                    if array {
+                        out.extend(self.clock_array(&name, leaf.elements(), line, lines));
+                    } else {
+                        out.push(Action::Clock(name.clone()));
+                    }
+                }
+                (Scalar::Chan(_), false) if vals.iter().any(Option::is_some) => {
+                    return Err(label.syntax(d.at, "channels have no initialiser"))
                 }
                 (Scalar::Clock, false) if array => {
-                    // `x[]`, read where the index is computed, so that an
-                    // index out of range faults (see `clock_cases`).
-                    let zeros = format!("{name}[]");
-                    self.scopes.insert(&zeros, Entry::Name);
-                    lines.insert(zeros.clone(), line);
-                    out.push(Action::Table(zeros, vec![0; leaf.elements() as usize]));
-                    for k in 0..leaf.elements() {
-                        let element = format!("{name}[{k}]");
-                        self.scopes.insert(&element, Entry::Name);
-                        lines.insert(element.clone(), line);
-                        out.push(Action::Clock(element));
-                    }
+                    out.extend(self.clock_array(&name, leaf.elements(), line, lines));
                 }
                 (Scalar::Clock, false) => out.push(Action::Clock(name.clone())),
                 (Scalar::Chan(k), false) => out.push(match array {
@@ -384,6 +399,29 @@ impl<'d, 'i> Importer<'d, 'i> {
         self.scopes.insert(&d.name, Entry::Compound(shape));
         lines.insert(d.name.clone(), line);
         Ok(out)
+    }
+
+    /// The clocks `name[0]`, `name[1]`, … of a clock array of `count`
+    /// elements, and its table of zeros `name[]`, read where the index is
+    /// computed so that an index out of range faults (see `clock_cases`).
+    fn clock_array(
+        &mut self,
+        name: &str,
+        count: i64,
+        line: usize,
+        lines: &mut HashMap<String, usize>,
+    ) -> Vec<Action> {
+        let zeros = format!("{name}[]");
+        self.scopes.insert(&zeros, Entry::Name);
+        lines.insert(zeros.clone(), line);
+        let mut out = vec![Action::Table(zeros, vec![0; count as usize])];
+        for k in 0..count {
+            let element = format!("{name}[{k}]");
+            self.scopes.insert(&element, Entry::Name);
+            lines.insert(element.clone(), line);
+            out.push(Action::Clock(element));
+        }
+        out
     }
 
     /// Declares the function-local array or struct `d`: one local per
@@ -497,17 +535,26 @@ impl<'d, 'i> Importer<'d, 'i> {
                 )
             }
             (_, Some(Init::Expr(t))) => {
-                return Err(label.syntax(
-                    t.at,
-                    "an array or a struct is initialised with a list `{ .. }`",
-                ))
+                let source = t.text.trim();
+                match self.scopes.get(source) {
+                    Some(Entry::Compound(s)) if s.same_layout(shape) => {
+                        element_texts(s, source, t.at, out);
+                    }
+                    _ => {
+                        return Err(label.syntax(
+                            t.at,
+                            "an array or a struct is initialised with a list `{ .. }` \
+                             or a constant of the same type",
+                        ))
+                    }
+                }
             }
-            (Shape::Array(n, inner), None) => {
+            (Shape::Array(n, _, inner), None) => {
                 for _ in 0..*n {
                     self.initial_values(label, inner, None, out)?;
                 }
             }
-            (Shape::Array(n, inner), Some(Init::List(items, at))) => {
+            (Shape::Array(n, _, inner), Some(Init::List(items, at))) => {
                 count(items, *n as usize, *at, "this array")?;
                 for item in items {
                     self.initial_values(label, inner, Some(item), out)?;
@@ -865,8 +912,9 @@ impl<'d, 'i> Importer<'d, 'i> {
                         }
                     }
                 }
-                (Shape::Array(n, inner), None) => {
-                    access.indices.push((self.flatten(label, t, step)?, n));
+                (Shape::Array(n, lo, inner), None) => {
+                    let index = self.flatten(label, t, step)?;
+                    access.indices.push((from_zero(index, lo), n));
                     *inner
                 }
                 (_, Some(f)) => return Err(self.not_a_struct(label, t, f, Some(head))),
@@ -902,7 +950,13 @@ impl<'d, 'i> Importer<'d, 'i> {
             Ok(())
         };
         if let Some(a) = self.access(label, t, &e)? {
-            if !matches!(a.rest, Shape::Leaf(_)) {
+            // A clock element indexed by a parameter of the process
+            // (`Template(x[id])` in `P(const id_t id) = ..`) stays as
+            // written: each comparison and assignment of the reference is
+            // split over the array's elements.
+            let clock_by_parameter = matches!(a.rest, Shape::Leaf(Scalar::Clock))
+                && a.indices.iter().any(|(i, _)| self.eval(i).is_none());
+            if !matches!(a.rest, Shape::Leaf(_)) || clock_by_parameter {
                 constant(&mut a.indices.iter().map(|(i, _)| i))?;
                 return Ok(e);
             }
@@ -1040,6 +1094,40 @@ impl<'d, 'i> Importer<'d, 'i> {
 
     fn at_name(&self, t: &Text, name: &str) -> usize {
         t.at + find_word(&t.text, name).unwrap_or(0)
+    }
+}
+
+/// Appends to `out` (one list per leaf of `shape`) the text of each
+/// element of the variable `path` of that shape, in row-major order:
+/// `ring[0][0]`, `ring[0][1]`, …, indexed as written in UPPAAL.
+fn element_texts(shape: &Shape, path: &str, at: usize, out: &mut [Vec<Option<Text>>]) {
+    match shape {
+        Shape::Leaf(_) => out[0].push(Some(Text {
+            text: path.to_string(),
+            at,
+        })),
+        Shape::Array(n, lo, inner) => {
+            for k in 0..*n {
+                element_texts(inner, &format!("{path}[{}]", k + lo), at, out);
+            }
+        }
+        Shape::Struct(fields) => {
+            let mut first = 0;
+            for (f, s) in fields {
+                let n = s.leaf_count();
+                element_texts(s, &format!("{path}.{f}"), at, &mut out[first..first + n]);
+                first += n;
+            }
+        }
+    }
+}
+
+/// The index `index` into an array indexed from `lo`, counted from 0.
+fn from_zero(index: ast::Expr, lo: i64) -> ast::Expr {
+    match (lo, &index) {
+        (0, _) => index,
+        (_, ast::Expr::Int(k)) => ast::Expr::Int(k.saturating_sub(lo)),
+        _ => index.binary(ast::BinOp::Sub, ast::Expr::Int(lo)),
     }
 }
 

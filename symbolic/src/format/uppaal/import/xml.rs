@@ -180,7 +180,13 @@ fn emit(b: &mut NetworkBuilder, d: &TemplateDef, name: &str, consts: &[(String, 
         t.param(p, lo.clone(), hi.clone());
     }
     for (c, v) in consts {
-        t.constant(c, v.clone());
+        // `P(const id_t id) = T(id)`: the template's `id` is the
+        // parameter of the same name.
+        let same_parameter = matches!(v, ast::Expr::Name(p) if p.process.is_none() && p.name == *c)
+            && d.params.iter().any(|(p, _, _)| p == c);
+        if !same_parameter {
+            t.constant(c, v.clone());
+        }
     }
     apply_actions!(t, &d.actions);
     for (lname, kind, inv, stopped) in &d.locations {
@@ -264,6 +270,12 @@ impl<'d, 'i> Importer<'d, 'i> {
                 }
                 match self.param_type(label, &param)? {
                     Scalar::Int(lo, hi) => def.params.push((param.name.clone(), lo, hi)),
+                    // A boolean parameter is the integer 0 or 1, which
+                    // converts back as in C where it is read.
+                    Scalar::Bool => {
+                        let (lo, hi) = (ast::Expr::Int(0), ast::Expr::Int(1));
+                        def.params.push((param.name.clone(), lo, hi))
+                    }
                     _ => {
                         return Err(label.unsupported(
                             param.at,
@@ -778,6 +790,14 @@ impl<'d, 'i> Importer<'d, 'i> {
                     .to_string(),
                 );
             }
+        }
+        if let Some((_, construct, why)) = super::lower::foreign_token(label.text) {
+            let error = ImportError::Unsupported {
+                line,
+                construct,
+                why: why.into(),
+            };
+            return Some(error.to_string());
         }
         if syntax::is_value_query(label.text) {
             return self.value_query_problem(net, label, line, expanded);
