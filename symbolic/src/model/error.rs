@@ -249,3 +249,32 @@ pub enum ModelError {
         parameters: String,
     },
 }
+
+impl ModelError {
+    /// The declaration the error is about (its `at`), where it names one.
+    pub(crate) fn at(&self) -> Option<&str> {
+        use ModelError as M;
+        Some(match self {
+            M::Syntax { at, .. }
+            | M::UnknownName { at, .. }
+            | M::DuplicateName { at, .. }
+            | M::TypeMismatch { at, .. }
+            | M::ClockAsInteger { at, .. }
+            | M::ClockInValue { at, .. }
+            | M::DiagonalConstraint { at, .. }
+            | M::BadClockConstraint { at, .. }
+            | M::InitOutOfRange { at, .. }
+            | M::EmptyRange { at, .. }
+            | M::NotAChannel { at, .. }
+            | M::WrongArity { at, .. }
+            | M::SideEffect { at, .. }
+            | M::NotAssignable { at, .. }
+            | M::NotConstant { at, .. }
+            | M::ConstantEvaluation { at, .. }
+            | M::CallBeforeDeclaration { at, .. }
+            | M::BadReturn { at, .. }
+            | M::UnboundedClockBound { at, .. } => at,
+            _ => return None,
+        })
+    }
+}

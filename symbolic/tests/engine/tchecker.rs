@@ -394,7 +394,8 @@ fn unsupported_constructs_name_their_line() {
             15,
             "guard on an edge of a weak",
         ),
-        ("edge:P:l0:l1:a{do: local v[2]}\n", 14, "local arrays"),
+        ("edge:P:l0:l1:a{do: local v[i]}\n", 14, "local array `v` of size `i`"),
+        ("edge:P:l0:l1:a{do: local v[0]}\n", 14, "local array `v` of 0 elements"),
     ] {
         let e = import_error(&format!("{HEADER}{tail}"));
         match &e {
@@ -714,4 +715,116 @@ fn sync_vectors_of_three_move_all_at_once() {
     let net = imported(&rendezvous_text("n == 5"));
     let n = expect(&net, &[("E<> P.p1", false), ("E<> R.r1", true)]);
     assert_eq!(n, BigUint::from(2u32));
+}
+
+/// A network with the global array `a` of 3 elements (0..=5, all 0) and the
+/// edge `l0 -> l1` doing `update`.
+fn local_array_net(update: &str) -> String {
+    format!(
+        "system:locals\nevent:e\nint:3:0:5:0:a\nint:1:0:5:0:k\nprocess:P\n\
+         location:P:l0{{initial:}}\nlocation:P:l1\nedge:P:l0:l1:e{{do: {update}}}\n"
+    )
+}
+
+#[test]
+fn local_arrays_hold_values_within_an_update() {
+    // Fill a local array with 1, 2, 3 and copy it reversed into `a`.
+    let update = "local i = 0; local tmp[3]; \
+                  while (i < 3) do tmp[i] = i + 1; i = i + 1 end; \
+                  i = 0; while (i < 3) do a[i] = tmp[2 - i]; i = i + 1 end; \
+                  k = tmp[0] + tmp[2]";
+    let net = imported(&local_array_net(update));
+    let n = expect(
+        &net,
+        &[
+            ("E<> (P.l1 and a[0] == 3 and a[1] == 2 and a[2] == 1 and k == 4)", true),
+            ("A[] (P.l1 imply a[0] == 3 and a[2] == 1)", true),
+        ],
+    );
+    assert_eq!(n, BigUint::from(2u32));
+    // The exporter writes the elements as plain locals.
+    assert_eq!(round_trip(&net), Ok(true));
+    // Each edge starts with its local array at 0, and locals of a loop's
+    // body are local to it.
+    let update = "local tmp[2]; tmp[1] = tmp[1] + 1; a[0] = tmp[1]; \
+                  while (k < 2) do local u[2]; u[k] = u[k] + k + 1; a[k + 1] = u[k]; k = k + 1 end";
+    let net = imported(&local_array_net(update));
+    expect(
+        &net,
+        &[("E<> (P.l1 and a[0] == 1 and a[1] == 1 and a[2] == 2)", true)],
+    );
+}
+
+#[test]
+fn a_local_array_index_out_of_range_is_a_model_error() {
+    for update in [
+        "local tmp[2]; k = tmp[k + 2]",
+        "local tmp[2]; tmp[k - 1] = 1",
+    ] {
+        let net = imported(&local_array_net(update));
+        let q = "E<> P.l1";
+        assert!(
+            matches!(ExplicitChecker::new(&net).unwrap().check(q), Err(CheckError::Fault(_))),
+            "{update}"
+        );
+        assert!(
+            matches!(SymbolicChecker::new(&net).unwrap().check(q), Err(CheckError::Fault(_))),
+            "{update}"
+        );
+    }
+}
+
+#[test]
+fn misused_locals_are_errors_with_their_line() {
+    for (update, part) in [
+        ("local tmp[2]; k = tmp", "the local array `tmp` of 2 integers without an index"),
+        ("local tmp[2]; tmp = 1", "the local array `tmp` of 2 integers without an index"),
+        ("local i; k = i[0]", "the scalar local `i` indexed"),
+        ("local i; local i", "`i` is declared twice"),
+        ("local tmp[2]; local tmp[3]", "`tmp` is declared twice"),
+        // TChecker: "local variable already exists as a global one".
+        ("local a[3]", "`a` is declared twice"),
+        ("local tmp[2]; tmp[2] = 1", "index 2 is out of bounds 0..2 of the local array `tmp`"),
+        ("local tmp[2]; k = tmp[5]", "index 5 is out of bounds 0..2 of the local array `tmp`"),
+    ] {
+        let e = import_error(&format!("\n{}", local_array_net(update)));
+        assert!(e.to_string().contains(part), "{update}: {e}");
+        assert!(e.to_string().contains("`do:` attribute"), "{update}: {e}");
+        assert_eq!(line_of(&e), 9, "{update}: {e}");
+    }
+}
+
+#[test]
+fn a_whole_array_as_a_condition_is_named_as_such() {
+    // TChecker: "expression is not bool valued".
+    for attr in ["provided: a", "provided: ! a"] {
+        let text = format!(
+            "system:s\nevent:e\nint:3:0:5:0:a\nprocess:P\nlocation:P:l0{{initial:}}\n\
+             edge:P:l0:l0:e{{{attr}}}\n"
+        );
+        let e = import_error(&text);
+        let message = e.to_string();
+        assert!(
+            message.contains("`provided:` attribute")
+                && message.contains("the array `a` of 3 integers without an index"),
+            "{attr}: {message}"
+        );
+        assert_eq!(line_of(&e), 6, "{attr}: {message}");
+    }
+}
+
+#[test]
+fn errors_found_when_the_network_is_built_name_their_line() {
+    // A clock compared with a bound beyond 2^31, on the second edge.
+    let text = "system:s\nevent:e\nclock:1:x\nprocess:P\nlocation:P:l0{initial:}\n\
+                edge:P:l0:l0:e{provided: x <= 1}\n\n\
+                edge:P:l0:l0:e{provided: x <= 4000000000}\n";
+    let e = import_error(text);
+    assert!(e.to_string().contains("2^31"), "{e}");
+    assert_eq!(line_of(&e), 8, "{e}");
+    // The same on an invariant.
+    let text = "system:s\nevent:e\nclock:1:x\nprocess:P\n\
+                location:P:l0{initial: : invariant: x <= 4000000000}\n";
+    let e = import_error(text);
+    assert_eq!(line_of(&e), 5, "{e}");
 }

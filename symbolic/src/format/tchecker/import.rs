@@ -155,6 +155,11 @@ struct Reader {
     events: BTreeSet<String>,
     processes: Vec<ProcessDecl>,
     syncs: Vec<SyncDecl>,
+    /// The line of each variable and clock declaration.
+    decl_lines: HashMap<String, usize>,
+    /// The tables of zeros of local arrays (see [`LocalArray`]): name and
+    /// length.
+    local_tables: BTreeMap<String, i64>,
 }
 
 impl Reader {
@@ -288,6 +293,7 @@ impl Reader {
         if self.names.insert(name.clone(), kind).is_some() {
             return Err(model_error(line, duplicate(&name)));
         }
+        self.decl_lines.insert(name, line);
         Ok(())
     }
 
@@ -318,7 +324,7 @@ impl Reader {
             match attr.as_rule() {
                 Rule::invariant_attr => {
                     if let Some(e) = attr.into_inner().next() {
-                        loc.invariant = Some(self.condition(e, &[])?);
+                        loc.invariant = Some(within("invariant", self.condition(e, &[]))?);
                     }
                 }
                 Rule::flag_attr => {
@@ -382,12 +388,12 @@ impl Reader {
             match attr.as_rule() {
                 Rule::provided_attr => {
                     if let Some(e) = attr.into_inner().next() {
-                        edge.guard = Some(self.condition(e, &[])?);
+                        edge.guard = Some(within("provided", self.condition(e, &[]))?);
                     }
                 }
                 Rule::do_attr => {
                     if let Some(s) = attr.into_inner().next() {
-                        edge.update = self.statements(s, &mut Vec::new())?;
+                        edge.update = within("do", self.statements(s, &mut Vec::new()))?;
                     }
                 }
                 Rule::other_attr
@@ -462,8 +468,12 @@ impl Reader {
             self.builder.channel(&name, channel.kind);
             channel_names.push(name);
         }
+        for (zeros, &len) in &self.local_tables {
+            self.builder.table(zeros, vec![0; len as usize]);
+        }
         let mut queries = Vec::new();
         let mut labels: BTreeMap<String, (usize, Vec<String>)> = BTreeMap::new();
+        let mut edge_lines = vec![Vec::new(); self.processes.len()];
         for (pi, p) in self.processes.iter().enumerate() {
             let a = self.builder.automaton(&p.name);
             // Several initial locations give several initial states.
@@ -502,6 +512,7 @@ impl Reader {
                     .filter_map(|(k, c)| c.direction(pi, &e.event).map(|d| (k, d)))
                     .collect();
                 let mut add = |sync: Option<(usize, Direction)>| {
+                    edge_lines[pi].push(e.line);
                     let spec = a.edge(&e.source, &e.target);
                     if let Some(g) = &e.guard {
                         spec.guard(g.clone());
@@ -527,14 +538,55 @@ impl Reader {
             ));
         }
         let network = self.builder.build().map_err(|error| {
-            let line = self
-                .processes
-                .iter()
-                .find(|p| error.to_string().contains(&format!("template {}", p.name)))
-                .map_or(1, |p| p.line);
+            let line = self.line_of_error(&error, &edge_lines);
             model_error(line, error)
         })?;
         Ok(Model { network, queries })
+    }
+
+    /// The line of the declaration a builder error is about, from its
+    /// `at`: "process P, edge 3 (l0 -> l1)", "process P, invariant of
+    /// location `l`", "global declaration of `x`", "template P, …".
+    /// `edge_lines[p][k]` is the line of process `p`'s `k`-th built edge.
+    fn line_of_error(&self, error: &ModelError, edge_lines: &[Vec<usize>]) -> usize {
+        let first = self.processes.first().map_or(1, |p| p.line);
+        let quoted = |s: &str| s.split('`').nth(1).map(str::to_string);
+        if let ModelError::NoInitialLocation { template }
+        | ModelError::TwoInitialLocations { template, .. } = error
+        {
+            return self.process_index(template).map_or(first, |p| self.processes[p].line);
+        }
+        let Some(at) = error.at() else {
+            return first;
+        };
+        if let Some(rest) = at.strip_prefix("global declaration") {
+            return quoted(rest)
+                .and_then(|n| self.decl_lines.get(&n).copied())
+                .unwrap_or(first);
+        }
+        let Some(rest) = at
+            .strip_prefix("process ")
+            .or_else(|| at.strip_prefix("template "))
+        else {
+            return first;
+        };
+        let (name, rest) = rest.split_once(", ").unwrap_or((rest, ""));
+        let Some(pi) = self.process_index(name) else {
+            return first;
+        };
+        let process = &self.processes[pi];
+        if let Some(r) = rest.strip_prefix("edge ") {
+            let k: Option<usize> = r.split(' ').next().and_then(|k| k.parse().ok());
+            return k
+                .and_then(|k| edge_lines[pi].get(k).copied())
+                .unwrap_or(process.line);
+        }
+        if rest.starts_with("invariant of") {
+            return quoted(rest)
+                .and_then(|n| process.locations.iter().find(|l| l.name == n))
+                .map_or(process.line, |l| l.line);
+        }
+        process.line
     }
 
     /// Checks each sync vector and says how it becomes a channel.
@@ -676,20 +728,20 @@ impl Reader {
     // ---------------------------------------------- expressions and statements
 
     /// An expression used as a condition (guard, invariant, `if`).
-    fn condition(&self, pair: Pair<Rule>, locals: &[String]) -> Result<ast::Expr, ImportError> {
+    fn condition(&self, pair: Pair<Rule>, locals: &[Local]) -> Result<ast::Expr, ImportError> {
         let line = line_of(&pair);
         let text = pair.as_str().to_string();
         self.expr(pair, locals)?.into_bool(line, &text)
     }
 
     /// An expression used as an integer term.
-    fn term(&self, pair: Pair<Rule>, locals: &[String]) -> Result<ast::Expr, ImportError> {
+    fn term(&self, pair: Pair<Rule>, locals: &[Local]) -> Result<ast::Expr, ImportError> {
         let line = line_of(&pair);
         let text = pair.as_str().to_string();
         self.expr(pair, locals)?.into_int(line, &text)
     }
 
-    fn expr(&self, pair: Pair<Rule>, locals: &[String]) -> Result<Typed, ImportError> {
+    fn expr(&self, pair: Pair<Rule>, locals: &[Local]) -> Result<Typed, ImportError> {
         let items: Vec<Pair<Rule>> = pair.into_inner().collect();
         let mut parser = ExprParser {
             reader: self,
@@ -700,7 +752,7 @@ impl Reader {
         parser.binary(0)
     }
 
-    fn primary(&self, pair: Pair<Rule>, locals: &[String]) -> Result<Typed, ImportError> {
+    fn primary(&self, pair: Pair<Rule>, locals: &[Local]) -> Result<Typed, ImportError> {
         let line = line_of(&pair);
         match pair.as_rule() {
             Rule::nat => Ok(Typed::Int(ast::Expr::Int(integer(&pair)?))),
@@ -721,11 +773,15 @@ impl Reader {
                 let mut inner = pair.into_inner();
                 let name = inner.next().expect("grammar: name").as_str().to_string();
                 let index = inner.next();
-                if locals.contains(&name) {
-                    if index.is_some() {
-                        return Err(unsupported(line, "local arrays", "declare scalar locals"));
-                    }
-                    return Ok(Typed::Int(ast::Expr::name(name)));
+                if let Some(local) = find_local(locals, &name) {
+                    return match (&local.array, index) {
+                        (None, None) => Ok(Typed::Int(ast::Expr::name(name))),
+                        (Some(array), Some(i)) => {
+                            let i = self.term(i, locals)?;
+                            Ok(Typed::Int(array.read(&name, i, line)?))
+                        }
+                        (array, _) => Err(local_mismatch(line, &name, array.as_ref(), text)),
+                    };
                 }
                 match self.names.get(&name) {
                     None => Err(model_error(line, unknown("variable or clock", &name))),
@@ -735,18 +791,28 @@ impl Reader {
                             let i = self.term(i, locals)?;
                             Ok(Typed::Int(ast::Expr::name(name).index(i)))
                         }
-                        _ => Err(model_error(
+                        // TChecker: "expression is not bool valued" (or
+                        // not an integer) for a whole array.
+                        None => Err(model_error(
                             line,
                             ModelError::TypeMismatch {
                                 at: "attribute".into(),
-                                expected: if *size == 1 {
-                                    "a scalar"
-                                } else {
-                                    "an array element"
-                                }
-                                .into(),
-                                found: text.clone(),
-                                expr: text,
+                                expected: "a predicate or an integer term (an element `name[i]` of \
+                                           an array)"
+                                    .into(),
+                                found: format!(
+                                    "the array `{name}` of {size} integers without an index"
+                                ),
+                                expr: text.trim().to_string(),
+                            },
+                        )),
+                        Some(_) => Err(model_error(
+                            line,
+                            ModelError::TypeMismatch {
+                                at: "attribute".into(),
+                                expected: "a scalar".into(),
+                                found: format!("the integer `{name}` indexed"),
+                                expr: text.trim().to_string(),
                             },
                         )),
                     },
@@ -787,10 +853,76 @@ impl Reader {
         }
     }
 
-    fn statements(
+    /// The local array `name[size]`: its size must be a constant.
+    fn local_array(
+        &mut self,
+        name: &str,
+        size: Pair<Rule>,
+        locals: &[Local],
+    ) -> Result<LocalArray, ImportError> {
+        let line = line_of(&size);
+        let text = size.as_str().trim().to_string();
+        let size = match self.term(size, locals)? {
+            ast::Expr::Int(n) if (1..=MAX_LOCAL_ELEMENTS).contains(&n) => n,
+            ast::Expr::Int(n) => {
+                return Err(unsupported(
+                    line,
+                    &format!("the local array `{name}` of {n} elements"),
+                    &format!("a local array has 1 to {MAX_LOCAL_ELEMENTS} elements"),
+                ))
+            }
+            _ => {
+                return Err(unsupported(
+                    line,
+                    &format!("the local array `{name}` of size `{text}`"),
+                    "the size of a local array must be an integer literal",
+                ))
+            }
+        };
+        // One table of zeros per name and length.
+        let mut zeros = format!("{name}[]");
+        let mut suffix = 1;
+        while self.local_tables.get(&zeros).is_some_and(|&n| n != size) {
+            suffix += 1;
+            zeros = format!("{name}{suffix}[]");
+        }
+        self.local_tables.insert(zeros.clone(), size);
+        Ok(LocalArray { size, zeros })
+    }
+
+    /// The local array element an assignment writes, with its index, when
+    /// the target is one.
+    fn local_target(
         &self,
+        target: &Pair<Rule>,
+        locals: &[Local],
+    ) -> Result<Option<(LocalArray, (String, ast::Expr))>, ImportError> {
+        let mut inner = target.clone().into_inner();
+        let name = inner.next().expect("grammar: name").as_str();
+        let Some(Local {
+            array: Some(array), ..
+        }) = find_local(locals, name)
+        else {
+            return Ok(None);
+        };
+        match inner.next() {
+            Some(i) => {
+                let index = self.term(i, locals)?;
+                Ok(Some((array.clone(), (name.to_string(), index))))
+            }
+            None => Err(local_mismatch(
+                line_of(target),
+                name,
+                Some(array),
+                target.as_str().to_string(),
+            )),
+        }
+    }
+
+    fn statements(
+        &mut self,
         pair: Pair<Rule>,
-        locals: &mut Vec<String>,
+        locals: &mut Vec<Local>,
     ) -> Result<Vec<ast::Stmt>, ImportError> {
         let mut out = Vec::new();
         for s in pair.into_inner() {
@@ -832,26 +964,45 @@ impl Reader {
                 Rule::local_stmt => {
                     let mut inner = s.into_inner();
                     let name = inner.next().expect("grammar: local").as_str().to_string();
-                    if self.names.contains_key(&name) || locals.contains(&name) {
+                    // TChecker rejects a local named as a global or as an
+                    // earlier local of the same attribute.
+                    if self.names.contains_key(&name) || find_local(locals, &name).is_some() {
                         return Err(model_error(line, duplicate(&name)));
                     }
-                    let value = match inner.next() {
-                        None => ast::Expr::Int(0),
+                    match inner.next() {
                         Some(p) if p.as_rule() == Rule::local_size => {
-                            return Err(unsupported(line, "local arrays", "declare scalar locals"))
+                            let size = p.into_inner().next().expect("grammar: size");
+                            let array = self.local_array(&name, size, locals)?;
+                            out.extend(array.declaration(&name));
+                            locals.push(Local {
+                                name,
+                                array: Some(array),
+                            });
                         }
-                        Some(p) => {
-                            self.term(p.into_inner().next().expect("grammar: init"), locals)?
+                        init => {
+                            let value = match init {
+                                None => ast::Expr::Int(0),
+                                Some(p) => self
+                                    .term(p.into_inner().next().expect("grammar: init"), locals)?,
+                            };
+                            locals.push(Local {
+                                name: name.clone(),
+                                array: None,
+                            });
+                            out.push(ast::Stmt::Let { name, value });
                         }
-                    };
-                    locals.push(name.clone());
-                    out.push(ast::Stmt::Let { name, value });
+                    }
                 }
                 Rule::assign => {
                     let mut inner = s.into_inner();
                     let target_pair = inner.next().expect("grammar: target");
                     let value_pair = inner.next().expect("grammar: value");
                     let value_text = value_pair.as_str().to_string();
+                    if let Some((array, index)) = self.local_target(&target_pair, locals)? {
+                        let value = self.expr(value_pair, locals)?.into_int(line, &value_text)?;
+                        out.push(array.write(index, value, line)?);
+                        continue;
+                    }
                     let target = self.primary(target_pair, locals)?;
                     let value = self.expr(value_pair, locals)?;
                     let (target, value) = match (target, value) {
@@ -894,6 +1045,155 @@ impl Reader {
         }
         Ok(out)
     }
+}
+
+/// A local of a `do` attribute (`local i`, `local tmp[5]`), visible to the
+/// statements after it in its block.
+#[derive(Clone, Debug)]
+struct Local {
+    name: String,
+    /// `Some` for an array.
+    array: Option<LocalArray>,
+}
+
+fn find_local<'l>(locals: &'l [Local], name: &str) -> Option<&'l Local> {
+    locals.iter().rev().find(|l| l.name == name)
+}
+
+/// The largest local array read: each element is a local of the update.
+const MAX_LOCAL_ELEMENTS: i64 = 1 << 12;
+
+/// A local array of an update, represented as UPPAAL's function-local
+/// arrays are: one local per element, `tmp[0]`, …, `tmp[n-1]`, all 0 at
+/// first (TChecker's initial value), and a global table of `n` zeros read
+/// with a computed index, so that an index out of range is a model fault
+/// as it is for the global arrays.
+#[derive(Clone, Debug)]
+struct LocalArray {
+    size: i64,
+    /// The table of zeros.
+    zeros: String,
+}
+
+impl LocalArray {
+    fn element(name: &str, k: i64) -> ast::Expr {
+        ast::Expr::name(format!("{name}[{k}]"))
+    }
+
+    /// The statements declaring the elements of `name`.
+    fn declaration(&self, name: &str) -> Vec<ast::Stmt> {
+        (0..self.size)
+            .map(|k| ast::Stmt::Let {
+                name: format!("{name}[{k}]"),
+                value: ast::Expr::Int(0),
+            })
+            .collect()
+    }
+
+    /// `zeros[i] == 0`: true when `i` is in range, a fault otherwise.
+    fn in_range(&self, index: ast::Expr) -> ast::Expr {
+        ast::Expr::name(self.zeros.clone())
+            .index(index)
+            .binary(BinOp::Eq, ast::Expr::Int(0))
+    }
+
+    /// A constant index out of range, found when the file is read (as the
+    /// builder finds one into a global array).
+    fn check_constant(&self, name: &str, index: &ast::Expr, line: usize) -> Result<(), ImportError> {
+        match index {
+            ast::Expr::Int(k) if !(0..self.size).contains(k) => Err(model_error(
+                line,
+                ModelError::ConstantEvaluation {
+                    at: "attribute".into(),
+                    expr: format!("{name}[{k}]"),
+                    reason: format!(
+                        "index {k} is out of bounds 0..{} of the local array `{name}`",
+                        self.size
+                    ),
+                },
+            )),
+            _ => Ok(()),
+        }
+    }
+
+    /// `name[index]`: the element itself for a constant index, else
+    /// `zeros[i] == 0 ? (i == 0 ? name[0] : i == 1 ? … : name[n-1]) :
+    /// name[0]`.
+    fn read(&self, name: &str, index: ast::Expr, line: usize) -> Result<ast::Expr, ImportError> {
+        self.check_constant(name, &index, line)?;
+        if let ast::Expr::Int(k) = index {
+            return Ok(Self::element(name, k));
+        }
+        let mut chain = Self::element(name, self.size - 1);
+        for k in (0..self.size - 1).rev() {
+            chain = ast::Expr::Cond(
+                Box::new(index.clone().binary(BinOp::Eq, ast::Expr::Int(k))),
+                Box::new(Self::element(name, k)),
+                Box::new(chain),
+            );
+        }
+        Ok(ast::Expr::Cond(
+            Box::new(self.in_range(index)),
+            Box::new(chain),
+            Box::new(Self::element(name, 0)),
+        ))
+    }
+
+    /// `name[index] = value`, as a case split on a computed index under
+    /// the check that it is in range.
+    fn write(
+        &self,
+        (name, index): (String, ast::Expr),
+        value: ast::Expr,
+        line: usize,
+    ) -> Result<ast::Stmt, ImportError> {
+        self.check_constant(&name, &index, line)?;
+        let assign = |k: i64| ast::Stmt::Assign {
+            target: Self::element(&name, k),
+            op: ast::AssignOp::Set,
+            value: value.clone(),
+        };
+        if let ast::Expr::Int(k) = index {
+            return Ok(assign(k));
+        }
+        let mut chain = Vec::new();
+        for k in (0..self.size).rev() {
+            chain = vec![ast::Stmt::If {
+                cond: index.clone().binary(BinOp::Eq, ast::Expr::Int(k)),
+                then: vec![assign(k)],
+                otherwise: chain,
+            }];
+        }
+        Ok(ast::Stmt::If {
+            cond: self.in_range(index),
+            then: chain,
+            otherwise: Vec::new(),
+        })
+    }
+}
+
+/// A local used against its kind: an array without an index, or a scalar
+/// with one.
+fn local_mismatch(line: usize, name: &str, array: Option<&LocalArray>, text: String) -> ImportError {
+    let (expected, found) = match array {
+        Some(a) => (
+            "an element `name[i]` of the local array".to_string(),
+            format!("the local array `{name}` of {} integers without an index", a.size),
+        ),
+        None => (
+            "a scalar".to_string(),
+            format!("the scalar local `{name}` indexed"),
+        ),
+    };
+    model_error(
+        line,
+        ModelError::TypeMismatch {
+            at: "attribute".into(),
+            expected,
+            found,
+            expr: text,
+        },
+    )
 }
 
 /// How a sync vector becomes a channel: a binary channel from the first
@@ -966,6 +1266,28 @@ impl Typed {
     }
 }
 
+/// `result` with its errors placed in the attribute `key` (`provided`,
+/// `invariant`, `do`) rather than in an attribute.
+fn within<T>(key: &str, result: Result<T, ImportError>) -> Result<T, ImportError> {
+    result.map_err(|mut e| {
+        if let ImportError::Model {
+            error:
+                ModelError::TypeMismatch { at, .. }
+                | ModelError::ConstantEvaluation { at, .. }
+                | ModelError::ClockAsInteger { at, .. }
+                | ModelError::UnknownName { at, .. }
+                | ModelError::DuplicateName { at, .. },
+            ..
+        } = &mut e
+        {
+            if at == "attribute" || at == "declaration" {
+                *at = format!("`{key}:` attribute");
+            }
+        }
+        e
+    })
+}
+
 fn clock_as_int(text: &str) -> ModelError {
     ModelError::ClockAsInteger {
         at: "attribute".into(),
@@ -1002,7 +1324,7 @@ fn level(op: &str) -> u8 {
 /// Precedence climbing over the flat operand/operator sequence of `expr`.
 struct ExprParser<'r, 'i> {
     reader: &'r Reader,
-    locals: &'r [String],
+    locals: &'r [Local],
     items: Vec<Pair<'i, Rule>>,
     pos: usize,
 }

@@ -37,7 +37,7 @@ pub(super) fn compute_clock_caps(net: &mut Network) -> Result<(), ModelError> {
                 )?;
             }
         }
-        for e in &p.edges {
+        for (k, e) in p.edges.iter().enumerate() {
             let mut locals: Vec<Interval> = e
                 .selects
                 .iter()
@@ -51,7 +51,7 @@ pub(super) fn compute_clock_caps(net: &mut Network) -> Result<(), ModelError> {
                 },
             );
             let at = format!(
-                "process {}, edge {} -> {}",
+                "process {}, edge {k} ({} -> {})",
                 p.name,
                 p.location(e.source).name,
                 p.location(e.target).name
