@@ -432,6 +432,27 @@ impl BinOp {
     }
 }
 
+/// The quantifiers, as UPPAAL spells them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Quantifier {
+    /// The conjunction of a boolean body.
+    Forall,
+    /// The disjunction of a boolean body.
+    Exists,
+    /// The sum of an integer (or boolean: 1 or 0) body.
+    Sum,
+}
+
+impl Quantifier {
+    pub(crate) fn keyword(self) -> &'static str {
+        match self {
+            Quantifier::Forall => "forall",
+            Quantifier::Exists => "exists",
+            Quantifier::Sum => "sum",
+        }
+    }
+}
+
 /// An expression; `sp` covers all of its tokens.
 pub(crate) struct Expr {
     pub kind: ExprKind,
@@ -449,6 +470,13 @@ pub(crate) enum ExprKind {
     Binary(BinOp, Box<Expr>, Box<Expr>),
     /// `if c { a } else { b }`.
     Cond(Box<Expr>, Box<Expr>, Box<Expr>),
+    /// `forall (var : int[lo, hi]) body`, `exists (..)`, `sum (..)`.
+    Quantified {
+        quantifier: Quantifier,
+        var: Ident,
+        range: Box<Range>,
+        body: Box<Expr>,
+    },
     /// `{ rust }`, evaluated when the model is built.
     Splice(syn::Block),
     /// Something not supported (already reported in `Network::deferred`).

@@ -7,21 +7,29 @@
 //! its tokens with the spelling `network!` uses. The scan runs only after a
 //! parse error, so valid Rust such as `a - -b` is never questioned.
 
+use crate::quantifier::KEYWORDS;
 use proc_macro2::{Delimiter, Spacing, TokenStream, TokenTree};
 
 /// An error for every UPPAAL habit in `input`, in source order.
 pub(crate) fn scan(input: &TokenStream) -> Vec<syn::Error> {
     let mut errors = Vec::new();
-    scan_into(input, &mut errors);
+    scan_into(input, &mut errors, false);
     errors
 }
 
-fn scan_into(input: &TokenStream, errors: &mut Vec<syn::Error>) {
+/// In `quantifier_head` (the parentheses of `forall (i : int[lo, hi])`),
+/// `int[lo, hi]` is the DSL's spelling too.
+fn scan_into(input: &TokenStream, errors: &mut Vec<syn::Error>, quantifier_head: bool) {
     let tokens: Vec<TokenTree> = input.clone().into_iter().collect();
     for (i, tt) in tokens.iter().enumerate() {
         let next = tokens.get(i + 1);
         match tt {
-            TokenTree::Group(g) => scan_into(&g.stream(), errors),
+            TokenTree::Group(g) => {
+                let head = g.delimiter() == Delimiter::Parenthesis
+                    && matches!(i.checked_sub(1).map(|k| &tokens[k]),
+                        Some(TokenTree::Ident(q)) if KEYWORDS.contains(&q.to_string().as_str()));
+                scan_into(&g.stream(), errors, head)
+            }
             TokenTree::Punct(p) if p.spacing() == Spacing::Joint => {
                 let Some(TokenTree::Punct(q)) = next else {
                     continue;
@@ -44,7 +52,7 @@ fn scan_into(input: &TokenStream, errors: &mut Vec<syn::Error>) {
                 };
                 errors.push(syn::Error::new(p.span(), message));
             }
-            TokenTree::Ident(id) if id == "int" => {
+            TokenTree::Ident(id) if id == "int" && !quantifier_head => {
                 if let Some(TokenTree::Group(g)) = next {
                     if g.delimiter() == Delimiter::Bracket {
                         errors.push(syn::Error::new(

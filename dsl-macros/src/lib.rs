@@ -6,7 +6,8 @@
 //! every error, and `lower` emits calls of the public builder API
 //! (`clocksmith::__private` re-exports what they need). When parsing fails
 //! at an UPPAAL spelling (`:=`, `x++`, `int[lo,hi]`), `habits` says how
-//! `network!` writes it. On errors the macro
+//! `network!` writes it. UPPAAL's quantifiers (`forall (i : int[lo, hi]) e`),
+//! which are not Rust either, are wrapped by `quantifier` before parsing. On errors the macro
 //! emits the errors and a stub of the right type, so that only the root
 //! errors are shown.
 //!
@@ -16,6 +17,7 @@ mod ast;
 mod habits;
 mod lower;
 mod parse;
+mod quantifier;
 mod validate;
 
 #[cfg(test)]
@@ -31,7 +33,7 @@ pub fn network(input: TokenStream) -> TokenStream {
 
 /// The whole pipeline: parse, validate, lower (or the errors and a stub).
 fn expand(input: proc_macro2::TokenStream) -> proc_macro2::TokenStream {
-    let net = match syn::parse2::<ast::Network>(input.clone()) {
+    let net = match syn::parse2::<ast::Network>(quantifier::wrap(input.clone())) {
         Ok(net) => net,
         // A parse error at an UPPAAL spelling is reported as that habit.
         Err(e) => return lower::stub(habits::combine(habits::scan(&input)).unwrap_or(e)),

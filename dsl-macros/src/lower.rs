@@ -586,6 +586,30 @@ impl Lower<'_> {
                     ::std::boxed::Box::new(#b),
                 ))
             }
+            ExprKind::Quantified {
+                quantifier,
+                var,
+                range,
+                body,
+            } => {
+                let v = lit(var, var.span());
+                let (lo, hi) = self.bounds(range);
+                let body = self.expr(body);
+                let q = match quantifier {
+                    Quantifier::Forall => quote!(Forall),
+                    Quantifier::Exists => quote!(Exists),
+                    Quantifier::Sum => quote!(Sum),
+                };
+                quote!(#ast::Expr::Quantified {
+                    quantifier: #ast::Quantifier::#q,
+                    var: ::std::string::String::from(#v),
+                    range: #ast::QuantRange::Bounds(
+                        ::std::boxed::Box::new(#lo),
+                        ::std::boxed::Box::new(#hi),
+                    ),
+                    body: ::std::boxed::Box::new(#body),
+                })
+            }
             ExprKind::Splice(block) => self.splice("value", block),
             // Unreachable: validation reports every placeholder.
             ExprKind::Error => quote!(#ast::Expr::Bool(false)),

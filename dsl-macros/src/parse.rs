@@ -9,7 +9,8 @@
 //! [`Network::deferred`], so that it is reported with all the others.
 
 use crate::ast::*;
-use syn::parse::{Parse, ParseStream};
+use crate::quantifier;
+use syn::parse::{Parse, ParseStream, Parser};
 use syn::{braced, bracketed, parenthesized, Ident, Token};
 
 mod kw {
@@ -1133,6 +1134,8 @@ fn expr(cx: &mut Cx, e: &syn::Expr) -> Expr {
                  or write a Rust value as `{ .. }`",
             );
         }
+        // A quantifier's parentheses carry only its keyword's span.
+        syn::Expr::Paren(p) if is_quantifier(&p.expr) => return expr(cx, &p.expr),
         syn::Expr::Paren(p) => return expr(cx, &p.expr).with_sp(sp),
         syn::Expr::Group(g) => return expr(cx, &g.expr),
         syn::Expr::Unary(u) => {
@@ -1218,10 +1221,132 @@ fn expr(cx: &mut Cx, e: &syn::Expr) -> Expr {
             )
         }
         syn::Expr::Range(_) => return cx.bad_expr(sp, "a range is not a value"),
+        syn::Expr::Macro(m) if m.mac.path.is_ident(quantifier::MACRO) => {
+            return quantified(cx, m.mac.tokens.clone())
+        }
         syn::Expr::Macro(_) => return cx.bad_expr(sp, "macros are not supported here"),
         _ => return cx.bad_expr(sp, "this Rust expression is not supported by the DSL"),
     };
     Expr { kind, sp }
+}
+
+fn is_quantifier(e: &syn::Expr) -> bool {
+    matches!(e, syn::Expr::Macro(m) if m.mac.path.is_ident(quantifier::MACRO))
+}
+
+/// The tokens of a quantifier wrapped by [`quantifier::wrap`]:
+/// `forall (i : int[lo, hi]) body`, the range also `lo..=hi` or `lo..hi`.
+fn quantified(cx: &mut Cx, tokens: proc_macro2::TokenStream) -> Expr {
+    let parsed = (|input: ParseStream| quantified_parts(cx, input)).parse2(tokens);
+    match parsed {
+        Ok(e) => e,
+        Err(err) => {
+            let sp = Sp::one(err.span());
+            cx.errors.push(err);
+            Expr {
+                kind: ExprKind::Error,
+                sp,
+            }
+        }
+    }
+}
+
+fn quantified_parts(cx: &mut Cx, input: ParseStream) -> syn::Result<Expr> {
+    let keyword: Ident = input.parse()?;
+    let quantifier = match keyword.to_string().as_str() {
+        "forall" => Quantifier::Forall,
+        "exists" => Quantifier::Exists,
+        _ => Quantifier::Sum,
+    };
+    let kw = quantifier.keyword();
+    let spelling = format!("`{kw} (i : int[lo, hi]) e`");
+    let head;
+    parenthesized!(head in input);
+    let var: Ident = head.parse()?;
+    if head.peek(Token![in]) {
+        let t: Token![in] = head.parse()?;
+        return Err(syn::Error::new_spanned(
+            t,
+            format!("a quantifier is written as in UPPAAL: {spelling} (or `{var} : lo..=hi`)"),
+        ));
+    }
+    head.parse::<Token![:]>()?;
+    if head.is_empty() {
+        return Err(head.error(format!("expected the range of `{var}`: {spelling}")));
+    }
+    let range = if head.peek(Ident) && head.peek2(syn::token::Bracket) {
+        let int: Ident = head.parse()?;
+        if int != "int" {
+            return Err(syn::Error::new_spanned(
+                &int,
+                format!("expected `int[lo, hi]`, the range of `{var}`"),
+            ));
+        }
+        let bounds;
+        let brackets = bracketed!(bounds in head);
+        let pair = bounds.parse_terminated(syn::Expr::parse, Token![,])?;
+        if pair.len() != 2 || pair.trailing_punct() {
+            return Err(syn::Error::new(
+                brackets.span.join(),
+                format!("`int[lo, hi]` has two bounds, both included: {spelling}"),
+            ));
+        }
+        Range {
+            lo: expr(cx, &pair[0]),
+            hi: expr(cx, &pair[1]),
+            inclusive: true,
+            sp: Sp::of(&int).to(Sp::one(brackets.span.close())),
+        }
+    } else {
+        let r: syn::Expr = head.parse()?;
+        match strip(&r) {
+            syn::Expr::Range(range) if range.start.is_some() && range.end.is_some() => {
+                let message = format!("expected the range of `{var}`: {spelling}");
+                match self::range(cx, range) {
+                    Some(r) => r,
+                    None => return Err(syn::Error::new_spanned(range, message)),
+                }
+            }
+            syn::Expr::Path(p) if p.path.get_ident().is_some() => {
+                return Err(syn::Error::new_spanned(
+                    &r,
+                    format!(
+                        "`network!` has no typedefs: write the range of `{var}` as                          `int[lo, hi]` or `lo..=hi`"
+                    ),
+                ))
+            }
+            _ => {
+                return Err(syn::Error::new_spanned(
+                    &r,
+                    format!("expected the range of `{var}`: {spelling}"),
+                ))
+            }
+        }
+    };
+    if !head.is_empty() {
+        return Err(head.error(format!("unexpected tokens after the range of `{var}`")));
+    }
+    if input.is_empty() {
+        return Err(syn::Error::new_spanned(
+            &keyword,
+            format!("`{kw} ({var} : ..)` needs a body: the expression it quantifies over"),
+        ));
+    }
+    let body: syn::Expr = input.parse()?;
+    if !input.is_empty() {
+        return Err(input.error("expected the end of the quantified expression"));
+    }
+    let body = expr(cx, &body);
+    let sp = Sp::of(&keyword).to(body.sp);
+    Ok(Expr {
+        kind: ExprKind::Quantified {
+            quantifier,
+            var,
+            range: Box::new(range),
+            body: Box::new(body),
+        },
+        sp,
+    })
 }
 
 /// `if c { a } else { b }` as a value.

@@ -1298,6 +1298,36 @@ impl Validator {
                     T::Bool
                 }
             }
+            ExprKind::Quantified {
+                quantifier,
+                var,
+                range,
+                body,
+            } => {
+                self.range(cx, range, var);
+                // The bound variable hides any other name, in the body only.
+                let mut inner = cx.with_mode(cx.mode);
+                inner.locals.push((
+                    var.to_string(),
+                    Entity::Local {
+                        ty: T::Int,
+                        mutable: false,
+                        kind: LocalKind::Loop,
+                    },
+                ));
+                let kw = quantifier.keyword();
+                match quantifier {
+                    Quantifier::Forall | Quantifier::Exists => {
+                        self.boolean(&inner, body, &format!("the body of `{kw}`"));
+                        T::Bool
+                    }
+                    // As in UPPAAL, a boolean term counts as 1 or 0.
+                    Quantifier::Sum => {
+                        self.expr(&inner, body);
+                        T::Int
+                    }
+                }
+            }
             ExprKind::Cond(c, a, b) => {
                 self.boolean(cx, c, "the condition of `if`");
                 let ta = self.expr(cx, a);
@@ -1464,6 +1494,7 @@ impl Validator {
             }
             ExprKind::Call(_, args) => args.iter().any(|a| self.mentions_clock(cx, a)),
             ExprKind::Unary(_, a) => self.mentions_clock(cx, a),
+            ExprKind::Quantified { body, .. } => self.mentions_clock(cx, body),
             ExprKind::Cond(c, a, b) => {
                 self.mentions_clock(cx, c)
                     || self.mentions_clock(cx, a)
