@@ -5,6 +5,8 @@
 
 use super::SMV;
 use crate::ctl::Formula;
+use crate::encode::order::slot_order;
+use crate::encode::{OrderHint, SlotKind};
 use crate::format::ExportError;
 use crate::model::{
     Builtin, ChannelId, ChannelRef, Direction, EdgeId, Expr, LValue, LocationKind, Network,
@@ -106,9 +108,44 @@ fn and(a: &str, b: &str) -> String {
     }
 }
 
+fn not(a: &str) -> String {
+    match a {
+        TRUE => FALSE.to_string(),
+        FALSE => TRUE.to_string(),
+        _ => format!("!{a}"),
+    }
+}
+
+/// The value of an integer literal as [`num`] writes it.
+fn literal(s: &str) -> Option<i64> {
+    s.strip_prefix("(-")
+        .and_then(|r| r.strip_suffix(')'))
+        .map_or_else(|| s.parse().ok(), |r| format!("-{r}").parse().ok())
+}
+
+/// `a op b`, folded when both are literals: updates with constants and
+/// select values would otherwise fill the text with `(0 > 11)`.
+fn compare(a: &str, op: &str, b: &str) -> String {
+    if let (Some(x), Some(y)) = (literal(a), literal(b)) {
+        let holds = match op {
+            "=" => x == y,
+            "!=" => x != y,
+            "<" => x < y,
+            "<=" => x <= y,
+            ">" => x > y,
+            _ => x >= y,
+        };
+        return (if holds { TRUE } else { FALSE }).to_string();
+    }
+    format!("({a} {op} {b})")
+}
+
 fn case(c: &str, a: &str, b: &str) -> String {
-    if a == b {
+    if a == b || c == TRUE {
         return a.to_string();
+    }
+    if c == FALSE {
+        return b.to_string();
     }
     format!("(case {c} : {a}; TRUE : {b}; esac)")
 }
@@ -402,12 +439,15 @@ impl<'n> Writer<'n> {
                     value = if k + 1 == a.len {
                         v.clone()
                     } else {
-                        case(&format!("{i} = {k}"), v, &value)
+                        case(&compare(&i, "=", &k.to_string()), v, &value)
                     };
                 }
                 let out = match index.as_ref() {
                     Expr::Const(k) if (0..a.len as i64).contains(k) => FALSE.to_string(),
-                    _ => format!("({i} < 0 | {i} >= {})", a.len),
+                    _ => or(
+                        &compare(&i, "<", "0"),
+                        &compare(&i, ">=", &a.len.to_string()),
+                    ),
                 };
                 (value, or(&fi, &out))
             }
@@ -416,11 +456,14 @@ impl<'n> Writer<'n> {
                 let (i, fi) = self.int(index, env)?;
                 let mut value = num(*t.values.last().unwrap_or(&0));
                 for (k, v) in t.values.iter().enumerate().rev().skip(1) {
-                    value = case(&format!("{i} = {k}"), &num(*v), &value);
+                    value = case(&compare(&i, "=", &k.to_string()), &num(*v), &value);
                 }
                 let out = match index.as_ref() {
                     Expr::Const(k) if (0..t.values.len() as i64).contains(k) => FALSE.to_string(),
-                    _ => format!("({i} < 0 | {i} >= {})", t.values.len()),
+                    _ => or(
+                        &compare(&i, "<", "0"),
+                        &compare(&i, ">=", &t.values.len().to_string()),
+                    ),
                 };
                 (value, or(&fi, &out))
             }
@@ -466,7 +509,7 @@ impl<'n> Writer<'n> {
                 let (c, fc) = self.boolean(c, env)?;
                 let (a, fa) = self.int(a, env)?;
                 let (b, fb) = self.int(b, env)?;
-                let f = or(&fc, &or(&and(&c, &fa), &and(&format!("!{c}"), &fb)));
+                let f = or(&fc, &or(&and(&c, &fa), &and(&not(&c), &fb)));
                 (case(&c, &a, &b), f)
             }
             Expr::Builtin(func, args) => {
@@ -508,24 +551,25 @@ impl<'n> Writer<'n> {
                 FALSE.into(),
             ),
             Expr::At { process, location } => (
-                format!("({} = {})", env.locs[process.index()], location.index()),
+                compare(
+                    &env.locs[process.index()],
+                    "=",
+                    &location.index().to_string(),
+                ),
                 FALSE.into(),
             ),
             Expr::ClockCmp { clock, op, bound } => {
                 let (b, f) = self.int(bound, env)?;
-                (
-                    format!("({} {} {b})", env.clocks[clock.index()], cmp_symbol(*op)),
-                    f,
-                )
+                (compare(&env.clocks[clock.index()], cmp_symbol(*op), &b), f)
             }
             Expr::Unary(UnOp::Not, a) => {
                 let (a, f) = self.boolean(a, env)?;
-                (format!("!{a}"), f)
+                (not(&a), f)
             }
             Expr::Binary(op, a, b) if op.is_comparison() => {
                 let (a, fa) = self.int(a, env)?;
                 let (b, fb) = self.int(b, env)?;
-                (format!("({a} {} {b})", cmp_symbol(*op)), or(&fa, &fb))
+                (compare(&a, cmp_symbol(*op), &b), or(&fa, &fb))
             }
             Expr::Binary(op, a, b) if op.is_logical() => {
                 let (a, fa) = self.boolean(a, env)?;
@@ -533,7 +577,7 @@ impl<'n> Writer<'n> {
                 // Short-circuit: the right operand is evaluated only when needed.
                 let (value, needed) = match op {
                     BinOp::And => (and(&a, &b), a.clone()),
-                    BinOp::Or => (or(&a, &b), format!("!{a}")),
+                    BinOp::Or => (or(&a, &b), not(&a)),
                     _ => (format!("({a} -> {b})"), a.clone()),
                 };
                 (value, or(&fa, &and(&needed, &fb)))
@@ -542,7 +586,7 @@ impl<'n> Writer<'n> {
                 let (c, fc) = self.boolean(c, env)?;
                 let (a, fa) = self.boolean(a, env)?;
                 let (b, fb) = self.boolean(b, env)?;
-                let f = or(&fc, &or(&and(&c, &fa), &and(&format!("!{c}"), &fb)));
+                let f = or(&fc, &or(&and(&c, &fa), &and(&not(&c), &fb)));
                 (case(&c, &a, &b), f)
             }
             e => {
@@ -569,14 +613,20 @@ impl<'n> Writer<'n> {
                     match target {
                         LValue::Var(x) => {
                             let var = net.var(*x);
-                            let out = format!("({v} < {} | {v} > {})", num(var.lo), num(var.hi));
+                            let out = or(
+                                &compare(&v, "<", &num(var.lo)),
+                                &compare(&v, ">", &num(var.hi)),
+                            );
                             *fault = or(fault, &and(path, &or(&fv, &out)));
                             env.vars[x.index()] = v;
                         }
                         LValue::Elem { array, index } => {
                             let a = net.array(*array);
                             let (i, fi) = self.int(index, env)?;
-                            let mut bad = format!("({i} < 0 | {i} >= {})", a.len);
+                            let mut bad = or(
+                                &compare(&i, "<", "0"),
+                                &compare(&i, ">=", &a.len.to_string()),
+                            );
                             for k in 0..a.len {
                                 let var = net.var(crate::model::VarId(a.first.0 + k));
                                 bad = or(
@@ -591,7 +641,8 @@ impl<'n> Writer<'n> {
                             *fault = or(fault, &and(path, &or(&or(&fv, &fi), &bad)));
                             for k in 0..a.len {
                                 let slot = (a.first.0 + k) as usize;
-                                env.vars[slot] = case(&format!("{i} = {k}"), &v, &env.vars[slot]);
+                                env.vars[slot] =
+                                    case(&compare(&i, "=", &k.to_string()), &v, &env.vars[slot]);
                             }
                         }
                         LValue::Local(l) => {
@@ -605,9 +656,10 @@ impl<'n> Writer<'n> {
                 }
                 Stmt::Reset { clock, value } => {
                     let (v, fv) = self.int(value, env)?;
-                    *fault = or(fault, &and(path, &or(&fv, &format!("({v} < 0)"))));
+                    *fault = or(fault, &and(path, &or(&fv, &compare(&v, "<", "0"))));
                     let cap = self.caps[clock.index()];
-                    env.clocks[clock.index()] = case(&format!("{v} > {cap}"), &cap.to_string(), &v);
+                    env.clocks[clock.index()] =
+                        case(&compare(&v, ">", &cap.to_string()), &cap.to_string(), &v);
                 }
                 Stmt::CopyClock {
                     clock,
@@ -615,7 +667,7 @@ impl<'n> Writer<'n> {
                     offset,
                 } => {
                     let (d, fd) = self.int(offset, env)?;
-                    *fault = or(fault, &and(path, &or(&fd, &format!("({d} < 0)"))));
+                    *fault = or(fault, &and(path, &or(&fd, &compare(&d, "<", "0"))));
                     let v = format!("({} + {d})", env.clocks[source.index()]);
                     let cap = self.caps[clock.index()];
                     env.clocks[clock.index()] = case(&format!("{v} > {cap}"), &cap.to_string(), &v);
@@ -630,7 +682,7 @@ impl<'n> Writer<'n> {
                     let mut te = env.clone();
                     self.exec(then, &mut te, &and(path, &c), fault)?;
                     let mut oe = env.clone();
-                    self.exec(otherwise, &mut oe, &and(path, &format!("!{c}")), fault)?;
+                    self.exec(otherwise, &mut oe, &and(path, &not(&c)), fault)?;
                     let merge = |a: &[String], b: &[String]| -> Vec<String> {
                         a.iter().zip(b).map(|(x, y)| case(&c, x, y)).collect()
                     };
@@ -767,7 +819,7 @@ impl<'n> Writer<'n> {
                     .iter()
                     .filter(|u| u.process == q && u.sync == Some((c, Direction::Receive)))
                 {
-                    pre = and(&pre, &format!("!{}", self.ready(u, env)?.0));
+                    pre = and(&pre, &not(&self.ready(u, env)?.0));
                 }
             }
         }
@@ -785,24 +837,23 @@ impl<'n> Writer<'n> {
             after.locs[p.index()] = l.to_string();
         }
         let inv = self.invariants(&after, &fixed)?;
-        let enabled = and(&and(&pre, &format!("!{fault}")), &inv);
+        let enabled = and(&and(&pre, &not(&fault)), &inv);
         Ok((pre, fault, enabled, after))
     }
 
     /// Whether time may pass and the tick is enabled, over `env` (whose
     /// enabled action transitions are `enabled`).
     fn tick(&self, env: &Env, next: &Env, enabled: &[String]) -> Result<String, ExportError> {
-        let mut out = format!(
-            "!{} & !{}",
-            self.any_at(env, LocationKind::Committed),
-            self.any_at(env, LocationKind::Urgent)
+        let mut out = and(
+            &not(&self.any_at(env, LocationKind::Committed)),
+            &not(&self.any_at(env, LocationKind::Urgent)),
         );
         for (t, en) in self.transitions.iter().zip(enabled) {
             if t.channel.is_some_and(|c| self.net.channel(c).kind.urgent) {
-                out = format!("{out} & !{en}");
+                out = and(&out, &not(en));
             }
         }
-        Ok(and(&format!("({out})"), &self.invariants(next, &[])?))
+        Ok(and(&out, &self.invariants(next, &[])?))
     }
 
     fn render(&self, queries: &[&str], formulas: &[Formula]) -> Result<String, ExportError> {
@@ -812,39 +863,74 @@ impl<'n> Writer<'n> {
         let _ = writeln!(out, "-- Written by clocksmith: the same discrete-time semantics (see docs/tchecker-nusmv.md).");
         let _ = writeln!(out, "MODULE main");
         let _ = writeln!(out, "VAR");
-        for (i, p) in net.processes().iter().enumerate() {
-            let names: Vec<String> = p
-                .locations
-                .iter()
-                .enumerate()
-                .map(|(k, l)| format!("{k} = {}", l.name))
-                .collect();
-            let _ = writeln!(
-                out,
-                "  l_{i} : 0..{}; -- locations of {}: {}",
-                p.locations.len() - 1,
-                p.name,
-                names.join(", ")
-            );
-        }
-        for (i, v) in net.vars().iter().enumerate() {
-            let _ = writeln!(out, "  v_{i} : {}..{}; -- {}", v.lo, v.hi, v.name);
-        }
-        for (i, c) in net.clocks().iter().enumerate() {
-            let _ = writeln!(
-                out,
-                "  c_{i} : 0..{}; -- clock {}, capped",
-                self.caps[i], c.name
-            );
-        }
         let _ = writeln!(out, "  err : boolean; -- a model error happened");
+        // NuSMV orders its BDD variables as declared: the order of
+        // clocksmith's own engine keeps each process's location next to
+        // its clocks and the variables it shares (Fischer N = 10 checks an
+        // order of magnitude faster than with all locations first).
+        for slot in slot_order(net, &OrderHint::default()) {
+            match slot {
+                SlotKind::Location(p) => {
+                    let proc = net.process(p);
+                    let names: Vec<String> = proc
+                        .locations
+                        .iter()
+                        .enumerate()
+                        .map(|(k, l)| format!("{k} = {}", l.name))
+                        .collect();
+                    let _ = writeln!(
+                        out,
+                        "  l_{} : 0..{}; -- locations of {}: {}",
+                        p.index(),
+                        proc.locations.len() - 1,
+                        proc.name,
+                        names.join(", ")
+                    );
+                }
+                SlotKind::Var(v) => {
+                    let var = net.var(v);
+                    let _ = writeln!(
+                        out,
+                        "  v_{} : {}..{}; -- {}",
+                        v.index(),
+                        var.lo,
+                        var.hi,
+                        var.name
+                    );
+                }
+                SlotKind::Clock(c) => {
+                    let _ = writeln!(
+                        out,
+                        "  c_{} : 0..{}; -- clock {}, capped",
+                        c.index(),
+                        self.caps[c.index()],
+                        net.clock(c).name
+                    );
+                }
+            }
+        }
         let mut steps = vec![
             "tick".to_string(),
             "fault".to_string(),
             "stutter".to_string(),
         ];
-        steps.extend((0..self.transitions.len()).map(|t| format!("t{t}")));
+        let groups = self.groups();
+        steps.extend((0..groups.len()).map(|g| format!("m{g}")));
         let _ = writeln!(out, "IVAR\n  step : {{{}}};", steps.join(", "));
+        for (g, members) in groups.iter().enumerate() {
+            let names: Vec<&str> = self
+                .participants(&self.transitions[members[0]])
+                .into_iter()
+                .map(|p| net.process(p).name.as_str())
+                .collect();
+            let ts: Vec<String> = members.iter().map(|t| format!("t{t}")).collect();
+            let _ = writeln!(
+                out,
+                "  -- m{g}: {} moves ({})",
+                names.join(" with "),
+                ts.join(", ")
+            );
+        }
 
         let mut init = vec!["!err".to_string()];
         for (i, p) in net.processes().iter().enumerate() {
@@ -874,20 +960,22 @@ impl<'n> Writer<'n> {
         for u in &self.unrolled {
             guard_fault = or(&guard_fault, &self.ready(u, &env)?.1);
         }
-        let _ = writeln!(out, "  guard_fault := {guard_fault};");
         let mut flt = FALSE.to_string();
         let mut enabled = Vec::new();
         let mut afters = Vec::new();
         for (k, t) in self.transitions.iter().enumerate() {
             let (pre, fault, en, after) = self.transition(t, &env)?;
-            let _ = writeln!(out, "  pre_t{k} := {pre};");
-            let _ = writeln!(out, "  flt_t{k} := {fault};");
+            if fault != FALSE {
+                let _ = writeln!(out, "  pre_t{k} := {pre};");
+                let _ = writeln!(out, "  flt_t{k} := {fault};");
+                flt = or(&flt, &format!("(pre_t{k} & flt_t{k})"));
+            }
             let _ = writeln!(out, "  en_t{k} := !err & !fault_now & {en};");
-            flt = or(&flt, &format!("(pre_t{k} & flt_t{k})"));
             enabled.push(format!("en_t{k}"));
             afters.push(after);
         }
-        let _ = writeln!(out, "  fault_now := !err & (guard_fault | {flt});");
+        let fault_now = or(&guard_fault, &flt);
+        let _ = writeln!(out, "  fault_now := {};", and("!err", &fault_now));
         let tick = self.tick(&env, &self.shifted_env(1), &enabled)?;
         let _ = writeln!(out, "  tick_en := !err & !fault_now & {tick};");
         let any = enabled.iter().fold(FALSE.to_string(), |a, e| or(&a, e));
@@ -913,18 +1001,8 @@ impl<'n> Writer<'n> {
         };
         let _ = writeln!(out, "TRANS");
         let mut clauses = Vec::new();
-        for (k, after) in afters.iter().enumerate() {
-            let mut body = vec![format!("en_t{k}"), "!next(err)".to_string()];
-            for (i, l) in after.locs.iter().enumerate() {
-                body.push(format!("next(l_{i}) = {l}"));
-            }
-            for (i, v) in after.vars.iter().enumerate() {
-                body.push(format!("next(v_{i}) = {v}"));
-            }
-            for (i, c) in after.clocks.iter().enumerate() {
-                body.push(format!("next(c_{i}) = {c}"));
-            }
-            clauses.push(format!("(step = t{k} -> ({}))", body.join(" & ")));
+        for (g, members) in groups.iter().enumerate() {
+            clauses.push(format!("(step = m{g} -> ({}))", moves(members, &afters)));
         }
         let mut body = vec!["tick_en".to_string(), "!next(err)".to_string()];
         body.extend(unchanged(&[], true, false));
@@ -950,6 +1028,36 @@ impl<'n> Writer<'n> {
         );
         let _ = writeln!(out, "SPEC AG !err;");
         Ok(out)
+    }
+
+    /// The processes taking part in `t`, ascending.
+    fn participants(&self, t: &Transition) -> Vec<ProcessId> {
+        let mut ps: Vec<ProcessId> = t.parts.iter().map(|&i| self.unrolled[i].process).collect();
+        ps.sort();
+        ps.dedup();
+        ps
+    }
+
+    /// The transitions grouped by the processes taking part, groups in
+    /// the order of their first transition. One input value per group
+    /// rather than per transition: NuSMV's transition relation then has
+    /// one conjunct per group, the alternatives of a process sharing what
+    /// they leave unchanged, as one writes a process by hand (about twice
+    /// as fast on Fischer's protocol).
+    fn groups(&self) -> Vec<Vec<usize>> {
+        let mut keys: Vec<Vec<ProcessId>> = Vec::new();
+        let mut groups: Vec<Vec<usize>> = Vec::new();
+        for (k, t) in self.transitions.iter().enumerate() {
+            let key = self.participants(t);
+            match keys.iter().position(|q| *q == key) {
+                Some(g) => groups[g].push(k),
+                None => {
+                    keys.push(key);
+                    groups.push(vec![k]);
+                }
+            }
+        }
+        groups
     }
 
     /// `deadlock`: along the chain of ticks (at most the largest cap long),
@@ -996,6 +1104,51 @@ impl<'n> Writer<'n> {
             }
         })
     }
+}
+
+/// The successors of a group of transitions: `!next(err)`, the next
+/// values all of `members` agree on, and the disjunction over the members
+/// of `en_t<k>` with the next values that differ.
+fn moves(members: &[usize], afters: &[Env]) -> String {
+    let nexts = |t: usize| -> Vec<String> {
+        let a = &afters[t];
+        let locs = a
+            .locs
+            .iter()
+            .enumerate()
+            .map(|(i, l)| format!("next(l_{i}) = {l}"));
+        let vars = a
+            .vars
+            .iter()
+            .enumerate()
+            .map(|(i, v)| format!("next(v_{i}) = {v}"));
+        let clocks = a
+            .clocks
+            .iter()
+            .enumerate()
+            .map(|(i, c)| format!("next(c_{i}) = {c}"));
+        locs.chain(vars).chain(clocks).collect()
+    };
+    let all: Vec<Vec<String>> = members.iter().map(|&t| nexts(t)).collect();
+    let same = |i: usize| all.iter().all(|n| n[i] == all[0][i]);
+    let width = all[0].len();
+    let mut body = vec!["!next(err)".to_string()];
+    body.extend((0..width).filter(|&i| same(i)).map(|i| all[0][i].clone()));
+    let alternatives: Vec<String> = members
+        .iter()
+        .zip(&all)
+        .map(|(t, n)| {
+            let mut alt = vec![format!("en_t{t}")];
+            alt.extend((0..width).filter(|&i| !same(i)).map(|i| n[i].clone()));
+            format!("({})", alt.join(" & "))
+        })
+        .collect();
+    body.push(if alternatives.len() == 1 {
+        alternatives[0].clone()
+    } else {
+        format!("({})", alternatives.join("\n      | "))
+    });
+    body.join(" & ")
 }
 
 fn uses_deadlock(f: &Formula) -> bool {

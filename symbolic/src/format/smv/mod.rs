@@ -7,12 +7,15 @@
 //!   `c_<i>` per clock (`0..cap`, the cap being the IR's, raised for the
 //!   constants of all the exported queries at once, where the checkers
 //!   raise it for each query alone: the verdicts are the same), and `err`;
-//!   comments name each variable; `INIT` fixes every initial value but a
+//!   comments name each variable, declared in the order of the symbolic
+//!   engine's BDD variables (NuSMV keeps the declared order); `INIT` fixes every initial value but a
 //!   network parameter's, which is free in its range (NuSMV's verdicts,
 //!   like clocksmith's, are then over every valuation);
-//! - an input variable `step` chooses the transition: one value per action
-//!   transition (internal edge, binary pair, broadcast combination; selects
-//!   unrolled), `tick`, `fault` and `stutter`. `en_<t>` (a `DEFINE`) says
+//! - an input variable `step` chooses the transition: one value per set of
+//!   processes moving together (its action transitions — internal edges,
+//!   binary pairs, broadcast combinations; selects unrolled — are one
+//!   disjunction sharing what they leave unchanged), `tick`, `fault` and
+//!   `stutter`. `en_<t>` (a `DEFINE`) says
 //!   when transition `t` is enabled: sources, guards, the committed rule,
 //!   for a broadcast the receivers that stay out having no enabled edge, and
 //!   every invariant after the updates, which run in order (sender first)
