@@ -134,16 +134,28 @@ fn quantifiers_expand_and_their_mistakes_are_errors() {
         assert!(out.contains("Quantified"), "{guard}: {out}");
     }
     for (guard, message) in [
-        ("forall (i in 0..N) a[i] == 1", "a quantifier is written as in UPPAAL"),
+        (
+            "forall (i in 0..N) a[i] == 1",
+            "a quantifier is written as in UPPAAL",
+        ),
         ("forall (i : id_t) a[i] == 1", "has no typedefs"),
         ("exists (i : int[0]) a[i] == 1", "has two bounds"),
         ("exists (i :) a[i] == 1", "expected the range of `i`"),
         ("forall (i : int[0, 2])", "needs a body"),
-        ("forall (i : int[0, 2]) a[i] + 1", "the body of `forall` must be a boolean"),
+        (
+            "forall (i : int[0, 2]) a[i] + 1",
+            "the body of `forall` must be a boolean",
+        ),
         ("sum (i : int[0, 2]) a[i]", "must be a boolean"),
         // The body extends to the right: a sum of booleans, an integer.
-        ("sum (i : int[0, 2]) a[i] == 1", "a guard must be a boolean, found an integer"),
-        ("forall (i : int[0, n]) a[i] == 1", "a value known when the model is built"),
+        (
+            "sum (i : int[0, 2]) a[i] == 1",
+            "a guard must be a boolean, found an integer",
+        ),
+        (
+            "forall (i : int[0, n]) a[i] == 1",
+            "a value known when the model is built",
+        ),
     ] {
         let out = expand_str(&net(guard)).unwrap();
         assert!(out.contains("compile_error"), "{guard}: {out}");

@@ -440,6 +440,34 @@ fn scalars_are_integers_from_zero() {
     assert!(e.contains("pid_t"), "{e}");
 }
 
+/// An integer declared without an initialiser starts at 0, or at the bound
+/// of its range nearest 0 when 0 is outside it: scalars, arrays and struct
+/// fields alike, with constant and with parameter bounds.
+#[test]
+fn integers_without_initialiser_start_at_the_bound_nearest_zero() {
+    let xml = skeleton(
+        "const int N = 3;\ntypedef int[1,N] pid_t;\npid_t i;\nint[-5,-2] j;\n\
+         int[2,4] a[2];\nstruct { int[1,2] f; int g; } s;\nint[0,3] z;",
+        "int[k, k + 1] l;",
+        "<label kind=\"guard\">s.f == 1 &amp;&amp; s.g == 0 &amp;&amp; l == 4</label>",
+        "Q = P(4);\nsystem Q;",
+        "E&lt;&gt; Q.B",
+    )
+    .replace(
+        "<name>P</name>",
+        "<name>P</name><parameter>const int k</parameter>",
+    );
+    let m = uppaal::import(&xml).unwrap_or_else(|e| panic!("{e}"));
+    let (_, verdicts) = answers(
+        &m.network,
+        &[
+            "E<> Q.B",
+            "A[] i == 1 && j == -2 && a[0] == 2 && a[1] == 2 && z == 0",
+        ],
+    );
+    assert_eq!(verdicts, [true, true]);
+}
+
 #[test]
 fn while_do_and_c_for_loops_run_until_their_conditions_fail() {
     // collatz(i) counts the steps to 1: 0, 1, 7, 2, 5, 8 for i = 1..6;

@@ -827,13 +827,13 @@ impl<'d, 'i> Importer<'d, 'i> {
                 (Scalar::Int(lo, hi), None) => {
                     let init = match scalar_init(&d.init)? {
                         Some(t) => self.expr(label, &t)?,
-                        None => ast::Expr::Int(0),
+                        None => default_int(&lo, &hi),
                     };
                     Action::Int(name.clone(), lo, hi, init)
                 }
                 (Scalar::Int(lo, hi), Some(len)) => {
                     let init = match list(&d.init)? {
-                        None => vec![ast::Expr::Int(0)],
+                        None => vec![default_int(&lo, &hi)],
                         Some(ts) => ts
                             .iter()
                             .map(|t| self.expr(label, t))
@@ -2370,6 +2370,25 @@ fn returns_anywhere(body: &[CStmt]) -> bool {
         }
         _ => false,
     })
+}
+
+/// The value of an integer declared without an initialiser: 0, or the
+/// bound of its range nearest 0 when 0 is outside it (`int[1,N] i;` starts
+/// at 1), as UPPAAL starts such variables.
+pub(super) fn default_int(lo: &ast::Expr, hi: &ast::Expr) -> ast::Expr {
+    use ast::{BinOp, Expr};
+    match (lo, hi) {
+        (Expr::Int(lo), Expr::Int(hi)) => Expr::Int(0i64.clamp(*lo, (*hi).max(*lo))),
+        _ => Expr::Cond(
+            Box::new(lo.clone().binary(BinOp::Gt, Expr::Int(0))),
+            Box::new(lo.clone()),
+            Box::new(Expr::Cond(
+                Box::new(hi.clone().binary(BinOp::Lt, Expr::Int(0))),
+                Box::new(hi.clone()),
+                Box::new(Expr::Int(0)),
+            )),
+        ),
+    }
 }
 
 /// `body`, a function's body, with each `return e` storing `e` in the local

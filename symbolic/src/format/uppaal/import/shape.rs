@@ -344,7 +344,7 @@ impl<'d, 'i> Importer<'d, 'i> {
                     for v in &vals {
                         init.push(match v {
                             Some(t) => self.expr(label, t)?,
-                            None => ast::Expr::Int(0),
+                            None => super::lower::default_int(lo, hi),
                         });
                     }
                     out.push(match array {
