@@ -1311,7 +1311,7 @@ fn quantified_parts(cx: &mut Cx, input: ParseStream) -> syn::Result<Expr> {
                 return Err(syn::Error::new_spanned(
                     &r,
                     format!(
-                        "`network!` has no typedefs: write the range of `{var}` as                          `int[lo, hi]` or `lo..=hi`"
+                        "`network!` has no typedefs: write the range of `{var}` as `int[lo, hi]` or `lo..=hi`"
                     ),
                 ))
             }

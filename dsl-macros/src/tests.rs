@@ -110,6 +110,10 @@ fn uppaal_habits_get_the_network_spelling() {
         assert!(out.contains(message), "{src}: {out}");
         assert!(out.contains("__private :: stub ()"), "{src}: {out}");
     }
+    // A quantifier's range is the DSL's spelling, not a habit.
+    let out = expand_str(&edge("n := sum (i : int[0, 2]) 1;")).unwrap();
+    assert!(out.contains("`:=` is UPPAAL's assignment"), "{out}");
+    assert!(!out.contains("writes the range itself"), "{out}");
     // Valid Rust with the same characters is left alone.
     let fine = edge("n = 2 - -1;");
     let out = expand_str(&fine).unwrap();
@@ -134,16 +138,28 @@ fn quantifiers_expand_and_their_mistakes_are_errors() {
         assert!(out.contains("Quantified"), "{guard}: {out}");
     }
     for (guard, message) in [
-        ("forall (i in 0..N) a[i] == 1", "a quantifier is written as in UPPAAL"),
+        (
+            "forall (i in 0..N) a[i] == 1",
+            "a quantifier is written as in UPPAAL",
+        ),
         ("forall (i : id_t) a[i] == 1", "has no typedefs"),
         ("exists (i : int[0]) a[i] == 1", "has two bounds"),
         ("exists (i :) a[i] == 1", "expected the range of `i`"),
         ("forall (i : int[0, 2])", "needs a body"),
-        ("forall (i : int[0, 2]) a[i] + 1", "the body of `forall` must be a boolean"),
+        (
+            "forall (i : int[0, 2]) a[i] + 1",
+            "the body of `forall` must be a boolean",
+        ),
         ("sum (i : int[0, 2]) a[i]", "must be a boolean"),
         // The body extends to the right: a sum of booleans, an integer.
-        ("sum (i : int[0, 2]) a[i] == 1", "a guard must be a boolean, found an integer"),
-        ("forall (i : int[0, n]) a[i] == 1", "a value known when the model is built"),
+        (
+            "sum (i : int[0, 2]) a[i] == 1",
+            "a guard must be a boolean, found an integer",
+        ),
+        (
+            "forall (i : int[0, n]) a[i] == 1",
+            "a value known when the model is built",
+        ),
     ] {
         let out = expand_str(&net(guard)).unwrap();
         assert!(out.contains("compile_error"), "{guard}: {out}");

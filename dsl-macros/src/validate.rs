@@ -1304,7 +1304,11 @@ impl Validator {
                 range,
                 body,
             } => {
-                self.range(cx, range, var);
+                // Bounds known when the model is built; an empty range is
+                // allowed (`forall` over it holds, `sum` is 0).
+                let constant = cx.with_mode(Mode::Constant);
+                self.integer(&constant, &range.lo);
+                self.integer(&constant, &range.hi);
                 // The bound variable hides any other name, in the body only.
                 let mut inner = cx.with_mode(cx.mode);
                 inner.locals.push((

@@ -8,6 +8,7 @@ mod dsl_support;
 mod cli;
 mod dsl_constructs;
 mod dsl_models;
+mod dsl_quantifiers;
 mod format_roundtrip;
 mod line_tracer;
 mod synthesis;

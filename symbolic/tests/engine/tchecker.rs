@@ -394,8 +394,16 @@ fn unsupported_constructs_name_their_line() {
             15,
             "guard on an edge of a weak",
         ),
-        ("edge:P:l0:l1:a{do: local v[i]}\n", 14, "local array `v` of size `i`"),
-        ("edge:P:l0:l1:a{do: local v[0]}\n", 14, "local array `v` of 0 elements"),
+        (
+            "edge:P:l0:l1:a{do: local v[i]}\n",
+            14,
+            "local array `v` of size `i`",
+        ),
+        (
+            "edge:P:l0:l1:a{do: local v[0]}\n",
+            14,
+            "local array `v` of 0 elements",
+        ),
     ] {
         let e = import_error(&format!("{HEADER}{tail}"));
         match &e {
@@ -737,7 +745,10 @@ fn local_arrays_hold_values_within_an_update() {
     let n = expect(
         &net,
         &[
-            ("E<> (P.l1 and a[0] == 3 and a[1] == 2 and a[2] == 1 and k == 4)", true),
+            (
+                "E<> (P.l1 and a[0] == 3 and a[1] == 2 and a[2] == 1 and k == 4)",
+                true,
+            ),
             ("A[] (P.l1 imply a[0] == 3 and a[2] == 1)", true),
         ],
     );
@@ -764,11 +775,17 @@ fn a_local_array_index_out_of_range_is_a_model_error() {
         let net = imported(&local_array_net(update));
         let q = "E<> P.l1";
         assert!(
-            matches!(ExplicitChecker::new(&net).unwrap().check(q), Err(CheckError::Fault(_))),
+            matches!(
+                ExplicitChecker::new(&net).unwrap().check(q),
+                Err(CheckError::Fault(_))
+            ),
             "{update}"
         );
         assert!(
-            matches!(SymbolicChecker::new(&net).unwrap().check(q), Err(CheckError::Fault(_))),
+            matches!(
+                SymbolicChecker::new(&net).unwrap().check(q),
+                Err(CheckError::Fault(_))
+            ),
             "{update}"
         );
     }
@@ -777,15 +794,27 @@ fn a_local_array_index_out_of_range_is_a_model_error() {
 #[test]
 fn misused_locals_are_errors_with_their_line() {
     for (update, part) in [
-        ("local tmp[2]; k = tmp", "the local array `tmp` of 2 integers without an index"),
-        ("local tmp[2]; tmp = 1", "the local array `tmp` of 2 integers without an index"),
+        (
+            "local tmp[2]; k = tmp",
+            "the local array `tmp` of 2 integers without an index",
+        ),
+        (
+            "local tmp[2]; tmp = 1",
+            "the local array `tmp` of 2 integers without an index",
+        ),
         ("local i; k = i[0]", "the scalar local `i` indexed"),
         ("local i; local i", "`i` is declared twice"),
         ("local tmp[2]; local tmp[3]", "`tmp` is declared twice"),
         // TChecker: "local variable already exists as a global one".
         ("local a[3]", "`a` is declared twice"),
-        ("local tmp[2]; tmp[2] = 1", "index 2 is out of bounds 0..2 of the local array `tmp`"),
-        ("local tmp[2]; k = tmp[5]", "index 5 is out of bounds 0..2 of the local array `tmp`"),
+        (
+            "local tmp[2]; tmp[2] = 1",
+            "index 2 is out of bounds 0..2 of the local array `tmp`",
+        ),
+        (
+            "local tmp[2]; k = tmp[5]",
+            "index 5 is out of bounds 0..2 of the local array `tmp`",
+        ),
     ] {
         let e = import_error(&format!("\n{}", local_array_net(update)));
         assert!(e.to_string().contains(part), "{update}: {e}");

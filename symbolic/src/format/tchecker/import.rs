@@ -554,7 +554,9 @@ impl Reader {
         if let ModelError::NoInitialLocation { template }
         | ModelError::TwoInitialLocations { template, .. } = error
         {
-            return self.process_index(template).map_or(first, |p| self.processes[p].line);
+            return self
+                .process_index(template)
+                .map_or(first, |p| self.processes[p].line);
         }
         let Some(at) = error.at() else {
             return first;
@@ -797,9 +799,10 @@ impl Reader {
                             line,
                             ModelError::TypeMismatch {
                                 at: "attribute".into(),
-                                expected: "a predicate or an integer term (an element `name[i]` of \
+                                expected:
+                                    "a predicate or an integer term (an element `name[i]` of \
                                            an array)"
-                                    .into(),
+                                        .into(),
                                 found: format!(
                                     "the array `{name}` of {size} integers without an index"
                                 ),
@@ -1099,7 +1102,12 @@ impl LocalArray {
 
     /// A constant index out of range, found when the file is read (as the
     /// builder finds one into a global array).
-    fn check_constant(&self, name: &str, index: &ast::Expr, line: usize) -> Result<(), ImportError> {
+    fn check_constant(
+        &self,
+        name: &str,
+        index: &ast::Expr,
+        line: usize,
+    ) -> Result<(), ImportError> {
         match index {
             ast::Expr::Int(k) if !(0..self.size).contains(k) => Err(model_error(
                 line,
@@ -1174,11 +1182,19 @@ impl LocalArray {
 
 /// A local used against its kind: an array without an index, or a scalar
 /// with one.
-fn local_mismatch(line: usize, name: &str, array: Option<&LocalArray>, text: String) -> ImportError {
+fn local_mismatch(
+    line: usize,
+    name: &str,
+    array: Option<&LocalArray>,
+    text: String,
+) -> ImportError {
     let (expected, found) = match array {
         Some(a) => (
             "an element `name[i]` of the local array".to_string(),
-            format!("the local array `{name}` of {} integers without an index", a.size),
+            format!(
+                "the local array `{name}` of {} integers without an index",
+                a.size
+            ),
         ),
         None => (
             "a scalar".to_string(),
