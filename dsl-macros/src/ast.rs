@@ -432,6 +432,14 @@ impl BinOp {
     }
 }
 
+/// A quantified expression.
+pub(crate) struct Quantified {
+    pub quantifier: Quantifier,
+    pub var: Ident,
+    pub range: Range,
+    pub body: Expr,
+}
+
 /// The quantifiers, as UPPAAL spells them.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) enum Quantifier {
@@ -471,12 +479,7 @@ pub(crate) enum ExprKind {
     /// `if c { a } else { b }`.
     Cond(Box<Expr>, Box<Expr>, Box<Expr>),
     /// `forall (var : int[lo, hi]) body`, `exists (..)`, `sum (..)`.
-    Quantified {
-        quantifier: Quantifier,
-        var: Ident,
-        range: Box<Range>,
-        body: Box<Expr>,
-    },
+    Quantified(Box<Quantified>),
     /// `{ rust }`, evaluated when the model is built.
     Splice(syn::Block),
     /// Something not supported (already reported in `Network::deferred`).

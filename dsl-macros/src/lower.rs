@@ -586,12 +586,13 @@ impl Lower<'_> {
                     ::std::boxed::Box::new(#b),
                 ))
             }
-            ExprKind::Quantified {
-                quantifier,
-                var,
-                range,
-                body,
-            } => {
+            ExprKind::Quantified(q) => {
+                let Quantified {
+                    quantifier,
+                    var,
+                    range,
+                    body,
+                } = &**q;
                 let v = lit(var, var.span());
                 let (lo, hi) = self.bounds(range);
                 let body = self.expr(body);

@@ -1339,12 +1339,12 @@ fn quantified_parts(cx: &mut Cx, input: ParseStream) -> syn::Result<Expr> {
     let body = expr(cx, &body);
     let sp = Sp::of(&keyword).to(body.sp);
     Ok(Expr {
-        kind: ExprKind::Quantified {
+        kind: ExprKind::Quantified(Box::new(Quantified {
             quantifier,
             var,
-            range: Box::new(range),
-            body: Box::new(body),
-        },
+            range,
+            body,
+        })),
         sp,
     })
 }

@@ -120,10 +120,12 @@ fn body_end(tokens: &[TokenTree], start: usize) -> usize {
     while j < tokens.len() {
         match &tokens[j] {
             TokenTree::Punct(p) if matches!(p.as_char(), ',' | ';') => return j,
-            TokenTree::Group(g) if g.delimiter() == Delimiter::Brace && j > start => {
-                if !matches!(tokens[j - 1], TokenTree::Punct(_)) {
-                    return j;
-                }
+            TokenTree::Group(g)
+                if g.delimiter() == Delimiter::Brace
+                    && j > start
+                    && !matches!(tokens[j - 1], TokenTree::Punct(_)) =>
+            {
+                return j
             }
             _ => {}
         }

@@ -1298,12 +1298,13 @@ impl Validator {
                     T::Bool
                 }
             }
-            ExprKind::Quantified {
-                quantifier,
-                var,
-                range,
-                body,
-            } => {
+            ExprKind::Quantified(q) => {
+                let Quantified {
+                    quantifier,
+                    var,
+                    range,
+                    body,
+                } = &**q;
                 // Bounds known when the model is built; an empty range is
                 // allowed (`forall` over it holds, `sum` is 0).
                 let constant = cx.with_mode(Mode::Constant);
@@ -1498,7 +1499,7 @@ impl Validator {
             }
             ExprKind::Call(_, args) => args.iter().any(|a| self.mentions_clock(cx, a)),
             ExprKind::Unary(_, a) => self.mentions_clock(cx, a),
-            ExprKind::Quantified { body, .. } => self.mentions_clock(cx, body),
+            ExprKind::Quantified(q) => self.mentions_clock(cx, &q.body),
             ExprKind::Cond(c, a, b) => {
                 self.mentions_clock(cx, c)
                     || self.mentions_clock(cx, a)

@@ -899,7 +899,7 @@ impl Reader {
         &self,
         target: &Pair<Rule>,
         locals: &[Local],
-    ) -> Result<Option<(LocalArray, (String, ast::Expr))>, ImportError> {
+    ) -> Result<Option<(LocalArray, LocalElement)>, ImportError> {
         let mut inner = target.clone().into_inner();
         let name = inner.next().expect("grammar: name").as_str();
         let Some(Local {
@@ -1059,6 +1059,9 @@ struct Local {
     array: Option<LocalArray>,
 }
 
+/// An element of a local array: its array's name and the index.
+type LocalElement = (String, ast::Expr);
+
 fn find_local<'l>(locals: &'l [Local], name: &str) -> Option<&'l Local> {
     locals.iter().rev().find(|l| l.name == name)
 }
@@ -1151,7 +1154,7 @@ impl LocalArray {
     /// the check that it is in range.
     fn write(
         &self,
-        (name, index): (String, ast::Expr),
+        (name, index): LocalElement,
         value: ast::Expr,
         line: usize,
     ) -> Result<ast::Stmt, ImportError> {
