@@ -110,6 +110,10 @@ fn uppaal_habits_get_the_network_spelling() {
         assert!(out.contains(message), "{src}: {out}");
         assert!(out.contains("__private :: stub ()"), "{src}: {out}");
     }
+    // A quantifier's range is the DSL's spelling, not a habit.
+    let out = expand_str(&edge("n := sum (i : int[0, 2]) 1;")).unwrap();
+    assert!(out.contains("`:=` is UPPAAL's assignment"), "{out}");
+    assert!(!out.contains("writes the range itself"), "{out}");
     // Valid Rust with the same characters is left alone.
     let fine = edge("n = 2 - -1;");
     let out = expand_str(&fine).unwrap();

@@ -1298,13 +1298,18 @@ impl Validator {
                     T::Bool
                 }
             }
-            ExprKind::Quantified {
-                quantifier,
-                var,
-                range,
-                body,
-            } => {
-                self.range(cx, range, var);
+            ExprKind::Quantified(q) => {
+                let Quantified {
+                    quantifier,
+                    var,
+                    range,
+                    body,
+                } = &**q;
+                // Bounds known when the model is built; an empty range is
+                // allowed (`forall` over it holds, `sum` is 0).
+                let constant = cx.with_mode(Mode::Constant);
+                self.integer(&constant, &range.lo);
+                self.integer(&constant, &range.hi);
                 // The bound variable hides any other name, in the body only.
                 let mut inner = cx.with_mode(cx.mode);
                 inner.locals.push((
@@ -1494,7 +1499,7 @@ impl Validator {
             }
             ExprKind::Call(_, args) => args.iter().any(|a| self.mentions_clock(cx, a)),
             ExprKind::Unary(_, a) => self.mentions_clock(cx, a),
-            ExprKind::Quantified { body, .. } => self.mentions_clock(cx, body),
+            ExprKind::Quantified(q) => self.mentions_clock(cx, &q.body),
             ExprKind::Cond(c, a, b) => {
                 self.mentions_clock(cx, c)
                     || self.mentions_clock(cx, a)
