@@ -26,7 +26,7 @@ use clocksmith::models::line_tracer::{
     line_tracer, queries, PaperQuery, ParamSet, Params, SIN, VALUE_QUERIES,
 };
 use clocksmith::semantics::{simulate, State, Trace};
-use clocksmith::symbolic::{SymbolicChecker, SymbolicOptions};
+use clocksmith::symbolic::{Reachability, SymbolicChecker, SymbolicOptions};
 use serde::Serialize;
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -64,6 +64,10 @@ struct Args {
     /// The checker to use.
     #[arg(long, value_enum, default_value_t = Engine::Symbolic)]
     engine: Engine,
+    /// The symbolic engine's reachability strategy, instead of the one it
+    /// chooses from the model (for measuring).
+    #[arg(long, value_enum)]
+    reachability: Option<Strategy>,
     /// Draw the robot's path to this SVG file.
     #[arg(long, value_name = "FILE.svg")]
     plot: Option<PathBuf>,
@@ -93,6 +97,15 @@ struct Args {
     /// model with the tie-break has one run).
     #[arg(long, value_name = "N", default_value_t = 1)]
     seed: u64,
+}
+
+/// `--reachability`: [`Reachability`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+enum Strategy {
+    /// Breadth-first.
+    Bfs,
+    /// Layers closed under time passing.
+    DelayClosed,
 }
 
 /// The checker behind the table.
@@ -259,6 +272,26 @@ fn params(args: &Args) -> Params {
 }
 
 fn checker(engine: Engine, net: &Network) -> Result<Box<dyn Checker + '_>, CheckError> {
+    checker_with(engine, net, SymbolicOptions::default())
+}
+
+/// The table's checker, with the strategy of `--reachability` if given.
+fn table_checker<'n>(args: &Args, net: &'n Network) -> Result<Box<dyn Checker + 'n>, CheckError> {
+    let symbolic = match args.reachability {
+        Some(Strategy::Bfs) => SymbolicOptions::default().reachability(Reachability::Bfs),
+        Some(Strategy::DelayClosed) => {
+            SymbolicOptions::default().reachability(Reachability::DelayClosed)
+        }
+        None => SymbolicOptions::default(),
+    };
+    checker_with(args.engine, net, symbolic)
+}
+
+fn checker_with(
+    engine: Engine,
+    net: &Network,
+    symbolic: SymbolicOptions,
+) -> Result<Box<dyn Checker + '_>, CheckError> {
     Ok(match engine {
         Engine::Explicit => Box::new(ExplicitChecker::new(net)?),
         // The defaults take pre-images of the x, y and θ updates
@@ -267,7 +300,7 @@ fn checker(engine: Engine, net: &Network) -> Result<Box<dyn Checker + '_>, Check
         Engine::Symbolic => Box::new(SymbolicChecker::with_options(
             net,
             Options::default(),
-            SymbolicOptions::default(),
+            symbolic,
         )?),
     })
 }
@@ -295,7 +328,7 @@ fn run(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     .set();
     let model_set = p.set();
 
-    let mut checker = checker(args.engine, &net).map_err(|e| explain(&net, e))?;
+    let mut checker = table_checker(args, &net).map_err(|e| explain(&net, e))?;
     let t = Instant::now();
     let reachable = checker.reachable_states().map_err(|e| explain(&net, e))?;
     let reachability_seconds = t.elapsed().as_secs_f64();

@@ -208,27 +208,29 @@ fn campaign_with(config: &GenConfig, options: Options, alternative: bool) {
     }
 }
 
+/// On the full space (the reduction off).
 #[test]
 fn engines_agree() {
-    campaign(Options::new(), false);
+    campaign(Options::new().full_space(), false);
 }
 
 #[test]
 fn engines_agree_under_time_divergence() {
-    campaign(Options::new().time_divergence(true), false);
+    campaign(Options::new().full_space().time_divergence(true), false);
 }
 
 #[test]
 fn engines_agree_relational_chaining() {
-    campaign(Options::new(), true);
+    campaign(Options::new().full_space(), true);
 }
 
 #[test]
 fn engines_agree_relational_chaining_under_time_divergence() {
-    campaign(Options::new().time_divergence(true), true);
+    campaign(Options::new().full_space().time_divergence(true), true);
 }
 
-/// The active-clock reduction: every engine explores the reduced space, so
+/// The active-clock reduction (the default options, set explicitly here):
+/// every engine explores the reduced space, so
 /// counts agree among them, and every trace, lifted to the full space,
 /// replays on the network as given (the reduction's own soundness against
 /// the full space is `tests/engine/active_clocks.rs`).
@@ -250,7 +252,11 @@ fn engines_agree_with_active_clocks_under_time_divergence() {
 /// to the process that stops it).
 #[test]
 fn engines_agree_with_stopwatches() {
-    campaign_with(&GenConfig::with_stopwatches(), Options::new(), false);
+    campaign_with(
+        &GenConfig::with_stopwatches(),
+        Options::new().full_space(),
+        false,
+    );
     campaign_with(
         &GenConfig::with_stopwatches(),
         Options::new().active_clocks(true).time_divergence(true),
@@ -263,7 +269,11 @@ fn engines_agree_with_stopwatches() {
 /// under time divergence.
 #[test]
 fn engines_agree_with_priorities() {
-    campaign_with(&GenConfig::with_priorities(), Options::new(), false);
+    campaign_with(
+        &GenConfig::with_priorities(),
+        Options::new().full_space(),
+        false,
+    );
     campaign_with(
         &GenConfig::with_priorities(),
         Options::new().active_clocks(true).time_divergence(true),
@@ -283,7 +293,8 @@ fn engines_agree_with_priorities() {
 /// states for `Q.L0` where a fresh one reports 2. Each query has its own
 /// caps: 2 states for `Q.L0` whatever was asked before, on every engine
 /// (the explicit checker fresh per query among them). A differential
-/// campaign's case (seed 9), shrunk.
+/// campaign's case (seed 9), shrunk. On the full space: under the
+/// active-clock reduction `y`, read by no guard, is held at 0 for `Q.L0`.
 #[test]
 fn counts_do_not_depend_on_earlier_queries() {
     let net = NetDesc {
@@ -324,7 +335,7 @@ fn counts_do_not_depend_on_earlier_queries() {
         ],
     };
     for time_divergence in [false, true] {
-        let options = Options::new().time_divergence(time_divergence);
+        let options = Options::new().full_space().time_divergence(time_divergence);
         let engines = engines(&options, false);
         match run_case(&case, &engines) {
             Ok(agreement) => {
@@ -338,9 +349,10 @@ fn counts_do_not_depend_on_earlier_queries() {
     // And directly: `Q.L0` after `y >= 1`, on one checker of each engine.
     let built = case.net.build().unwrap();
     let queries = ["y >= 1", "Q.L0"];
+    let full = Options::new().full_space();
     let mut checkers: Vec<Box<dyn Checker>> = vec![
-        Box::new(ExplicitChecker::new(&built).unwrap()),
-        Box::new(SymbolicChecker::new(&built).unwrap()),
+        Box::new(ExplicitChecker::with_options(&built, full.clone()).unwrap()),
+        Box::new(SymbolicChecker::with_options(&built, full, SymbolicOptions::default()).unwrap()),
     ];
     for c in &mut checkers {
         let counts: Vec<BigUint> = queries
@@ -361,9 +373,13 @@ fn check_regression(net: &Network, queries: &[&str]) -> Result<(), Box<dyn std::
         .collect::<Result<Vec<_>, QueryError>>()?;
     for time_divergence in [false, true] {
         for alternative in [false, true] {
-            let options = Options::new().time_divergence(time_divergence);
-            let engines = engines(&options, alternative);
-            compare_engines(net, &formulas, &engines)?;
+            for reduced in [false, true] {
+                let options = Options::new()
+                    .active_clocks(reduced)
+                    .time_divergence(time_divergence);
+                let engines = engines(&options, alternative);
+                compare_engines(net, &formulas, &engines)?;
+            }
         }
     }
     Ok(())

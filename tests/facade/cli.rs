@@ -27,6 +27,7 @@ fn json(out: &Output) -> Value {
         .unwrap_or_else(|e| panic!("not one JSON object ({e}): {text}"))
 }
 
+/// The reachable states of the full space, by the explicit checker.
 fn explicit_count(net: &clocksmith::model::Network) -> u64 {
     let n = ExplicitChecker::new(net)
         .unwrap()
@@ -35,10 +36,20 @@ fn explicit_count(net: &clocksmith::model::Network) -> u64 {
     u64::try_from(&n).unwrap()
 }
 
+/// The states of the active-clock reduced space, by the explicit checker.
+fn explicit_reduced_count(net: &clocksmith::model::Network) -> u64 {
+    let (n, space) = ExplicitChecker::new(net)
+        .unwrap()
+        .explored_states()
+        .unwrap();
+    assert_eq!(space, clocksmith::check::StateSpace::ActiveClocks);
+    u64::try_from(&n).unwrap()
+}
+
 #[test]
 fn the_files_queries_hold_exit_0_and_the_count_is_the_builders() {
     let path = model("fischer.xml");
-    let out = clocksmith(&["check", path.to_str().unwrap(), "--json"]);
+    let out = clocksmith(&["check", path.to_str().unwrap(), "--json", "--count"]);
     assert_eq!(
         out.status.code(),
         Some(0),
@@ -50,6 +61,11 @@ fn the_files_queries_hold_exit_0_and_the_count_is_the_builders() {
     assert_eq!(report["model"], path.to_str().unwrap());
     let expected = explicit_count(&fischer(3, 2, false).unwrap());
     assert_eq!(report["reachable_states"], expected);
+    // The checks explore the reduced space, and say so.
+    assert_eq!(report["space"], "active-clocks");
+    let reduced = explicit_reduced_count(&fischer(3, 2, false).unwrap());
+    assert_eq!(report["explored_states"], reduced);
+    assert!(reduced < expected);
     let queries = report["queries"].as_array().unwrap();
     assert_eq!(queries.len(), 2);
     assert_eq!(
@@ -71,6 +87,7 @@ fn a_failing_query_exits_1_with_a_counterexample_on_both_engines() {
             engine,
             "--json",
             "--trace",
+            "--count",
         ]);
         assert_eq!(out.status.code(), Some(1), "engine {engine}");
         let report = json(&out);
@@ -95,23 +112,20 @@ fn a_failing_query_exits_1_with_a_counterexample_on_both_engines() {
     }
 }
 
-/// Every reachability strategy gives the same count and verdicts, with
-/// and without the active-clock reduction.
+/// Every reachability strategy (and the automatic choice) gives the same
+/// count and verdicts, with and without the active-clock reduction.
 #[test]
 fn reachability_strategies_agree() {
     let path = model("fischer_weak.xml");
     for reduced in [false, true] {
         let mut seen = Vec::new();
-        for strategy in ["bfs", "chaining", "delay-closed"] {
-            let mut args = vec![
-                "check",
-                path.to_str().unwrap(),
-                "--json",
-                "--reachability",
-                strategy,
-            ];
-            if reduced {
-                args.push("--active-clocks");
+        for strategy in ["bfs", "chaining", "delay-closed", "chosen"] {
+            let mut args = vec!["check", path.to_str().unwrap(), "--json"];
+            if strategy != "chosen" {
+                args.extend(["--reachability", strategy]);
+            }
+            if !reduced {
+                args.push("--full-space");
             }
             let out = clocksmith(&args);
             assert_eq!(out.status.code(), Some(1), "{strategy}");
@@ -122,15 +136,15 @@ fn reachability_strategies_agree() {
                 .iter()
                 .map(|q| q["holds"].clone())
                 .collect();
-            seen.push((report["reachable_states"].clone(), verdicts));
+            seen.push((report["explored_states"].clone(), verdicts));
         }
         assert!(seen.windows(2).all(|w| w[0] == w[1]), "{seen:?}");
-        let explicit = ExplicitChecker::with_options(
+        let (explicit, _) = ExplicitChecker::with_options(
             fischer(3, 2, true).unwrap(),
             clocksmith::check::Options::new().active_clocks(reduced),
         )
         .unwrap()
-        .reachable_states()
+        .explored_states()
         .unwrap();
         assert_eq!(seen[0].0, u64::try_from(&explicit).unwrap());
     }
@@ -138,6 +152,8 @@ fn reachability_strategies_agree() {
         ["--reachability", "dfs"],
         ["--threads", "0"],
         ["--threads", "65"],
+        ["--cache", "0"],
+        ["--cache", "2000000000"],
     ] {
         let mut args = vec!["check", path.to_str().unwrap()];
         args.extend(bad);
@@ -149,16 +165,37 @@ fn reachability_strategies_agree() {
         "--json",
         "--threads",
         "2",
+        "--cache",
+        "4096",
+        "--count",
     ]));
     let full = explicit_count(&fischer(3, 2, true).unwrap());
     assert_eq!(two["reachable_states"], full);
+    // Both flags for the space are refused together.
+    let both = clocksmith(&[
+        "check",
+        path.to_str().unwrap(),
+        "--active-clocks",
+        "--full-space",
+    ]);
+    assert_eq!(both.status.code(), Some(2));
 }
 
 #[test]
 fn active_clocks_count_a_smaller_space_with_the_same_verdicts() {
     let path = model("fischer_weak.xml");
-    let full = json(&clocksmith(&["check", path.to_str().unwrap(), "--json"]));
+    let full = json(&clocksmith(&[
+        "check",
+        path.to_str().unwrap(),
+        "--json",
+        "--full-space",
+    ]));
     assert_eq!(full["space"], "full");
+    assert!(full.get("reachable_states").is_none(), "only with --count");
+    assert_eq!(
+        full["explored_states"],
+        explicit_count(&fischer(3, 2, true).unwrap())
+    );
     for engine in ["symbolic", "explicit"] {
         let out = clocksmith(&[
             "check",
@@ -172,19 +209,12 @@ fn active_clocks_count_a_smaller_space_with_the_same_verdicts() {
         assert_eq!(out.status.code(), Some(1), "engine {engine}");
         let reduced = json(&out);
         assert_eq!(reduced["space"], "active-clocks");
-        let reduced_count = ExplicitChecker::with_options(
-            fischer(3, 2, true).unwrap(),
-            clocksmith::check::Options::new().active_clocks(true),
-        )
-        .unwrap()
-        .reachable_states()
-        .unwrap();
         assert_eq!(
-            reduced["reachable_states"],
-            u64::try_from(&reduced_count).unwrap()
+            reduced["explored_states"],
+            explicit_reduced_count(&fischer(3, 2, true).unwrap())
         );
         assert!(
-            reduced["reachable_states"].as_u64() < full["reachable_states"].as_u64(),
+            reduced["explored_states"].as_u64() < full["explored_states"].as_u64(),
             "engine {engine}"
         );
         let verdicts = |r: &Value| -> Vec<Value> {
@@ -255,6 +285,7 @@ fn tchecker_files_keep_their_process_names() {
         "-q",
         "E<> P2.cs",
         "--json",
+        "--count",
     ]);
     assert_eq!(
         out.status.code(),
@@ -322,7 +353,7 @@ fn exports_read_back_with_the_same_verdicts() {
             "{}",
             String::from_utf8_lossy(&out.stderr)
         );
-        let out = clocksmith(&["check", exported.to_str().unwrap(), "--json"]);
+        let out = clocksmith(&["check", exported.to_str().unwrap(), "--json", "--count"]);
         let report = json(&out);
         assert_eq!(
             report["reachable_states"],

@@ -87,9 +87,10 @@ fn a_check_holds_for_every_valuation_and_counts_sum_over_them() {
             .unwrap();
         assert!(!bad.holds());
         let fixed = net.with_valuation(&Valuation(vec![3])).unwrap();
-        let n = SymbolicChecker::new(&fixed)
+        // The verdict counts the space it explored: the reduced one.
+        let (n, _) = SymbolicChecker::new(&fixed)
             .unwrap()
-            .reachable_states()
+            .explored_states()
             .unwrap();
         assert_eq!(bad.reachable_states, n);
         assert!(matches!(

@@ -217,13 +217,14 @@ impl Tuning {
 
     /// Worker threads for an encoding of `state_bits` bits per state on a
     /// machine with `cores` cores: one for encodings of up to 64 bits,
-    /// whose operations are too small to split; beyond, one per core, at
-    /// most 4 (OxiDD splits only the top of a recursion).
+    /// whose operations are too small to split; beyond, half the cores (a
+    /// second thread pays only with a free core for it), at least one and
+    /// at most 4 (OxiDD splits only the top of a recursion).
     pub fn chosen_threads(state_bits: u32, cores: u32) -> u32 {
         if state_bits <= 64 {
             1
         } else {
-            cores.clamp(1, 4)
+            (cores / 2).clamp(1, 4)
         }
     }
 }

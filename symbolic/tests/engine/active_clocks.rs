@@ -90,7 +90,10 @@ fn the_reduced_fischer_has_fewer_states_and_the_same_verdicts() {
     let mutex = "A[] not (P(1).cs and P(2).cs)";
     let live = "P(1).req --> P(1).cs";
     for q in [mutex, live] {
-        let full = ExplicitChecker::new(&net).unwrap().check(q).unwrap();
+        let full = ExplicitChecker::with_options(&net, Options::new().full_space())
+            .unwrap()
+            .check(q)
+            .unwrap();
         let red = ExplicitChecker::with_options(&net, reduced_options())
             .unwrap()
             .check(q)
@@ -109,6 +112,46 @@ fn the_reduced_fischer_has_fewer_states_and_the_same_verdicts() {
     }
 }
 
+/// Without options the checks run on the reduced space and say so, while
+/// `reachable_states()` still counts the full space (DESIGN.md's 242,431
+/// states of Fischer's protocol with N = 4, K = 10).
+#[test]
+fn the_defaults_check_the_reduced_space_and_count_the_full_one() {
+    assert!(Options::default().active_clocks);
+    assert!(!Options::new().full_space().active_clocks);
+    let net = common::fischer(4, 10, false);
+    let mut sym = SymbolicChecker::new(&net).unwrap();
+    let v = sym.check("A[] not (P(1).cs and P(2).cs)").unwrap();
+    assert!(v.holds);
+    assert_eq!(v.space, StateSpace::ActiveClocks);
+    let (explored, space) = sym.explored_states().unwrap();
+    assert_eq!(space, StateSpace::ActiveClocks);
+    assert_eq!(v.reachable_states, explored);
+    assert_eq!(sym.reachable_states().unwrap(), 242_431u32.into());
+    assert!(explored < 242_431u32.into());
+
+    let net = common::fischer(3, 2, false);
+    let mut sym = SymbolicChecker::new(&net).unwrap();
+    let mut ex = ExplicitChecker::new(&net).unwrap();
+    let mut full = ExplicitChecker::with_options(&net, Options::new().full_space()).unwrap();
+    assert_eq!(
+        sym.explored_states().unwrap(),
+        ex.explored_states().unwrap()
+    );
+    assert_eq!(
+        sym.reachable_states().unwrap(),
+        ex.reachable_states().unwrap()
+    );
+    assert_eq!(
+        ex.reachable_states().unwrap(),
+        full.reachable_states().unwrap()
+    );
+    assert_eq!(
+        full.explored_states().unwrap(),
+        (full.reachable_states().unwrap(), StateSpace::Full)
+    );
+}
+
 /// A lasso through a location where a clock with a large cap is dead: in
 /// the full space the clock climbs to its cap before the run repeats, so
 /// the lifted lasso walks the loop that often.
@@ -122,7 +165,7 @@ fn a_lasso_lifts_past_a_large_cap() {
     p.edge("C", "A").update("x = 0");
     p.edge("A", "C").guard("x >= 300");
     let net = b.build().unwrap();
-    let full = ExplicitChecker::new(&net)
+    let full = ExplicitChecker::with_options(&net, Options::new().full_space())
         .unwrap()
         .check("E[] P.C")
         .unwrap();
@@ -177,7 +220,7 @@ fn random_networks_keep_their_verdicts_under_the_reduction() {
             }
             reduced_cases += 1;
             let text = f.display(&net).to_string();
-            let opts = Options::new().max_states(200_000);
+            let opts = Options::new().full_space().max_states(200_000);
             let full = answer(
                 ExplicitChecker::with_options(&net, opts.clone())
                     .and_then(|mut c| c.check_formula(&text, &f)),
