@@ -58,6 +58,12 @@ pub(crate) fn states(net: &Network) -> u64 {
     u64::try_from(n).expect("fits")
 }
 
+/// An explicit checker of the full space (the active-clock reduction
+/// off), for tests whose counts are of the semantics itself.
+pub(crate) fn full_space(net: &Network) -> ExplicitChecker {
+    ExplicitChecker::with_options(net, Options::new().full_space()).expect("checker")
+}
+
 /// The trace kind and the trace of a verdict, which must have one.
 pub(crate) fn trace_of(v: &Verdict) -> (TraceKind, &clocksmith_symbolic::semantics::Trace) {
     let (k, t) = v.trace.as_ref().expect("a trace");

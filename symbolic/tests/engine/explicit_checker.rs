@@ -75,7 +75,8 @@ fn a_formula_of_another_network_is_rejected() {
 #[test]
 fn verdicts_carry_counts_and_stats() {
     let net = fischer(2, 2, false);
-    let mut c = ExplicitChecker::new(&net).unwrap();
+    // The count of the full space (the reduction off).
+    let mut c = crate::common::full_space(&net);
     let v = c.check("A[] (P(1).req imply P(1).x <= 2)").unwrap();
     assert!(v.holds);
     assert_eq!(v.query, "A[] (P(1).req imply P(1).x <= 2)");

@@ -232,7 +232,8 @@ fn agree_on_random_formulas(net: &Network, atoms: &[&str], count: usize, seed: u
         .collect();
     for fair in [false, true] {
         let mut c =
-            ExplicitChecker::with_options(net, Options::new().time_divergence(fair)).unwrap();
+            ExplicitChecker::with_options(net, Options::new().full_space().time_divergence(fair))
+                .unwrap();
         c.reachable_states().unwrap();
         let naive = Naive::new(net, c.caps());
         assert_eq!(c.reachable_states().unwrap(), naive.n().into());

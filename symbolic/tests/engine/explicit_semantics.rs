@@ -4,7 +4,6 @@
 
 use crate::common::{self, check, check_with, holds, states, trace_of};
 use clocksmith_symbolic::check::{CheckError, Checker, Options, TraceKind};
-use clocksmith_symbolic::explicit::ExplicitChecker;
 use clocksmith_symbolic::model::{ChannelKind, FunctionSpec, NetworkBuilder, Type};
 use clocksmith_symbolic::semantics::{FaultKind, FaultSite, Semantics, StepError, Transition};
 use clocksmith_symbolic::trace::replay;
@@ -285,7 +284,7 @@ fn clock_caps_do_not_change_verdicts() {
         "A[] (P.B imply P.x >= 2)",
         "P.A --> P.B",
     ];
-    let mut small = ExplicitChecker::new(&net).unwrap();
+    let mut small = common::full_space(&net);
     let before: Vec<bool> = queries
         .iter()
         .map(|q| small.check(q).unwrap().holds)
@@ -295,7 +294,7 @@ fn clock_caps_do_not_change_verdicts() {
 
     // A query comparing x with 50 is checked with x capped at 51: A has
     // x in 0..=2, B has x in 2..=51, so 3 + 50 = 53 states.
-    let mut big = ExplicitChecker::new(&net).unwrap();
+    let mut big = common::full_space(&net);
     let v = big.check("E<> P.B and P.x > 50").unwrap();
     assert!(v.holds);
     assert_eq!(v.reachable_states, 53u32.into());
@@ -338,7 +337,7 @@ fn an_out_of_range_update_is_reported_with_its_trace() {
     p.location("A").initial();
     p.edge("A", "A").update("n = n + 1");
     let net = b.build().unwrap();
-    let mut c = ExplicitChecker::new(&net).unwrap();
+    let mut c = common::full_space(&net);
     let err = c.check("A[] n <= 2").unwrap_err();
     let CheckError::Fault(report) = &err else {
         panic!("expected a fault, got {err}");
@@ -378,7 +377,7 @@ fn the_range_is_checked_at_each_assignment() {
     // But each assignment is checked, even if a later one repairs it.
     p.edge("B", "C").update("n = n + 1; n = n - 1");
     let net = b.build().unwrap();
-    let mut c = ExplicitChecker::new(&net).unwrap();
+    let mut c = common::full_space(&net);
     let CheckError::Fault(report) = c.check("E<> P.C").unwrap_err() else {
         panic!("expected a fault");
     };
@@ -400,7 +399,7 @@ fn other_model_errors_are_faults_with_their_kind() {
         b.int_array("a", 0, 1, 3, [0]);
         setup(&mut b);
         let net = b.build().unwrap();
-        let mut c = ExplicitChecker::new(&net).unwrap();
+        let mut c = common::full_space(&net);
         match c.reachable_states() {
             Err(CheckError::Fault(r)) => {
                 replay(&net, c.caps(), &r.trace).unwrap();
@@ -524,7 +523,7 @@ fn a_state_that_only_ticks_forever_is_a_deadlock_but_not_a_time_lock() {
     let net = b.build().unwrap();
     // x is capped at 4: A with x in 0..=4 and B with x in 3..=4: 7 states.
     assert_eq!(states(&net), 7);
-    let mut c = ExplicitChecker::new(&net).unwrap();
+    let mut c = common::full_space(&net);
     // A waits three ticks and then acts: not a deadlock. B can only tick
     // forever: a deadlock in UPPAAL's sense (no action now or after any
     // delay), yet not a time-lock.
@@ -550,7 +549,7 @@ fn a_state_whose_invariant_blocks_time_and_no_action_is_a_deadlock_and_a_time_lo
     let net = b.build().unwrap();
     // (A,0) (A,1) (A,2); (A,2) has no successor at all.
     assert_eq!(states(&net), 3);
-    let mut c = ExplicitChecker::new(&net).unwrap();
+    let mut c = common::full_space(&net);
     assert_eq!(c.time_locked_states().unwrap(), 1);
     let deadlock = clocksmith_symbolic::ctl::Formula::Deadlock;
     assert_eq!(c.count_satisfying(&deadlock).unwrap(), 3u32.into());
@@ -611,7 +610,7 @@ fn a_query_atom_that_faults_is_reported() {
     p.location("A").initial();
     p.edge("A", "A").guard("i < 3").update("i = i + 1");
     let net = b.build().unwrap();
-    let mut c = ExplicitChecker::new(&net).unwrap();
+    let mut c = common::full_space(&net);
     let CheckError::Fault(r) = c.check("A[] a[i] == 0").unwrap_err() else {
         panic!("expected a fault");
     };

@@ -542,8 +542,15 @@ fn answers_do_not_depend_on_the_order_of_questions() {
         .collect();
     assert_eq!(states, [8, 7, 6, 5, 12, 5]);
 
+    // On the full space, whose counts the oracle gives.
+    let full = Options::new().full_space();
     let fresh: Vec<Answer> = (0..queries.len())
-        .map(|i| ask(&mut ExplicitChecker::new(&net).unwrap(), i))
+        .map(|i| {
+            ask(
+                &mut ExplicitChecker::with_options(&net, full.clone()).unwrap(),
+                i,
+            )
+        })
         .collect();
     let holds: Vec<bool> = fresh.iter().map(|a| a.0).collect();
     assert_eq!(holds, [true, true, false, true, true, true]);
@@ -554,8 +561,9 @@ fn answers_do_not_depend_on_the_order_of_questions() {
     let forward: Vec<usize> = (0..queries.len()).collect();
     let backward: Vec<usize> = forward.iter().rev().copied().collect();
     let shuffled = vec![4, 1, 5, 0, 3, 2, 4, 0];
-    for fair in [false, true] {
-        let options = Options::new().time_divergence(fair);
+    // On both spaces; `reachable_states()` counts the full one either way.
+    for (fair, reduced) in [(false, false), (true, false), (false, true), (true, true)] {
+        let options = Options::new().active_clocks(reduced).time_divergence(fair);
         let fresh: Vec<Answer> = (0..queries.len())
             .map(|i| {
                 let mut c = ExplicitChecker::with_options(&net, options.clone()).unwrap();
@@ -578,12 +586,12 @@ fn answers_do_not_depend_on_the_order_of_questions() {
                     assert_eq!(
                         c.reachable_states().unwrap(),
                         BigUint::from(model_states),
-                        "{name}, fair: {fair}"
+                        "{name}, fair: {fair}, reduced: {reduced}"
                     );
                     let a = ask(c.as_mut(), i);
                     assert_eq!(
                         a, fresh[i],
-                        "{name}, `{}` in order {order:?}, fair: {fair}",
+                        "{name}, `{}` in order {order:?}, fair: {fair}, reduced: {reduced}",
                         queries[i]
                     );
                 }

@@ -1169,8 +1169,13 @@ fn random_networks_round_trip() {
             (vars, clocks, locations)
         };
         assert_eq!(shape(&net), shape(back), "seed {seed}");
-        let mut e1 = ExplicitChecker::new(&net).unwrap();
-        let mut e2 = ExplicitChecker::new(back).unwrap();
+        // The counts compared are of the full space: the reduced spaces
+        // of two equal networks can differ where the import writes an edge
+        // differently (a reset in a false-guarded copy keeps a clock alive).
+        // The symbolic checker keeps the default, the reduced space.
+        let full = clocksmith_symbolic::check::Options::new().full_space();
+        let mut e1 = ExplicitChecker::with_options(&net, full.clone()).unwrap();
+        let mut e2 = ExplicitChecker::with_options(back, full).unwrap();
         let mut s2 = SymbolicChecker::new(back).unwrap();
         let states = e1.reachable_states().unwrap();
         assert_eq!(states, e2.reachable_states().unwrap(), "seed {seed}\n{xml}");
