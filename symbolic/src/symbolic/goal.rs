@@ -29,6 +29,7 @@
 //! replayed on the explicit semantics.
 
 use super::checker::{Evidence, SymbolicChecker, Want};
+use super::options::Reachability;
 use super::witness::{backtrack, replayed};
 use super::work::{Fail, Work};
 use crate::bdd::Manager;
@@ -36,7 +37,7 @@ use crate::check::space::SpaceKey;
 use crate::check::{CheckError, Direction, TraceKind};
 use crate::ctl::Formula;
 use crate::encode::expr::{Env, Evaluator};
-use crate::relation::{PreImage, Relation, StateSet};
+use crate::relation::{PreImage, Relation, StateSet, TickPowers};
 
 /// How `E<> p` and `A[] p` at the top of a formula are searched when the
 /// reachable set is not known yet (see [`Tuning::goal`](super::Tuning::goal)).
@@ -74,8 +75,9 @@ struct Found {
     reached: bool,
     /// The side whose step decided.
     by: Direction,
-    /// The forward layers so far (the first the initial states); when the
-    /// forward side decided a reached goal, the last one meets it.
+    /// The breadth-first layers so far (the first the initial states), or
+    /// only the initial states when the forward side's layers were closed
+    /// under time passing.
     layers: Vec<StateSet>,
 }
 
@@ -164,6 +166,11 @@ struct Search<'a> {
     rel: &'a Relation,
     how: PreImage,
     init: &'a StateSet,
+    /// With delay-closed reachability ([`Reachability::DelayClosed`]), the
+    /// tick's powers: the forward side's layers are then closed under time
+    /// passing (one per action step; a trace's breadth-first layers are
+    /// computed apart).
+    delays: Option<TickPowers>,
 }
 
 impl Search<'_> {
@@ -171,18 +178,23 @@ impl Search<'_> {
     fn run(&self, goal: &StateSet, strategy: GoalSearch, work: &mut Work) -> Result<Found, Fail> {
         let m = self.m;
         let rel = self.rel;
-        let mut layers = vec![self.init.clone()];
-        let mut seen = self.init.clone();
+        let start = match &self.delays {
+            Some(d) => d.close(m, self.init)?,
+            None => self.init.clone(),
+        };
+        let mut layers = vec![start.clone()];
+        let mut seen = start;
         let mut back = goal.clone();
         let mut back_frontier = goal.clone();
+        let bfs = self.delays.is_none();
         let found = |reached, by, layers| {
             Ok(Found {
                 reached,
                 by,
-                layers,
+                layers: if bfs { layers } else { vec![self.init.clone()] },
             })
         };
-        if !self.init.intersect(m, goal)?.is_empty() {
+        if !seen.intersect(m, goal)?.is_empty() {
             return found(true, Direction::Forward, layers);
         }
         if goal.is_empty() {
@@ -204,7 +216,10 @@ impl Search<'_> {
                 let Some(frontier) = layers.last() else {
                     return Err(Fail::Check(CheckError::Internal("no forward layer".into())));
                 };
-                let img = rel.post_of(m, &rel.partitions, frontier)?;
+                let img = match &self.delays {
+                    Some(d) => d.close(m, &rel.post_of(m, rel.actions(), frontier)?)?,
+                    None => rel.post_of(m, &rel.partitions, frontier)?,
+                };
                 // United first, subtracted after (see `Search::reachable`).
                 let grown = seen.union(m, &img)?;
                 if grown == seen {
@@ -297,6 +312,7 @@ impl SymbolicChecker {
             return Ok(None);
         }
         let how = self.symbolic.tuning.pre_image;
+        let reachability = self.symbolic.tuning.reachability;
         let model = self.ensure_model(key)?;
         if model.reach.is_some() {
             return Ok(None);
@@ -309,13 +325,18 @@ impl SymbolicChecker {
             enc: &model.enc,
         };
         let init = StateSet::from_bdd(rel.initial.clone());
-        let search = Search {
-            m,
-            rel,
-            how,
-            init: &init,
-        };
         let answer = (|| -> Result<Option<(bool, Option<Evidence>, Direction)>, Fail> {
+            let delays = match reachability {
+                Reachability::DelayClosed => TickPowers::new(m, rel.tick())?,
+                _ => None,
+            };
+            let search = Search {
+                m,
+                rel,
+                how,
+                init: &init,
+                delays,
+            };
             let Some(goal) = goal_of(m, &ev, rel, f)? else {
                 return Ok(None);
             };

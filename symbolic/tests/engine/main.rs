@@ -14,6 +14,7 @@ mod explicit_fischer;
 mod explicit_semantics;
 mod explicit_traces;
 mod format_robustness;
+mod goal_directed;
 mod model_builder;
 mod smv_nusmv;
 mod symbolic_vs_explicit;
