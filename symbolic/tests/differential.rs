@@ -361,24 +361,31 @@ fn goal_directed_checks_agree() {
                 )?))
             }
         })];
-        let mut searches = vec![
-            GoalSearch::Forward,
-            GoalSearch::Backward,
-            GoalSearch::Interleaved,
+        // Breadth-first and delay-closed forward layers; the second
+        // backend where it is compiled in.
+        let mut configs = vec![
+            symbolic_options(false).goal(GoalSearch::Forward),
+            symbolic_options(false)
+                .goal(GoalSearch::Forward)
+                .reachability(Reachability::DelayClosed),
+            symbolic_options(false).goal(GoalSearch::Backward),
+            symbolic_options(false)
+                .goal(GoalSearch::Interleaved)
+                .reachability(Reachability::DelayClosed),
         ];
         if Backend::Biodivine.is_compiled_in() {
-            searches.push(GoalSearch::Interleaved);
+            configs.push(
+                symbolic_options(false)
+                    .goal(GoalSearch::Interleaved)
+                    .backend(Backend::Biodivine),
+            );
         }
-        for (i, search) in searches.into_iter().enumerate() {
-            let mut symbolic = symbolic_options(false).goal(search);
-            if i == 3 {
-                symbolic = symbolic.backend(Backend::Biodivine);
-            }
+        for symbolic in configs {
             let (options, answered) = (options.clone(), answered.clone());
             engines.push(Engine::new(
                 format!(
-                    "symbolic, goal-directed {search:?} ({:?})",
-                    symbolic.backend
+                    "symbolic, goal-directed {:?} ({:?}, {:?})",
+                    symbolic.tuning.goal, symbolic.tuning.reachability, symbolic.backend
                 ),
                 move |net| {
                     let full =

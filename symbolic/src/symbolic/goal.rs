@@ -7,8 +7,10 @@
 //! `¬p` is. Three searches answer "is a state of `G` reachable from the
 //! initial state":
 //!
-//! - *forward*: breadth-first layers from the initial state, stopping at
-//!   the first layer meeting `G` (or when a layer adds nothing);
+//! - *forward*: breadth-first layers from the initial state (closed under
+//!   time passing, one per action step, with delay-closed reachability),
+//!   stopping at the first layer meeting `G` (or when a layer adds
+//!   nothing);
 //! - *backward*: `μZ. G ∪ pre(Z)` over all encoded states, stopping when it
 //!   meets the initial state (or closes);
 //! - *interleaved*: both, each step given to the side whose frontier has
@@ -24,9 +26,15 @@
 //! the whole reachable set, which reports the error exactly as always.
 //!
 //! **Traces.** A witness of `E<> p` and a counterexample of `A[] p` are a
-//! shortest run to the target, read off the forward layers as the full
+//! shortest run to the target, read off breadth-first layers as the full
 //! check reads them off reachability's (same layers, same picks), and
-//! replayed on the explicit semantics.
+//! replayed on the explicit semantics. The layers are the forward side's
+//! own where they are breadth-first; otherwise they are computed up to
+//! the target, which is then known to be reachable.
+//!
+//! Each question searches afresh: a goal-directed answer leaves no
+//! reachable set for the next question (a forward side that closes has
+//! found one, but it is not kept).
 
 use super::checker::{Evidence, SymbolicChecker, Want};
 use super::options::Reachability;
