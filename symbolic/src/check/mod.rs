@@ -144,8 +144,9 @@ pub struct Options {
     /// Verdicts, traces and model errors are the same; the verdict's
     /// [`Verdict::reachable_states`] is then 0, not counted, unless the
     /// set was computed anyway ([`Stats::direction`] says which side
-    /// answered). Off by default, so that every verdict counts; checks
-    /// that give no count ([`Checker::holds_formula`]) always may.
+    /// answered). Off by default, so that every verdict counts. Each
+    /// question searches afresh, so on a model whose reachable set is
+    /// cheap, several such queries can cost more than that set.
     pub goal_directed: bool,
 }
 

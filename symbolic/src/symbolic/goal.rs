@@ -298,7 +298,8 @@ impl Search<'_> {
 impl SymbolicChecker {
     /// `f` answered by a goal-directed search ([`GoalSearch`]) on `key`'s
     /// space, or `None` where the whole reachable set is needed or known:
-    /// when the tuning says [`GoalSearch::Full`], the check wants more than
+    /// when goal-directed checks are off ([`Options::goal_directed`](crate::check::Options::goal_directed)) or
+    /// the tuning says [`GoalSearch::Full`], the check wants more than
     /// the verdict and its trace, time divergence is on (the target must
     /// then start a fair run, which needs the reachable set), the network
     /// has several initial states, `f` is not of the form, or a fault may
@@ -312,6 +313,7 @@ impl SymbolicChecker {
     ) -> Result<Option<(bool, Option<Evidence>)>, CheckError> {
         let strategy = self.symbolic.tuning.goal;
         if strategy == GoalSearch::Full
+            || !self.options.goal_directed
             || !matches!(want, Want::Holds | Want::Trace)
             || self.options.time_divergence
             || self.net.initial_state_count() != 1
