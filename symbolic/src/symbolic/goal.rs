@@ -7,8 +7,10 @@
 //! `¬p` is. Three searches answer "is a state of `G` reachable from the
 //! initial state":
 //!
-//! - *forward*: breadth-first layers from the initial state, stopping at
-//!   the first layer meeting `G` (or when a layer adds nothing);
+//! - *forward*: breadth-first layers from the initial state (closed under
+//!   time passing, one per action step, with delay-closed reachability),
+//!   stopping at the first layer meeting `G` (or when a layer adds
+//!   nothing);
 //! - *backward*: `μZ. G ∪ pre(Z)` over all encoded states, stopping when it
 //!   meets the initial state (or closes);
 //! - *interleaved*: both, each step given to the side whose frontier has
@@ -24,11 +26,18 @@
 //! the whole reachable set, which reports the error exactly as always.
 //!
 //! **Traces.** A witness of `E<> p` and a counterexample of `A[] p` are a
-//! shortest run to the target, read off the forward layers as the full
+//! shortest run to the target, read off breadth-first layers as the full
 //! check reads them off reachability's (same layers, same picks), and
-//! replayed on the explicit semantics.
+//! replayed on the explicit semantics. The layers are the forward side's
+//! own where they are breadth-first; otherwise they are computed up to
+//! the target, which is then known to be reachable.
+//!
+//! Each question searches afresh: a goal-directed answer leaves no
+//! reachable set for the next question (a forward side that closes has
+//! found one, but it is not kept).
 
 use super::checker::{Evidence, SymbolicChecker, Want};
+use super::options::Reachability;
 use super::witness::{backtrack, replayed};
 use super::work::{Fail, Work};
 use crate::bdd::Manager;
@@ -36,7 +45,7 @@ use crate::check::space::SpaceKey;
 use crate::check::{CheckError, Direction, TraceKind};
 use crate::ctl::Formula;
 use crate::encode::expr::{Env, Evaluator};
-use crate::relation::{PreImage, Relation, StateSet};
+use crate::relation::{PreImage, Relation, StateSet, TickPowers};
 
 /// How `E<> p` and `A[] p` at the top of a formula are searched when the
 /// reachable set is not known yet (see [`Tuning::goal`](super::Tuning::goal)).
@@ -74,8 +83,9 @@ struct Found {
     reached: bool,
     /// The side whose step decided.
     by: Direction,
-    /// The forward layers so far (the first the initial states); when the
-    /// forward side decided a reached goal, the last one meets it.
+    /// The breadth-first layers so far (the first the initial states), or
+    /// only the initial states when the forward side's layers were closed
+    /// under time passing.
     layers: Vec<StateSet>,
 }
 
@@ -164,6 +174,11 @@ struct Search<'a> {
     rel: &'a Relation,
     how: PreImage,
     init: &'a StateSet,
+    /// With delay-closed reachability ([`Reachability::DelayClosed`]), the
+    /// tick's powers: the forward side's layers are then closed under time
+    /// passing (one per action step; a trace's breadth-first layers are
+    /// computed apart).
+    delays: Option<TickPowers>,
 }
 
 impl Search<'_> {
@@ -171,18 +186,23 @@ impl Search<'_> {
     fn run(&self, goal: &StateSet, strategy: GoalSearch, work: &mut Work) -> Result<Found, Fail> {
         let m = self.m;
         let rel = self.rel;
-        let mut layers = vec![self.init.clone()];
-        let mut seen = self.init.clone();
+        let start = match &self.delays {
+            Some(d) => d.close(m, self.init)?,
+            None => self.init.clone(),
+        };
+        let mut layers = vec![start.clone()];
+        let mut seen = start;
         let mut back = goal.clone();
         let mut back_frontier = goal.clone();
+        let bfs = self.delays.is_none();
         let found = |reached, by, layers| {
             Ok(Found {
                 reached,
                 by,
-                layers,
+                layers: if bfs { layers } else { vec![self.init.clone()] },
             })
         };
-        if !self.init.intersect(m, goal)?.is_empty() {
+        if !seen.intersect(m, goal)?.is_empty() {
             return found(true, Direction::Forward, layers);
         }
         if goal.is_empty() {
@@ -204,7 +224,10 @@ impl Search<'_> {
                 let Some(frontier) = layers.last() else {
                     return Err(Fail::Check(CheckError::Internal("no forward layer".into())));
                 };
-                let img = rel.post_of(m, &rel.partitions, frontier)?;
+                let img = match &self.delays {
+                    Some(d) => d.close(m, &rel.post_of(m, rel.actions(), frontier)?)?,
+                    None => rel.post_of(m, &rel.partitions, frontier)?,
+                };
                 // United first, subtracted after (see `Search::reachable`).
                 let grown = seen.union(m, &img)?;
                 if grown == seen {
@@ -275,7 +298,8 @@ impl Search<'_> {
 impl SymbolicChecker {
     /// `f` answered by a goal-directed search ([`GoalSearch`]) on `key`'s
     /// space, or `None` where the whole reachable set is needed or known:
-    /// when the tuning says [`GoalSearch::Full`], the check wants more than
+    /// when goal-directed checks are off ([`Options::goal_directed`](crate::check::Options::goal_directed)) or
+    /// the tuning says [`GoalSearch::Full`], the check wants more than
     /// the verdict and its trace, time divergence is on (the target must
     /// then start a fair run, which needs the reachable set), the network
     /// has several initial states, `f` is not of the form, or a fault may
@@ -289,6 +313,7 @@ impl SymbolicChecker {
     ) -> Result<Option<(bool, Option<Evidence>)>, CheckError> {
         let strategy = self.symbolic.tuning.goal;
         if strategy == GoalSearch::Full
+            || !self.options.goal_directed
             || !matches!(want, Want::Holds | Want::Trace)
             || self.options.time_divergence
             || self.net.initial_state_count() != 1
@@ -297,6 +322,7 @@ impl SymbolicChecker {
             return Ok(None);
         }
         let how = self.symbolic.tuning.pre_image;
+        let reachability = self.symbolic.tuning.reachability;
         let model = self.ensure_model(key)?;
         if model.reach.is_some() {
             return Ok(None);
@@ -309,13 +335,18 @@ impl SymbolicChecker {
             enc: &model.enc,
         };
         let init = StateSet::from_bdd(rel.initial.clone());
-        let search = Search {
-            m,
-            rel,
-            how,
-            init: &init,
-        };
         let answer = (|| -> Result<Option<(bool, Option<Evidence>, Direction)>, Fail> {
+            let delays = match reachability {
+                Reachability::DelayClosed => TickPowers::new(m, rel.tick())?,
+                _ => None,
+            };
+            let search = Search {
+                m,
+                rel,
+                how,
+                init: &init,
+                delays,
+            };
             let Some(goal) = goal_of(m, &ev, rel, f)? else {
                 return Ok(None);
             };
