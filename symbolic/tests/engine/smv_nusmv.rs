@@ -14,7 +14,7 @@ use clocksmith_symbolic::check::{CheckError, Checker};
 use clocksmith_symbolic::explicit::ExplicitChecker;
 use clocksmith_symbolic::format::smv::export;
 use clocksmith_symbolic::format::ExportError;
-use clocksmith_symbolic::model::{ChannelKind, Network, NetworkBuilder};
+use clocksmith_symbolic::model::{ChannelKind, FunctionSpec, Network, NetworkBuilder, Type};
 use clocksmith_symbolic::symbolic::SymbolicChecker;
 use clocksmith_symbolic::testing::{gen_case, query_text, GenConfig};
 use std::path::PathBuf;
@@ -314,4 +314,57 @@ fn model_errors_are_reachable_error_states() {
             assert_eq!(got, Some(fault), "{guard} / {update}");
         }
     }
+}
+
+/// Functions are inlined: parameters, locals, an early `return` under a
+/// condition, a function with effects called as a statement, a boolean
+/// result, nested calls; and a function that can end without `return` is
+/// a model error in NuSMV too.
+#[test]
+fn functions_agree_with_nusmv() {
+    let build = |clamp_body: &str| {
+        let mut b = NetworkBuilder::new();
+        b.int("n", 0, 6, 0);
+        b.int("m", -3, 3, 0);
+        b.function(
+            FunctionSpec::new("clamp")
+                .param("v", Type::Int)
+                .param("hi", Type::Int)
+                .returns(Type::Int)
+                .body(clamp_body),
+        );
+        b.function(
+            FunctionSpec::new("small")
+                .param("v", Type::Int)
+                .returns(Type::Bool)
+                .body("return v < 3;"),
+        );
+        b.function(FunctionSpec::new("step").body(
+            "let t = clamp(n + 2, 6); if small(t) { n = t; return; } n = t; if m < 3 { m = m + 1; }",
+        ));
+        let p = b.automaton("P");
+        p.clock("x");
+        p.location("A").initial().invariant("x <= 2");
+        p.location("B");
+        p.edge("A", "A").guard("x >= 1").update("x = 0; step();");
+        p.edge("A", "B").guard("clamp(m - 1, 2) == 2 && !small(n)");
+        b.build().expect("builds")
+    };
+    let queries: Vec<String> = [
+        "E<> P.B",
+        "A[] n != 5",
+        "E<> m == -1",
+        "A[] (m <= 3 and m >= -1)",
+        "E<> (n == 6 and m == 2)",
+        "A<> P.B",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
+    let ok = "if v > hi { return hi; } let r = v; return r;";
+    assert_eq!(cross_check(&build(ok), &queries, "functions"), Some(false));
+    // `clamp(m - 1, 2)` ends without `return` in the initial state.
+    let missing = "if v > hi { return hi; } if v >= 0 { return v; }";
+    let net = build(missing);
+    assert_eq!(cross_check(&net, &queries, "missing_return"), Some(true));
 }

@@ -9,10 +9,12 @@ use crate::encode::order::slot_order;
 use crate::encode::{OrderHint, SlotKind};
 use crate::format::ExportError;
 use crate::model::{
-    Builtin, ChannelId, ChannelRef, Direction, EdgeId, Expr, LValue, LocationKind, Network,
-    ProcessId, Stmt, VarId,
+    Builtin, ChannelId, ChannelRef, Direction, EdgeId, Expr, FunctionId, LValue, LocationKind,
+    Network, ProcessId, Stmt, VarId,
 };
 use crate::syntax::ast::{BinOp, UnOp};
+use std::cell::RefCell;
+use std::collections::HashMap;
 use std::fmt::Write as _;
 
 /// Beyond this many broadcast combinations or characters, the export is
@@ -88,6 +90,34 @@ struct Env {
     clocks: Vec<String>,
     locs: Vec<String>,
     frame: Vec<Option<String>>,
+    /// Where the function body being run has returned (`FALSE` outside
+    /// functions), and its result there.
+    done: String,
+    result: String,
+}
+
+impl Env {
+    /// `a` where `c` holds, else `b`, component by component.
+    fn merge(c: &str, a: &Env, b: &Env) -> Env {
+        let pick = |x: &[String], y: &[String]| -> Vec<String> {
+            x.iter().zip(y).map(|(x, y)| case(c, x, y)).collect()
+        };
+        let width = a.frame.len().max(b.frame.len());
+        let slot = |f: &[Option<String>], i: usize| f.get(i).cloned().flatten();
+        Env {
+            vars: pick(&a.vars, &b.vars),
+            clocks: pick(&a.clocks, &b.clocks),
+            locs: a.locs.clone(),
+            frame: (0..width)
+                .map(|i| match (slot(&a.frame, i), slot(&b.frame, i)) {
+                    (Some(x), Some(y)) => Some(case(c, &x, &y)),
+                    (x, y) => x.or(y),
+                })
+                .collect(),
+            done: case(c, &a.done, &b.done),
+            result: case(c, &a.result, &b.result),
+        }
+    }
 }
 
 const FALSE: &str = "FALSE";
@@ -147,6 +177,13 @@ fn case(c: &str, a: &str, b: &str) -> String {
     if c == FALSE {
         return b.to_string();
     }
+    match (a, b) {
+        (TRUE, FALSE) => return c.to_string(),
+        (FALSE, TRUE) => return not(c),
+        (TRUE, _) => return or(c, b),
+        (FALSE, _) => return and(&not(c), b),
+        _ => {}
+    }
     format!("(case {c} : {a}; TRUE : {b}; esac)")
 }
 
@@ -182,7 +219,14 @@ struct Writer<'n> {
     caps: Vec<i64>,
     unrolled: Vec<Unrolled>,
     transitions: Vec<Transition>,
+    /// Named expressions over the current state (`DEFINE d_<k>`), each
+    /// written once, and the index of each text.
+    shared: RefCell<(Vec<String>, HashMap<String, usize>)>,
 }
+
+/// An expression longer than this that would be copied (an index compared
+/// with every element, a call's argument, a dividend) is named instead.
+const SHARE_ABOVE: usize = 48;
 
 impl<'n> Writer<'n> {
     fn new(net: &'n Network, caps: Vec<i64>) -> Result<Self, ExportError> {
@@ -191,6 +235,7 @@ impl<'n> Writer<'n> {
             caps,
             unrolled: Vec::new(),
             transitions: Vec::new(),
+            shared: RefCell::default(),
         };
         w.unroll()?;
         w.combine()?;
@@ -209,6 +254,8 @@ impl<'n> Writer<'n> {
                 .map(|i| format!("l_{i}"))
                 .collect(),
             frame: Vec::new(),
+            done: FALSE.to_string(),
+            result: "0".to_string(),
         }
     }
 
@@ -407,6 +454,23 @@ impl<'n> Writer<'n> {
 
     // ------------------------------------------------------------- rendering
 
+    /// `e` itself when short, else the name of a `DEFINE` for it: every
+    /// text of an environment is over the current state, so a name can
+    /// stand for it anywhere. Keeps inlined functions and table look-ups
+    /// from copying their arguments into every branch.
+    fn share(&self, e: String) -> String {
+        if e.len() <= SHARE_ABOVE {
+            return e;
+        }
+        let mut shared = self.shared.borrow_mut();
+        let (texts, index) = &mut *shared;
+        let k = *index.entry(e).or_insert_with_key(|e| {
+            texts.push(e.clone());
+            texts.len() - 1
+        });
+        format!("d_{k}")
+    }
+
     fn env_for(&self, base: &Env, u: &Unrolled) -> Env {
         let mut env = base.clone();
         env.frame = u.frame.clone();
@@ -424,15 +488,13 @@ impl<'n> Writer<'n> {
             Expr::Var(v) => (env.vars[v.index()].clone(), FALSE.into()),
             Expr::Local(l) => match env.frame.get(l.index()).cloned().flatten() {
                 Some(v) => (v, FALSE.into()),
-                None => {
-                    return Err(unsupported(
-                        "a function parameter (functions are not exported)",
-                    ))
-                }
+                // Frames start at 0 (`semantics`).
+                None => ("0".into(), FALSE.into()),
             },
             Expr::Elem { array, index } => {
                 let a = net.array(*array);
                 let (i, fi) = self.int(index, env)?;
+                let i = self.share(i);
                 let mut value = "0".to_string();
                 for k in (0..a.len).rev() {
                     let v = &env.vars[(a.first.0 + k) as usize];
@@ -454,6 +516,7 @@ impl<'n> Writer<'n> {
             Expr::Table { table, index } => {
                 let t = net.table(*table);
                 let (i, fi) = self.int(index, env)?;
+                let i = self.share(i);
                 let mut value = num(*t.values.last().unwrap_or(&0));
                 for (k, v) in t.values.iter().enumerate().rev().skip(1) {
                     value = case(&compare(&i, "=", &k.to_string()), &num(*v), &value);
@@ -491,6 +554,7 @@ impl<'n> Writer<'n> {
                         if d == 0 {
                             return Ok(("0".into(), TRUE.into()));
                         }
+                        let a = self.share(a);
                         let abs = |x: &str| case(&format!("{x} >= 0"), x, &format!("(-{x})"));
                         let q = format!("({} / {})", abs(&a), d.unsigned_abs());
                         let quotient =
@@ -502,7 +566,13 @@ impl<'n> Writer<'n> {
                         };
                         (value, f)
                     }
-                    _ => (format!("({a} {} {b})", op.symbol()), f),
+                    _ => match (literal(&a), literal(&b)) {
+                        (Some(x), Some(y)) => match crate::model::apply_binop(*op, x, y) {
+                            Ok(v) => (num(v), f),
+                            Err(_) => (format!("({a} {} {b})", op.symbol()), f),
+                        },
+                        _ => (format!("({a} {} {b})", op.symbol()), f),
+                    },
                 }
             }
             Expr::Cond(c, a, b) => {
@@ -523,11 +593,10 @@ impl<'n> Writer<'n> {
                     }
                 }
             }
-            Expr::Call { function, .. } => {
-                return Err(unsupported(format!(
-                    "a call of `{}` (functions are not exported)",
-                    net.function(*function).name
-                )))
+            Expr::Call { function, args } => {
+                let mut fault = FALSE.to_string();
+                let callee = self.call(*function, args, env, TRUE, &mut fault)?;
+                (callee.result, fault)
             }
             Expr::Binary(op, ..) if op.is_bitwise() => {
                 return Err(unsupported(format!(
@@ -596,17 +665,17 @@ impl<'n> Writer<'n> {
         })
     }
 
-    /// Runs `stmts` on `env` under `path`, adding to `fault` the condition
-    /// under which they fault.
-    fn exec(
+    /// Runs the statement `s` on `env` under `path`, adding to `fault` the
+    /// condition under which it faults.
+    fn exec_one(
         &self,
-        stmts: &[Stmt],
+        s: &Stmt,
         env: &mut Env,
         path: &str,
         fault: &mut String,
     ) -> Result<(), ExportError> {
         let net = self.net;
-        for s in stmts {
+        {
             match s {
                 Stmt::Assign { target, value } => {
                     let (v, fv) = self.int(value, env)?;
@@ -623,6 +692,7 @@ impl<'n> Writer<'n> {
                         LValue::Elem { array, index } => {
                             let a = net.array(*array);
                             let (i, fi) = self.int(index, env)?;
+                            let i = self.share(i);
                             let mut bad = or(
                                 &compare(&i, "<", "0"),
                                 &compare(&i, ">=", &a.len.to_string()),
@@ -683,23 +753,7 @@ impl<'n> Writer<'n> {
                     self.exec(then, &mut te, &and(path, &c), fault)?;
                     let mut oe = env.clone();
                     self.exec(otherwise, &mut oe, &and(path, &not(&c)), fault)?;
-                    let merge = |a: &[String], b: &[String]| -> Vec<String> {
-                        a.iter().zip(b).map(|(x, y)| case(&c, x, y)).collect()
-                    };
-                    env.vars = merge(&te.vars, &oe.vars);
-                    env.clocks = merge(&te.clocks, &oe.clocks);
-                    let width = te.frame.len().max(oe.frame.len());
-                    te.frame.resize(width, None);
-                    oe.frame.resize(width, None);
-                    env.frame = te
-                        .frame
-                        .iter()
-                        .zip(&oe.frame)
-                        .map(|(x, y)| match (x, y) {
-                            (Some(x), Some(y)) => Some(case(&c, x, y)),
-                            (x, y) => x.clone().or(y.clone()),
-                        })
-                        .collect();
+                    *env = Env::merge(&c, &te, &oe);
                 }
                 Stmt::For {
                     local,
@@ -720,16 +774,79 @@ impl<'n> Writer<'n> {
                         "a `while` loop (NuSMV's next-state expressions cannot iterate)",
                     ))
                 }
-                Stmt::Call { function, .. } => {
-                    return Err(unsupported(format!(
-                        "a call of `{}` (functions are not exported)",
-                        net.function(*function).name
-                    )))
+                Stmt::Call { function, args } => {
+                    let callee = self.call(*function, args, env, path, fault)?;
+                    env.vars = callee.vars;
+                    env.clocks = callee.clocks;
                 }
-                Stmt::Return(_) => return Err(unsupported("`return` outside a function")),
+                Stmt::Return(value) => {
+                    if let Some(value) = value {
+                        let (v, fv) = self.int(value, env)?;
+                        *fault = or(fault, &and(path, &fv));
+                        env.result = v;
+                    }
+                    env.done = TRUE.to_string();
+                }
             }
         }
         Ok(())
+    }
+
+    /// Runs `stmts` on `env` under `path`: a statement after a `return`
+    /// that may have run acts only where it has not (it is run on a copy
+    /// and merged), and none runs after one that has.
+    fn exec(
+        &self,
+        stmts: &[Stmt],
+        env: &mut Env,
+        path: &str,
+        fault: &mut String,
+    ) -> Result<(), ExportError> {
+        for s in stmts {
+            match env.done.as_str() {
+                TRUE => break,
+                FALSE => self.exec_one(s, env, path, fault)?,
+                _ => {
+                    let done = env.done.clone();
+                    let mut after = env.clone();
+                    self.exec_one(s, &mut after, &and(path, &not(&done)), fault)?;
+                    *env = Env::merge(&done, env, &after);
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Runs a call of `function` (inlined) from `env` under `path`: the
+    /// arguments evaluated left to right, the locals 0, as in the
+    /// semantics. The environment after the body, whose `result` is the
+    /// call's value; ending without `return` in a function with a result
+    /// is a fault.
+    fn call(
+        &self,
+        function: FunctionId,
+        args: &[Expr],
+        env: &Env,
+        path: &str,
+        fault: &mut String,
+    ) -> Result<Env, ExportError> {
+        let f = self.net.function(function);
+        let mut frame = Vec::with_capacity(f.frame.max(args.len()));
+        for a in args {
+            let (v, fv) = self.int(a, env)?;
+            *fault = or(fault, &and(path, &fv));
+            frame.push(Some(self.share(v)));
+        }
+        frame.resize(f.frame.max(args.len()), Some("0".to_string()));
+        let mut callee = env.clone();
+        callee.frame = frame;
+        callee.done = FALSE.to_string();
+        callee.result = "0".to_string();
+        self.exec(&f.body, &mut callee, path, fault)?;
+        if f.returns.is_some() {
+            *fault = or(fault, &and(path, &not(&callee.done)));
+        }
+        Ok(callee)
     }
 
     /// `l = loc -> invariant` for every location with an invariant, over `env`.
@@ -1027,6 +1144,14 @@ impl<'n> Writer<'n> {
             "-- no model error is reachable (false where clocksmith reports one)"
         );
         let _ = writeln!(out, "SPEC AG !err;");
+        let shared = self.shared.borrow();
+        if !shared.0.is_empty() {
+            let _ = writeln!(out, "-- expressions used several times");
+            let _ = writeln!(out, "DEFINE");
+            for (k, e) in shared.0.iter().enumerate() {
+                let _ = writeln!(out, "  d_{k} := {e};");
+            }
+        }
         Ok(out)
     }
 

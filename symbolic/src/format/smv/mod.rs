@@ -39,8 +39,10 @@
 //! - queries: every CTL operator, `-->` as `AG (p -> AF q)`. Time
 //!   divergence (fair CTL) is not exported.
 //!
-//! Functions (declared `fn`s) are not exported: a network calling one is
-//! rejected.
+//! Declared functions are inlined by the same symbolic execution (a
+//! `return` under a condition guards what follows it; ending without one
+//! in a function with a result is a fault), and expressions that would be
+//! copied (call arguments, indices, dividends) are named by `DEFINE`s.
 
 mod export;
 
