@@ -200,6 +200,26 @@ const CASES: &[(&str, Outcome)] = &[
     ("uppaal/uppaalpy-path_realizable-test24.xml", Rejected(Kind::Unsupported, "the diagonal clock constraint")),
     ("uppaal/uppaalpy-path_realizable-test25.xml", Rejected(Kind::Unsupported, "the diagonal clock constraint")),
     ("uppaal/uppaalpy-path_realizable-test26.xml", Rejected(Kind::Unsupported, "the diagonal clock constraint")),
+    // The TickTac benchmarks, each written for UPPAAL and for TChecker.
+    ("ticktac/arbiter_tree-2.xml", Imports),
+    ("ticktac/arbiter_tree-3.xml", Imports),
+    ("ticktac/arbiter_tree-3.tck", Imports),
+    ("ticktac/csmacd-3-808-26.xml", TooBig("6.7 million states with constants up to 808: past the explicit checker's budget")),
+    ("ticktac/csmacd-fixed-3-808-26.xml", TooBig("6.7 million states with constants up to 808: past the explicit checker's budget")),
+    ("ticktac/csmacd-fixed-3.tck", TooBig("6.7 million states with constants up to 808: past the explicit checker's budget")),
+    ("ticktac/fddi_3_150_20_0.xml", TooBig("10 clocks with constants up to 150: the symbolic reachability passes the budget")),
+    ("ticktac/fddi-3.tck", TooBig("10 clocks with constants up to 150: the symbolic reachability passes the budget")),
+    ("ticktac/fig1-Morbe_et_al-CAV2011_3.xml", Imports),
+    ("ticktac/fischer_3_10_10.xml", Imports),
+    ("ticktac/fischer-TY_3_10_10.xml", Imports),
+    ("ticktac/fischer-3.tck", Imports),
+    ("ticktac/fischer-TY-3.tck", Imports),
+    ("ticktac/mutex_3_1_2.xml", Imports),
+    ("ticktac/mutex-3.tck", Imports),
+    ("ticktac/scheduler_3_1_1.xml", Imports),
+    ("ticktac/scheduler-3.tck", Imports),
+    ("ticktac/sts_3_10_2.xml", Imports),
+    ("ticktac/sts-3.tck", Imports),
 ];
 
 /// Answers known by an argument stated with them (the files have no
@@ -223,6 +243,24 @@ const ARGUED: &[(&str, &str, bool, &str)] = &[
         false,
         "Fischer's protocol with req bounded by x<=K and cs entered at x>K is mutually exclusive in dense time, hence in integer time",
     ),
+    (
+        "ticktac/fischer_3_10_10.xml",
+        "E<> P(1).cs and P(2).cs",
+        false,
+        "TickTac's models.csv tags the UPPAAL-demo Fischer `Correct` (mutual exclusion, dense time, hence integer time)",
+    ),
+    (
+        "ticktac/fischer-3.tck",
+        "E<> P1.cs and P2.cs",
+        false,
+        "TickTac's models.csv tags the UPPAAL-demo Fischer `Correct` (mutual exclusion, dense time, hence integer time)",
+    ),
+    (
+        "ticktac/fig1-Morbe_et_al-CAV2011_3.xml",
+        "E<> P(1).s1 and P(2).s1 and P(3).s1",
+        true,
+        "the file's comment: the configuration with every process in s1 is accessible; its constraints are closed, so integer time reaches it too",
+    ),
 ];
 
 fn corpus_dir() -> PathBuf {
@@ -232,7 +270,7 @@ fn corpus_dir() -> PathBuf {
 /// A corpus file's path relative to the corpus, for every model file there.
 fn corpus_files() -> Vec<String> {
     let mut out = Vec::new();
-    for sub in ["tchecker", "uppaal"] {
+    for sub in ["tchecker", "ticktac", "uppaal"] {
         let dir = corpus_dir().join(sub);
         for entry in std::fs::read_dir(&dir).unwrap_or_else(|e| panic!("{}: {e}", dir.display())) {
             let path = entry.expect("directory entry").path();
@@ -248,7 +286,7 @@ fn corpus_files() -> Vec<String> {
 
 fn import(file: &str) -> Result<Model, ImportError> {
     let text = std::fs::read_to_string(corpus_dir().join(file)).expect("readable");
-    if file.starts_with("uppaal/") {
+    if file.ends_with(".xml") {
         uppaal::import(&text)
     } else {
         tchecker::import(&text)
@@ -661,4 +699,55 @@ fn every_corpus_file_imports_or_is_listed_with_its_error_and_known_answers_hold(
         failures.len(),
         failures.join("\n")
     );
+}
+
+/// The TickTac benchmarks' authors wrote each model once for UPPAAL and
+/// once for TChecker: both files must import to the same state space (the
+/// same number of reachable states) and give the same verdict on the
+/// property the models are about.
+#[test]
+fn ticktac_models_written_for_uppaal_and_for_tchecker_agree() {
+    let pairs = [
+        (
+            "arbiter_tree-3.xml",
+            "arbiter_tree-3.tck",
+            (
+                "Client_1.work and Client_2.work",
+                "Client_1.work and Client_2.work",
+            ),
+        ),
+        (
+            "fischer_3_10_10.xml",
+            "fischer-3.tck",
+            ("P(1).cs and P(2).cs", "P1.cs and P2.cs"),
+        ),
+        (
+            "fischer-TY_3_10_10.xml",
+            "fischer-TY-3.tck",
+            (
+                "P(1).critical and P(2).critical",
+                "P1.critical and P2.critical",
+            ),
+        ),
+        ("mutex_3_1_2.xml", "mutex-3.tck", ("true", "true")),
+        ("scheduler_3_1_1.xml", "scheduler-3.tck", ("true", "true")),
+        ("sts_3_10_2.xml", "sts-3.tck", ("true", "true")),
+    ];
+    for (xml, tck, (in_uppaal, in_tchecker)) in pairs {
+        let mut answers = Vec::new();
+        for (file, target) in [(xml, in_uppaal), (tck, in_tchecker)] {
+            let file = format!("ticktac/{file}");
+            let model = import(&file).unwrap_or_else(|e| panic!("{file}: {e}"));
+            let mut c = SymbolicChecker::new(&model.network).unwrap_or_else(|e| panic!("{e}"));
+            let states = c
+                .reachable_states()
+                .unwrap_or_else(|e| panic!("{file}: {e}"));
+            let reach = c
+                .check(&format!("E<> {target}"))
+                .unwrap_or_else(|e| panic!("{file}: {e}"))
+                .holds;
+            answers.push((states, reach));
+        }
+        assert_eq!(answers[0], answers[1], "{xml} and {tck}");
+    }
 }
