@@ -2264,3 +2264,40 @@ fn arrays_and_structs_may_be_initialised_with_copies() {
         assert!(e.to_string().contains(message), "{e}");
     }
 }
+
+#[test]
+fn increments_of_elements_and_fields_inside_expressions() {
+    // `enq` appends at the queue's `len` and counts it; `++c[1]` reads the
+    // new value, `c[1]--` the old one.
+    let global = "typedef struct { int[0,9] list[3]; int[0,3] len; } q_t;\n\
+        q_t rq[2];\nint[0,1] r = 1;\nint[0,9] c[2];\nint[0,9] got;\n\
+        void enq(int v) { rq[r].list[rq[r].len++] = v; }";
+    let steps = [
+        ("", "enq(4), enq(5), got = ++c[1] + c[0], c[0] = c[1]--"),
+        (
+            "rq[1].list[0] == 4 &amp;&amp; rq[1].list[1] == 5 &amp;&amp; rq[1].len == 2 \
+             &amp;&amp; rq[0].len == 0 &amp;&amp; got == 1 &amp;&amp; c[0] == 1 &amp;&amp; c[1] == 0",
+            "",
+        ),
+    ];
+    let m = uppaal::import(&walk(global, "", &steps, &[], "system P;"))
+        .unwrap_or_else(|e| panic!("{e}"));
+    let (_, verdicts) = answers(&m.network, &["E<> P.L2", "E<> P.L1 && got != 1"]);
+    assert_eq!(verdicts, [true, false]);
+    let xml = walk(
+        "int[0,9] c[2];",
+        "",
+        &[("", "c[0] = c[0]++")],
+        &[],
+        "system P;",
+    );
+    match import_error(&xml) {
+        ImportError::Unsupported {
+            line, construct, ..
+        } => {
+            assert!(construct.contains("also steps"), "{construct}");
+            assert_eq!(line, line_of(&xml, "c[0] = c[0]++"));
+        }
+        e => panic!("{e}"),
+    }
+}

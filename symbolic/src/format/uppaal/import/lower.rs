@@ -273,11 +273,7 @@ impl<'d, 'i> Importer<'d, 'i> {
             return Ok(vec![self.expr_stmt(label, t)?]);
         };
         if let Some(at) = inc.indexed {
-            return Err(label.unsupported(
-                t.at + at,
-                "`++` or `--` on an array element inside an expression",
-                "write the increment as a statement of its own",
-            ));
+            return self.element_step(label, t, at);
         }
         let plain = Text {
             text: inc.stripped.clone(),
@@ -355,6 +351,81 @@ impl<'d, 'i> Importer<'d, 'i> {
         }
         out.push(main);
         Ok(out)
+    }
+
+    /// The statement `t` whose `++` or `--` at offset `at` steps an array
+    /// element or a struct field inside an expression (`list[len[i]++] =
+    /// v`): the element is stepped before the statement, as a fresh local
+    /// keeps the value the expression reads (the old one after the
+    /// element, `e++`, the new one before it, `++e`).
+    fn element_step(&mut self, label: Label<'_>, t: &Text, at: usize) -> Result<Vec<ast::Stmt>> {
+        let code = without_comments(&t.text);
+        let delta = if code.as_bytes()[at] == b'+' {
+            "+"
+        } else {
+            "-"
+        };
+        let before = code[..at].trim_end();
+        let postfix = before
+            .bytes()
+            .next_back()
+            .is_some_and(|b| b == b']' || b.is_ascii_alphanumeric() || b == b'_');
+        let (start, end) = match postfix {
+            true => (lvalue_before(&code, before.len()), at + 2),
+            false => (at, lvalue_after(&code, at + 2)),
+        };
+        let operand = match postfix {
+            true => code[start..at].trim(),
+            false => code[at + 2..end].trim(),
+        };
+        let squeeze = |s: &str| s.split_whitespace().collect::<String>();
+        let elsewhere = format!("{}{}", &code[..start], &code[end..]);
+        let unsupported = |what: &str, why: &str| label.unsupported(t.at + at, what, why);
+        if operand.is_empty() || operand.contains("++") || operand.contains("--") {
+            return Err(unsupported(
+                "`++` or `--` on something other than a variable, an element or a field",
+                "step a variable, an array element or a struct field",
+            ));
+        }
+        if squeeze(&elsewhere).contains(&squeeze(operand)) {
+            return Err(unsupported(
+                "a statement that reads an element or field it also steps with `++` or `--`",
+                "C leaves the result undefined",
+            ));
+        }
+        let name = format!("_step{}", self.fresh_id());
+        let step = Text {
+            text: format!("{operand} {delta}= 1"),
+            at: t.at + start,
+        };
+        let read = Text {
+            text: operand.to_string(),
+            at: t.at + start,
+        };
+        let value = self.expr(label, &read)?;
+        let bind = ast::Stmt::Let {
+            name: name.clone(),
+            value,
+        };
+        let stepped = self.expr_stmt(label, &step)?;
+        let mut block = match postfix {
+            true => vec![bind, stepped],
+            false => vec![stepped, bind],
+        };
+        let rest = Text {
+            text: format!("{}{name}{}", &code[..start], &code[end..]),
+            at: t.at,
+        };
+        self.scopes.push();
+        self.scopes.insert(&name, Entry::Local);
+        let r = self.expr_stmts(label, &rest);
+        self.scopes.pop();
+        block.extend(r?);
+        Ok(vec![ast::Stmt::If {
+            cond: ast::Expr::Bool(true),
+            then: block,
+            otherwise: Vec::new(),
+        }])
     }
 
     /// One expression statement: an assignment, `x++`, `++x`, or a call.
@@ -2448,4 +2519,88 @@ fn writes_outside_in(body: &[ast::Stmt], locals: &mut Vec<String>) -> Option<Str
     }
     locals.truncate(mark);
     found
+}
+
+/// The start of the lvalue (`a[i].f`, `x`, `m[1][j]`) that ends at offset
+/// `end` of `code`.
+fn lvalue_before(code: &str, end: usize) -> usize {
+    let b = code.as_bytes();
+    let is_word = |c: u8| c.is_ascii_alphanumeric() || c == b'_';
+    let mut i = end;
+    loop {
+        match i.checked_sub(1).map(|k| b[k]) {
+            Some(b']') => {
+                let mut depth = 0i32;
+                while i > 0 {
+                    i -= 1;
+                    match b[i] {
+                        b']' => depth += 1,
+                        b'[' => depth -= 1,
+                        _ => {}
+                    }
+                    if depth == 0 {
+                        break;
+                    }
+                }
+            }
+            Some(c) if is_word(c) => {
+                while i > 0 && is_word(b[i - 1]) {
+                    i -= 1;
+                }
+                let before = code[..i].trim_end();
+                match before.ends_with('.') {
+                    true => i = before.len() - 1,
+                    false => return i,
+                }
+                while i > 0 && b[i - 1] == b' ' {
+                    i -= 1;
+                }
+            }
+            _ => return i,
+        }
+    }
+}
+
+/// The end of the lvalue that starts at offset `start` of `code` (after
+/// blanks).
+fn lvalue_after(code: &str, start: usize) -> usize {
+    let b = code.as_bytes();
+    let is_word = |c: u8| c.is_ascii_alphanumeric() || c == b'_';
+    let skip_blanks = |mut i: usize| {
+        while i < b.len() && b[i].is_ascii_whitespace() {
+            i += 1;
+        }
+        i
+    };
+    let mut i = skip_blanks(start);
+    while i < b.len() && is_word(b[i]) {
+        i += 1;
+    }
+    loop {
+        let next = skip_blanks(i);
+        match b.get(next) {
+            Some(b'[') => {
+                let mut depth = 0i32;
+                i = next;
+                while i < b.len() {
+                    match b[i] {
+                        b'[' => depth += 1,
+                        b']' => depth -= 1,
+                        _ => {}
+                    }
+                    i += 1;
+                    if depth == 0 {
+                        break;
+                    }
+                }
+            }
+            Some(b'.') => {
+                i = skip_blanks(next + 1);
+                while i < b.len() && is_word(b[i]) {
+                    i += 1;
+                }
+            }
+            _ => return i,
+        }
+    }
 }
