@@ -334,9 +334,8 @@ impl<'a> Resolver<'a> {
                 } else {
                     Type::Int
                 };
-                if ta != want {
-                    return Err(self.mismatch(want, ta, e));
-                }
+                // With C's conversions, `!n` is `n == 0` and `-b` negates 0 or 1.
+                let ra = self.convert(ra, ta, want, e)?;
                 Ok((fold_unary(*op, ra), want))
             }
             ast::Expr::Binary(op, a, b)

@@ -1785,6 +1785,8 @@ fn functions_with_reference_parameters_return_values() {
         ],
     );
     assert_eq!(verdicts, [true, false, true]);
+    // The functions made for calls in guards are written as functions.
+    round_trip(&m.network, &["E<> P.L4", "E<> P.Bad"]);
 }
 
 #[test]

@@ -939,11 +939,12 @@ impl<'d, 'i> Importer<'d, 'i> {
             }
             Ok(())
         };
+        // A part of a flattened variable is kept as written: its uses walk
+        // the variable's shape again (a flattened element would be walked
+        // as if its flat index were the first one).
         if let Some(a) = self.access(label, t, &e)? {
-            if !matches!(a.rest, Shape::Leaf(_)) {
-                constant(&mut a.indices.iter().map(|(i, _)| i))?;
-                return Ok(e);
-            }
+            constant(&mut a.indices.iter().map(|(i, _)| i))?;
+            return Ok(e);
         }
         let flat = self.flatten(label, t, &e)?;
         self.check_expr(label, t, &flat)?;
@@ -972,10 +973,8 @@ impl<'d, 'i> Importer<'d, 'i> {
         t: &Text,
         a: &ast::Expr,
     ) -> Result<ast::Expr> {
-        if let Some(access) = self.access(label, t, a)? {
-            if !matches!(access.rest, Shape::Leaf(_)) {
-                return Ok(a.clone());
-            }
+        if self.access(label, t, a)?.is_some() {
+            return Ok(a.clone());
         }
         let flat = self.flatten(label, t, a)?;
         self.check_expr(label, t, &flat)?;
