@@ -478,7 +478,10 @@ impl<'d, 'i> Importer<'d, 'i> {
         }
         if let ast::Stmt::Call(f, args) = &*s {
             if let Some(Entry::Inline(k)) = self.scopes.get(f) {
-                let (k, args) = (*k, args.clone());
+                let (k, mut args) = (*k, args.clone());
+                for a in &mut args {
+                    self.specialize_calls(label, t, a)?;
+                }
                 return self.inline_call(label, t, k, &args);
             }
         }
@@ -489,9 +492,11 @@ impl<'d, 'i> Importer<'d, 'i> {
         } = &*s
         {
             if let Some(Entry::Inline(k)) = self.scopes.get(f) {
-                let (k, args, target, op) = (*k, args.clone(), target.clone(), *op);
-                let mut target = target;
+                let (k, mut args, mut target, op) = (*k, args.clone(), target.clone(), *op);
                 self.specialize_calls(label, t, &mut target)?;
+                for a in &mut args {
+                    self.specialize_calls(label, t, a)?;
+                }
                 let then = self.inline_value_call(label, t, k, &args, &target, op)?;
                 return Ok(ast::Stmt::If {
                     cond: ast::Expr::Bool(true),
@@ -784,7 +789,8 @@ impl<'d, 'i> Importer<'d, 'i> {
         let copied = |t: &Text| -> Result<Vec<Text>> {
             // `int a[3] = b;`: a copy of `b`, element by element; reading
             // `b[k]` checks that it has the elements.
-            let source = t.text.trim();
+            let code = without_comments(&t.text);
+            let source = code.trim();
             let plain = matches!(self.scopes.get(source), Some(Entry::Name));
             match length {
                 Some(len) if plain => Ok((0..len)
@@ -1853,7 +1859,7 @@ impl<'d, 'i> Importer<'d, 'i> {
         let lo = self.expr(label, init)?;
         self.scopes.push();
         self.scopes.insert(var, Entry::Local);
-        let c = self.expr(label, cond);
+        let c = self.expr_calls(label, cond);
         let mut more = Vec::new();
         for t in more_init {
             let r = self.expr_stmts(label, t);

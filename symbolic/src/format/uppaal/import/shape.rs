@@ -538,7 +538,7 @@ impl<'d, 'i> Importer<'d, 'i> {
                         "both need the same fields and array lengths",
                     ));
                 }
-                copied_values(shape, t.text.trim(), t.at, out);
+                copied_values(shape, without_comments(&t.text).trim(), t.at, out);
             }
             (Shape::Array(n, inner), None) => {
                 for _ in 0..*n {
@@ -598,8 +598,12 @@ impl<'d, 'i> Importer<'d, 'i> {
             E::Call(name, _) if matches!(self.scopes.get(name), Some(Entry::Inline(_))) => {
                 return Err(label.unsupported(
                     self.at_name(t, name),
-                    &format!("a call of `{name}`, a function with reference parameters, inside an expression"),
-                    "such functions are inlined: call them as statements",
+                    &format!(
+                        "a call of `{name}`, a function with reference parameters, in a \
+                         synchronisation, `select` or declaration"
+                    ),
+                    "such functions are inlined: call them in guards, invariants, updates \
+                     and function bodies",
                 ))
             }
             E::Call(name, args) => E::Call(
