@@ -327,6 +327,8 @@ impl SymbolicChecker {
         if model.reach.is_some() {
             return Ok(None);
         }
+        let reachability =
+            reachability.unwrap_or_else(|| Reachability::chosen_for(&model.net, &key.caps));
         let net = model.net.clone();
         let m = &model.enc.manager;
         let rel = &model.rel;

@@ -551,7 +551,7 @@ impl<'d, 'i> Importer<'d, 'i> {
                         "both need the same fields and array lengths",
                     ));
                 }
-                element_texts(shape, t.text.trim(), t.at, out);
+                element_texts(shape, without_comments(&t.text).trim(), t.at, out);
             }
             (Shape::Array(n, _, inner), None) => {
                 for _ in 0..*n {
@@ -611,8 +611,12 @@ impl<'d, 'i> Importer<'d, 'i> {
             E::Call(name, _) if matches!(self.scopes.get(name), Some(Entry::Inline(_))) => {
                 return Err(label.unsupported(
                     self.at_name(t, name),
-                    &format!("a call of `{name}`, a function with reference parameters, inside an expression"),
-                    "such functions are inlined: call them as statements",
+                    &format!(
+                        "a call of `{name}`, a function with reference parameters, in a \
+                         synchronisation, `select` or declaration"
+                    ),
+                    "such functions are inlined: call them in guards, invariants, updates \
+                     and function bodies",
                 ))
             }
             E::Call(name, args) => E::Call(
@@ -953,17 +957,12 @@ impl<'d, 'i> Importer<'d, 'i> {
             }
             Ok(())
         };
+        // A part of a flattened variable is kept as written: its uses walk
+        // the variable's shape again (a flattened element would be walked
+        // as if its flat index were the first one).
         if let Some(a) = self.access(label, t, &e)? {
-            // A clock element indexed by a parameter of the process
-            // (`Template(x[id])` in `P(const id_t id) = ..`) stays as
-            // written: each comparison and assignment of the reference is
-            // split over the array's elements.
-            let clock_by_parameter = matches!(a.rest, Shape::Leaf(Scalar::Clock))
-                && a.indices.iter().any(|(i, _)| self.eval(i).is_none());
-            if !matches!(a.rest, Shape::Leaf(_)) || clock_by_parameter {
-                constant(&mut a.indices.iter().map(|(i, _)| i))?;
-                return Ok(e);
-            }
+            constant(&mut a.indices.iter().map(|(i, _)| i))?;
+            return Ok(e);
         }
         let flat = self.flatten(label, t, &e)?;
         self.check_expr(label, t, &flat)?;
@@ -992,10 +991,8 @@ impl<'d, 'i> Importer<'d, 'i> {
         t: &Text,
         a: &ast::Expr,
     ) -> Result<ast::Expr> {
-        if let Some(access) = self.access(label, t, a)? {
-            if !matches!(access.rest, Shape::Leaf(_)) {
-                return Ok(a.clone());
-            }
+        if self.access(label, t, a)?.is_some() {
+            return Ok(a.clone());
         }
         let flat = self.flatten(label, t, a)?;
         self.check_expr(label, t, &flat)?;
