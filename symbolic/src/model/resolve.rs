@@ -162,10 +162,15 @@ impl<'a> Resolver<'a> {
                 name: proc.name.clone(),
                 args,
             };
-            let pid = self
-                .net
-                .process_named(&literal)
-                .ok_or_else(|| self.unknown("process", &literal.to_string()))?;
+            let Some(pid) = self.net.process_named(&literal) else {
+                // `s.f` with no process `s`: a global whose name has a dot,
+                // a struct field an importer flattened.
+                let dotted = format!("{}.{}", proc.name, path.name);
+                return match (proc.args.is_empty(), self.global.get(&dotted)) {
+                    (true, Some(e)) => Ok(Lookup::Entity(e)),
+                    _ => Err(self.unknown("process", &literal.to_string())),
+                };
+            };
             let p = self.net.process(pid);
             if let Some(l) = p.location_named(&path.name) {
                 return Ok(Lookup::Location(pid, l));

@@ -907,7 +907,12 @@ impl<'i> Builder<'i> {
                         return Err(self.error(at, SyntaxErrorKind::IntOutOfRange { literal }));
                     }
                 },
-                _ => name = p.as_str().to_owned(),
+                _ => {
+                    if !name.is_empty() {
+                        name.push('.');
+                    }
+                    name.push_str(p.as_str());
+                }
             }
         }
         Ok(Path {

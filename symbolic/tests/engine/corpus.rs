@@ -128,7 +128,7 @@ const CASES: &[(&str, Outcome)] = &[
     ("tchecker/gen-parallel-b_3.tck", Imports),
     // uppaal-to-tchecker's own tests.
     ("uppaal/test-00.xml", Imports),
-    ("uppaal/test-01.xml", Rejected(Kind::Unsupported, "a clock array element (`ALL_CLOCKS[..]`) with a computed index outside")),
+    ("uppaal/test-01.xml", Imports),
     ("uppaal/test-02.xml", Rejected(Kind::Syntax, "initialised with a list")),
     ("uppaal/test-03.xml", Rejected(Kind::Syntax, "initialised with a list")),
     ("uppaal/test-04.xml", Imports),

@@ -643,11 +643,6 @@ fn unsupported_constructs_are_named_with_their_lines() {
         ),
         (plain("double d;", "", ""), "double", "double"),
         (
-            plain("const bool T[2] = {true, false};", "", ""),
-            "T[2]",
-            "`const bool` array",
-        ),
-        (
             plain("void f(int a[2]) { }", "", ""),
             "int a[2]",
             "array parameters",
@@ -896,18 +891,6 @@ fn arrays_sized_by_a_typedef_from_zero_have_one_element_per_value() {
         ],
     );
     assert_eq!(verdicts, [true, true, false, true]);
-
-    // A typedef not starting at 0 is named, with its line.
-    let xml = plain("typedef int[1,3] one_t;\nbool b[one_t];", "", "");
-    match import_error(&xml) {
-        ImportError::Unsupported {
-            line, construct, ..
-        } => {
-            assert!(construct.contains("sized by a type"), "{construct}");
-            assert_eq!(line, line_of(&xml, "b[one_t]"));
-        }
-        e => panic!("{e}"),
-    }
 }
 
 // ------------------------------------------------------------- round trips
@@ -2120,5 +2103,185 @@ fn priorities_round_trip_and_unknown_channels_are_errors() {
             );
         }
         e => panic!("{e}"),
+    }
+}
+
+/// The verdict of the file's query of `xml` on both engines, and the
+/// query as stored.
+fn query_answer(xml: &str) -> (String, bool) {
+    let m = uppaal::import(xml).unwrap_or_else(|e| panic!("{e}\n{xml}"));
+    let text = m.queries[0].text.clone();
+    assert_eq!(m.queries[0].problem, None, "{text}");
+    (text.clone(), answers(&m.network, &[&text]).1[0])
+}
+
+#[test]
+fn arrays_sized_by_a_range_type_are_indexed_by_its_values() {
+    let global = "typedef int[1,3] id_t;\nint[0,9] a[id_t];\n\
+                  const int W[id_t] = {10, 20, 30};\nconst int H = W[3] / 10;";
+    let labels = "<label kind=\"assignment\">a[1] = H, a[3] = W[2] / 10</label>";
+    let cases = [
+        ("E&lt;&gt; P.B &amp;&amp; a[1] == 3 &amp;&amp; a[3] == 2", true),
+        ("E&lt;&gt; a[2] != 0", false),
+        ("A[] forall (i : id_t) a[i] &lt;= 3", true),
+    ];
+    for (query, verdict) in cases {
+        let xml = skeleton(global, "", labels, "system P;", query);
+        assert_eq!(query_answer(&xml).1, verdict, "{query}");
+    }
+    // Index 0 is outside `int[1,3]`: a model error, when the file is read
+    // for a constant index, on both engines for a computed one.
+    let xml = plain(global, "", "<label kind=\"assignment\">a[0] = 1</label>");
+    match import_error(&xml) {
+        ImportError::Model { line, error } => {
+            assert!(error.to_string().contains("out of bounds"), "{error}");
+            assert_eq!(line, line_of(&xml, "a[0] = 1"));
+        }
+        e => panic!("{e}"),
+    }
+    use clocksmith_symbolic::check::CheckError;
+    use clocksmith_symbolic::semantics::FaultKind;
+    let global = format!("{global}\nint[0,3] k;");
+    let xml = plain(&global, "", "<label kind=\"assignment\">a[k] = 1</label>");
+    let m = uppaal::import(&xml).unwrap_or_else(|e| panic!("{e}"));
+    let mut explicit = ExplicitChecker::new(&m.network).expect("explicit checker");
+    let mut symbolic = SymbolicChecker::new(&m.network).expect("symbolic checker");
+    for (engine, result) in [
+        ("explicit", explicit.check("E<> P.B")),
+        ("symbolic", symbolic.check("E<> P.B")),
+    ] {
+        match result {
+            Err(CheckError::Fault(report)) => assert!(
+                matches!(report.fault.kind, FaultKind::IndexOutOfBounds { index: -1, .. }),
+                "{engine}: {:?}",
+                report.fault.kind
+            ),
+            other => panic!("{engine}: {other:?}"),
+        }
+    }
+}
+
+#[test]
+fn constant_structs_and_arrays_hold_booleans_and_nested_fields() {
+    let global = "typedef int[0,3] k_t;\n\
+                  typedef struct { bool on; k_t k; int v[2]; } cfg_t;\n\
+                  const cfg_t C = {true, 2, {4, 5}};\nconst cfg_t D = C;\n\
+                  const bool T[2][2] = {{0, 1}, {1, 0}};\nconst bool U[2] = {true, false};\n\
+                  int[0,9] n;";
+    let guard = |g: &str| {
+        format!("<label kind=\"guard\">{g}</label><label kind=\"assignment\">n = D.v[1]</label>")
+    };
+    let cases = [
+        ("C.on &amp;&amp; T[0][1] &amp;&amp; !T[1][1] &amp;&amp; U[0] &amp;&amp; D.k == 2", true),
+        ("T[1][1] || U[1]", false),
+        ("D.on == C.on &amp;&amp; C.v[0] + D.v[1] == 9", true),
+    ];
+    for (g, verdict) in cases {
+        let xml = skeleton(global, "", &guard(g), "system P;", "E&lt;&gt; P.B &amp;&amp; n == 5");
+        assert_eq!(query_answer(&xml).1, verdict, "{g}");
+    }
+}
+
+#[test]
+fn a_clock_reference_may_be_indexed_by_a_process_parameter() {
+    let labels = "<label kind=\"guard\">c &gt;= 2</label><label kind=\"assignment\">c = 0</label>";
+    let with_param = |system: &str, global: &str| {
+        skeleton(global, "", labels, system, "E&lt;&gt; Q(0).B &amp;&amp; Q(1).B").replace(
+            "<name>P</name>",
+            "<name>P</name>\n<parameter>clock &amp;c, const int[0,1] id</parameter>",
+        )
+    };
+    let indexed = with_param(
+        "Q(const int[0,1] id) = P(x[id], id);\nsystem Q;",
+        "clock x[2];",
+    );
+    let m = uppaal::import(&indexed).unwrap_or_else(|e| panic!("{e}"));
+    let (states, verdicts) = file_answers(&m);
+    assert_eq!(verdicts, [true]);
+    // The same network with the clocks bound one by one.
+    let one_by_one = with_param(
+        "Q0 = P(x0, 0);\nQ1 = P(x1, 1);\nsystem Q0, Q1;",
+        "clock x0, x1;",
+    )
+    .replace("Q(0).B &amp;&amp; Q(1).B", "Q0.B &amp;&amp; Q1.B");
+    let m = uppaal::import(&one_by_one).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(file_answers(&m), (states, vec![true]));
+}
+
+#[test]
+fn queries_name_struct_fields_and_elements_as_labels_do() {
+    let global = "struct { int[0,3] f; bool b; } s;\n\
+                  typedef struct { int[0,3] len; } q_t;\nq_t rq[2];\nint[0,3] m[2][3];";
+    let local = "struct { int[0,3] f; } t;";
+    let labels = "<label kind=\"assignment\">s.f = 2, rq[1].len = 2, t.f = 1, m[1][2] = 3</label>";
+    let cases = [
+        ("E&lt;&gt; s.f == 2", "E<> s.f == 2", true),
+        ("E&lt;&gt; rq[1].len == 2", "E<> rq.len[1] == 2", true),
+        ("E&lt;&gt; rq[0].len == 2", "E<> rq.len[0] == 2", false),
+        ("A[] P.t.f &lt;= 1", "A[] P.t.f <= 1", true),
+        ("E&lt;&gt; P.B &amp;&amp; P.t.f == 1 &amp;&amp; m[1][2] == 3", "", true),
+        ("A[] !s.b", "A[] not s.b", true),
+    ];
+    for (query, stored, verdict) in cases {
+        let xml = skeleton(global, local, labels, "system P;", query);
+        let (text, holds) = query_answer(&xml);
+        if !stored.is_empty() {
+            assert_eq!(text, stored);
+        }
+        assert_eq!(holds, verdict, "{query}");
+    }
+    let xml = skeleton(global, local, labels, "system P;", "E&lt;&gt; s.g == 2");
+    let m = uppaal::import(&xml).unwrap_or_else(|e| panic!("{e}"));
+    let problem = m.queries[0].problem.clone().expect("an unknown field");
+    assert!(problem.contains("no field `g`"), "{problem}");
+}
+
+#[test]
+fn clocks_may_be_initialised_with_zero_only() {
+    let m = uppaal::import(&plain("clock x = 0;", "", "<label kind=\"guard\">x &gt;= 1</label>"))
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(answers(&m.network, &["E<> P.B"]).1, [true]);
+}
+
+#[test]
+fn dynamic_templates_external_functions_doubles_and_powers_are_named() {
+    let guard = |g: &str| format!("<label kind=\"guard\">{g}</label>");
+    let cases: Vec<(String, &str, &str)> = vec![
+        (
+            plain("dynamic Child(const int id);\nint n;", "", ""),
+            "dynamic Child",
+            "a dynamic template (`dynamic Child`)",
+        ),
+        (
+            plain("import \"libm\" { int f(int a); };", "", ""),
+            "import",
+            "external functions: `import \"libm\"`",
+        ),
+        (
+            plain("clock x = 10.0;", "", ""),
+            "clock x",
+            "a clock initial value other than 0",
+        ),
+        (
+            plain("clock x;", "", &guard("x &lt; 1.5")),
+            "x &lt; 1.5",
+            "a non-integer constant (`1.5`)",
+        ),
+        (
+            plain("const int N = 2 ** 3;", "", ""),
+            "2 **",
+            "the power operator `**`",
+        ),
+    ];
+    for (xml, needle, construct) in &cases {
+        match import_error(xml) {
+            ImportError::Unsupported {
+                line, construct: c, ..
+            } => {
+                assert_eq!(c, *construct);
+                assert_eq!(line, line_of(xml, needle), "{construct}");
+            }
+            e => panic!("{construct}: {e}"),
+        }
     }
 }

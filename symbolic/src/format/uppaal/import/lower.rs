@@ -752,9 +752,8 @@ impl<'d, 'i> Importer<'d, 'i> {
                 _ => {
                     return Err(label.unsupported(
                         d.at,
-                        "`const` of a type other than `int` or `bool`, or a `const bool` array",
-                        "clocksmith constants are integers and booleans; a constant boolean array \
-                         is a `bool` array never assigned",
+                        "`const` of a type other than `int` or `bool`",
+                        "clocksmith constants are integers and booleans",
                     ))
                 }
             }

@@ -15,12 +15,14 @@
 //!   lowered to clocksmith's syntax trees and builder declarations.
 //! - `shape`: structs, multi-dimensional arrays and clock arrays, flattened
 //!   into the model's scalars and one-dimensional arrays.
+//! - `query`: field and element paths in queries, flattened like labels.
 //! - `rates`: clock rates in invariants (stopwatches, `x' == 0`).
 //! - `position`: where a label's text stands in the file, and the errors
 //!   that point there, builder errors mapped back to lines included.
 
 mod lower;
 mod position;
+mod query;
 mod rates;
 mod shape;
 mod xml;
@@ -108,6 +110,21 @@ impl Scopes {
     fn pop(&mut self) {
         self.frames.pop();
         self.tables.pop();
+    }
+    /// The flattened variables declared in the innermost frame.
+    fn top_compounds(&self) -> Vec<(String, shape::Shape)> {
+        let Some(frame) = self.frames.last() else {
+            return Vec::new();
+        };
+        let mut out: Vec<(String, shape::Shape)> = frame
+            .iter()
+            .filter_map(|(n, e)| match e {
+                Entry::Compound(s) => Some((n.clone(), s.clone())),
+                _ => None,
+            })
+            .collect();
+        out.sort_by(|a, b| a.0.cmp(&b.0));
+        out
     }
     fn insert_table(&mut self, name: &str, values: Vec<i64>) {
         if let Some(f) = self.tables.last_mut() {
@@ -245,6 +262,9 @@ struct Importer<'d, 'i> {
     /// The tables of zeros of function-local arrays, declared globally:
     /// name and length.
     local_tables: Vec<(String, i64)>,
+    /// The flattened locals (structs, arrays of them, …) of each template,
+    /// by template name, so that queries can name their fields.
+    template_shapes: HashMap<String, Vec<(String, shape::Shape)>>,
 }
 
 /// A `void` function with reference parameters, kept as written: each call

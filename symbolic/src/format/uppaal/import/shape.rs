@@ -168,6 +168,12 @@ impl Access {
 /// the index `[__field__f]`, which clocksmith's expression parser reads.
 /// Comments are left as they are.
 pub(super) fn fields_as_indices(text: &str) -> String {
+    fields_as_indices_keeping(text, &|_| false)
+}
+
+/// [`fields_as_indices`], but a dot for which `keep` holds, given the
+/// code before it, stays a dot (a process qualifier in a query: `P.s.f`).
+pub(super) fn fields_as_indices_keeping(text: &str, keep: &dyn Fn(&str) -> bool) -> String {
     if !text.contains('.') {
         return text.to_string();
     }
@@ -187,7 +193,8 @@ pub(super) fn fields_as_indices(text: &str) -> String {
                 .bytes()
                 .next()
                 .is_some_and(|c| c.is_ascii_alphabetic() || c == b'_');
-            if starts_name && before.is_some_and(|c| is_word(c) || c == b']' || c == b')') {
+            let field = before.is_some_and(|c| is_word(c) || c == b']' || c == b')');
+            if starts_name && field && !keep(&code[..i]) {
                 out.push_str(&text[last..i]);
                 out.push('[');
                 out.push_str(FIELD);
@@ -213,7 +220,7 @@ fn field_of(e: &ast::Expr) -> Option<&str> {
 }
 
 /// `e` as a name followed by indices: the name and the indices in order.
-fn chain(e: &ast::Expr) -> Option<(&str, Vec<&ast::Expr>)> {
+pub(super) fn chain(e: &ast::Expr) -> Option<(&str, Vec<&ast::Expr>)> {
     match e {
         ast::Expr::Name(p) if p.process.is_none() => Some((p.name.as_str(), Vec::new())),
         ast::Expr::Index(a, i) => {
@@ -234,6 +241,8 @@ impl<'d, 'i> Importer<'d, 'i> {
             Base::Struct(_) => true,
             Base::Named(n) => matches!(self.scopes.get(n), Some(Entry::Layout(_))),
             Base::Clock => !dims.is_empty(),
+            // Read through `leaf`, which converts its elements to booleans.
+            Base::Bool => ty.has("const") && !dims.is_empty(),
             _ => false,
         };
         layout || dims.len() > 1 || dims.iter().any(|d| self.sized_by_offset_type(d))
@@ -318,8 +327,8 @@ impl<'d, 'i> Importer<'d, 'i> {
                         }
                     }
                     // A constant boolean is replaced by its value where it
-                    // is used; a table of booleans holds 0 and 1, which
-                    // convert to booleans as in C where they are read.
+                    // is used; a table of booleans holds 0 and 1, read as
+                    // `T[i] != 0` (see `leaf`).
                     match (array, table.first()) {
                         (false, Some(&k)) if boolean => entry = Entry::BoolConst(k != 0),
                         (false, Some(&k)) => {
@@ -1025,6 +1034,10 @@ impl<'d, 'i> Importer<'d, 'i> {
         };
         let name = leaf_name(&a.head, &a.fields);
         if a.indices.is_empty() {
+            // A constant boolean field is replaced by its value.
+            if let Some(Entry::BoolConst(b)) = self.scopes.get(&name) {
+                return Ok(ast::Expr::Bool(*b));
+            }
             return Ok(ast::Expr::name(name));
         }
         let split = matches!(scalar, Scalar::Clock) || a.local.is_some();
@@ -1049,7 +1062,12 @@ impl<'d, 'i> Importer<'d, 'i> {
             };
             return Ok(ast::Expr::name(format!("{name}[{k}]")));
         }
-        Ok(ast::Expr::name(name).index(flat_index(&a.indices)))
+        let element = ast::Expr::name(name.clone()).index(flat_index(&a.indices));
+        // A constant boolean table holds 0 and 1: read as a boolean.
+        if matches!(scalar, Scalar::Bool) && self.scopes.table(&name).is_some() {
+            return Ok(element.binary(ast::BinOp::Ne, ast::Expr::Int(0)));
+        }
+        Ok(element)
     }
 
     /// The element of the function-local array `a` (with a computed

@@ -79,6 +79,7 @@ pub fn import(xml: &str) -> Result<Model> {
         inline: Vec::new(),
         inlining: Vec::new(),
         local_tables: Vec::new(),
+        template_shapes: HashMap::new(),
         channel_priorities: None,
     };
     let mut globals = Vec::new();
@@ -236,6 +237,10 @@ impl<'d, 'i> Importer<'d, 'i> {
         };
         self.scopes.push();
         let r = self.template_body(node, &mut def, bound);
+        let shapes = self.scopes.top_compounds();
+        if r.is_ok() && !shapes.is_empty() {
+            self.template_shapes.insert(def.name.clone(), shapes);
+        }
         self.scopes.pop();
         r.map(|()| def)
     }
@@ -735,7 +740,7 @@ impl<'d, 'i> Importer<'d, 'i> {
     // ---------------------------------------------------------------- queries
 
     fn query(
-        &self,
+        &mut self,
         net: &crate::model::Network,
         node: roxmltree::Node<'d, 'i>,
     ) -> Result<Option<FileQuery>> {
@@ -768,7 +773,7 @@ impl<'d, 'i> Importer<'d, 'i> {
     /// is set in `expanded` with the typedefs replaced by their bounds, in
     /// clocksmith's spelling, since the network knows no typedefs.
     fn query_problem(
-        &self,
+        &mut self,
         net: &crate::model::Network,
         label: &Label<'_>,
         text: &str,
@@ -802,11 +807,17 @@ impl<'d, 'i> Importer<'d, 'i> {
         if syntax::is_value_query(label.text) {
             return self.value_query_problem(net, label, line, expanded);
         }
-        let mut q = match syntax::parse_query(label.text) {
+        let written = self.query_fields_as_indices(label.text);
+        let mut q = match syntax::parse_query(&written) {
             Ok(q) => q,
             Err(e) => return Some(label.syntax_error(0, &e).to_string()),
         };
         let parsed = q.clone();
+        if let Err(e) = self.flatten_query(label, &mut q) {
+            return Some(e.to_string());
+        }
+        // Field accesses written as indices: the query is stored flattened.
+        let rewritten = written != label.text;
         if let Err(name) = self.expand_query_types(&mut q) {
             let error = ModelError::UnknownName {
                 at: "query".into(),
@@ -815,7 +826,7 @@ impl<'d, 'i> Importer<'d, 'i> {
             };
             return Some(ImportError::Model { line, error }.to_string());
         }
-        if q != parsed {
+        if rewritten || q != parsed {
             *expanded = Some(q.to_string());
         }
         match Formula::resolve(net, &q) {
