@@ -2121,7 +2121,10 @@ fn arrays_sized_by_a_range_type_are_indexed_by_its_values() {
                   const int W[id_t] = {10, 20, 30};\nconst int H = W[3] / 10;";
     let labels = "<label kind=\"assignment\">a[1] = H, a[3] = W[2] / 10</label>";
     let cases = [
-        ("E&lt;&gt; P.B &amp;&amp; a[1] == 3 &amp;&amp; a[3] == 2", true),
+        (
+            "E&lt;&gt; P.B &amp;&amp; a[1] == 3 &amp;&amp; a[3] == 2",
+            true,
+        ),
         ("E&lt;&gt; a[2] != 0", false),
         ("A[] forall (i : id_t) a[i] &lt;= 3", true),
     ];
@@ -2152,7 +2155,10 @@ fn arrays_sized_by_a_range_type_are_indexed_by_its_values() {
     ] {
         match result {
             Err(CheckError::Fault(report)) => assert!(
-                matches!(report.fault.kind, FaultKind::IndexOutOfBounds { index: -1, .. }),
+                matches!(
+                    report.fault.kind,
+                    FaultKind::IndexOutOfBounds { index: -1, .. }
+                ),
                 "{engine}: {:?}",
                 report.fault.kind
             ),
@@ -2172,12 +2178,21 @@ fn constant_structs_and_arrays_hold_booleans_and_nested_fields() {
         format!("<label kind=\"guard\">{g}</label><label kind=\"assignment\">n = D.v[1]</label>")
     };
     let cases = [
-        ("C.on &amp;&amp; T[0][1] &amp;&amp; !T[1][1] &amp;&amp; U[0] &amp;&amp; D.k == 2", true),
+        (
+            "C.on &amp;&amp; T[0][1] &amp;&amp; !T[1][1] &amp;&amp; U[0] &amp;&amp; D.k == 2",
+            true,
+        ),
         ("T[1][1] || U[1]", false),
         ("D.on == C.on &amp;&amp; C.v[0] + D.v[1] == 9", true),
     ];
     for (g, verdict) in cases {
-        let xml = skeleton(global, "", &guard(g), "system P;", "E&lt;&gt; P.B &amp;&amp; n == 5");
+        let xml = skeleton(
+            global,
+            "",
+            &guard(g),
+            "system P;",
+            "E&lt;&gt; P.B &amp;&amp; n == 5",
+        );
         assert_eq!(query_answer(&xml).1, verdict, "{g}");
     }
 }
@@ -2186,7 +2201,14 @@ fn constant_structs_and_arrays_hold_booleans_and_nested_fields() {
 fn a_clock_reference_may_be_indexed_by_a_process_parameter() {
     let labels = "<label kind=\"guard\">c &gt;= 2</label><label kind=\"assignment\">c = 0</label>";
     let with_param = |system: &str, global: &str| {
-        skeleton(global, "", labels, system, "E&lt;&gt; Q(0).B &amp;&amp; Q(1).B").replace(
+        skeleton(
+            global,
+            "",
+            labels,
+            system,
+            "E&lt;&gt; Q(0).B &amp;&amp; Q(1).B",
+        )
+        .replace(
             "<name>P</name>",
             "<name>P</name>\n<parameter>clock &amp;c, const int[0,1] id</parameter>",
         )
@@ -2219,7 +2241,11 @@ fn queries_name_struct_fields_and_elements_as_labels_do() {
         ("E&lt;&gt; rq[1].len == 2", "E<> rq.len[1] == 2", true),
         ("E&lt;&gt; rq[0].len == 2", "E<> rq.len[0] == 2", false),
         ("A[] P.t.f &lt;= 1", "A[] P.t.f <= 1", true),
-        ("E&lt;&gt; P.B &amp;&amp; P.t.f == 1 &amp;&amp; m[1][2] == 3", "", true),
+        (
+            "E&lt;&gt; P.B &amp;&amp; P.t.f == 1 &amp;&amp; m[1][2] == 3",
+            "",
+            true,
+        ),
         ("A[] !s.b", "A[] not s.b", true),
     ];
     for (query, stored, verdict) in cases {
@@ -2229,6 +2255,9 @@ fn queries_name_struct_fields_and_elements_as_labels_do() {
             assert_eq!(text, stored);
         }
         assert_eq!(holds, verdict, "{query}");
+        // The export writes the flattened names back, renamed.
+        let m = uppaal::import(&xml).unwrap_or_else(|e| panic!("{e}"));
+        round_trip(&m.network, &[&text]);
     }
     let xml = skeleton(global, local, labels, "system P;", "E&lt;&gt; s.g == 2");
     let m = uppaal::import(&xml).unwrap_or_else(|e| panic!("{e}"));
@@ -2238,8 +2267,12 @@ fn queries_name_struct_fields_and_elements_as_labels_do() {
 
 #[test]
 fn clocks_may_be_initialised_with_zero_only() {
-    let m = uppaal::import(&plain("clock x = 0;", "", "<label kind=\"guard\">x &gt;= 1</label>"))
-        .unwrap_or_else(|e| panic!("{e}"));
+    let m = uppaal::import(&plain(
+        "clock x = 0;",
+        "",
+        "<label kind=\"guard\">x &gt;= 1</label>",
+    ))
+    .unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(answers(&m.network, &["E<> P.B"]).1, [true]);
 }
 

@@ -1475,10 +1475,15 @@ impl Writer<'_> {
                         "the process `{p}`, whose arguments are not all literals"
                     )));
                 }
-                let pid = self
-                    .net
-                    .process_named(p)
-                    .ok_or_else(|| unsupported(format!("the unknown process `{p}`")))?;
+                let Some(pid) = self.net.process_named(p) else {
+                    // `s.f` with no process `s`: a global with a dot in its
+                    // name (a flattened struct field), as the resolver reads it.
+                    let dotted = format!("{}.{}", p.name, path.name);
+                    return match (p.args.is_empty(), self.names.global_map.get(&dotted)) {
+                        (true, Some(name)) => Ok(ast::Path::plain(name.clone())),
+                        _ => Err(unsupported(format!("the unknown process `{p}`"))),
+                    };
+                };
                 let proc_ = self.net.process(pid);
                 let member = match proc_.location_named(&path.name) {
                     Some(l) => self.names.locations[pid.index()][l.index()].clone(),

@@ -144,7 +144,11 @@ impl<'d, 'i> Importer<'d, 'i> {
         let Some((head, _)) = chain(&unqualified(e)).map(|(h, s)| (h.to_string(), s.len())) else {
             return Ok(e.clone());
         };
-        let shapes = self.template_shapes.get(&template).cloned().unwrap_or_default();
+        let shapes = self
+            .template_shapes
+            .get(&template)
+            .cloned()
+            .unwrap_or_default();
         self.scopes.push();
         for (name, shape) in shapes {
             self.scopes.insert(&name, Entry::Compound(shape));
