@@ -129,8 +129,8 @@ const CASES: &[(&str, Outcome)] = &[
     // uppaal-to-tchecker's own tests.
     ("uppaal/test-00.xml", Imports),
     ("uppaal/test-01.xml", Imports),
-    ("uppaal/test-02.xml", Rejected(Kind::Syntax, "initialised with a list")),
-    ("uppaal/test-03.xml", Rejected(Kind::Syntax, "initialised with a list")),
+    ("uppaal/test-02.xml", Rejected(Kind::Unsupported, "a whole struct or array (`values`) used as a value")),
+    ("uppaal/test-03.xml", Rejected(Kind::Unsupported, "a whole struct or array (`values`) used as a value")),
     ("uppaal/test-04.xml", Imports),
     ("uppaal/decl-07.xml", Imports),
     // uppaal-py's test models.
