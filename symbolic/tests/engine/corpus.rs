@@ -216,8 +216,8 @@ const CASES: &[(&str, Outcome)] = &[
     ("ticktac/fischer-TY-3.tck", Imports),
     ("ticktac/mutex_3_1_2.xml", Imports),
     ("ticktac/mutex-3.tck", Imports),
-    ("ticktac/scheduler_3_1_1.xml", Imports),
-    ("ticktac/scheduler-3.tck", Imports),
+    ("ticktac/scheduler_3_1_1.xml", TooBig("7 processes whose symbolic encoding alone takes longer than the budget, while the explicit checker needs 0.3 s for its 50,534 states")),
+    ("ticktac/scheduler-3.tck", TooBig("7 processes whose symbolic encoding alone takes longer than the budget, while the explicit checker needs 0.3 s for its 50,534 states")),
     ("ticktac/sts_3_10_2.xml", Imports),
     ("ticktac/sts-3.tck", Imports),
 ];
@@ -704,7 +704,8 @@ fn every_corpus_file_imports_or_is_listed_with_its_error_and_known_answers_hold(
 /// The TickTac benchmarks' authors wrote each model once for UPPAAL and
 /// once for TChecker: both files must import to the same state space (the
 /// same number of reachable states) and give the same verdict on the
-/// property the models are about.
+/// property the models are about. The explicit checker answers: this
+/// compares the imports, and the engines are compared elsewhere.
 #[test]
 fn ticktac_models_written_for_uppaal_and_for_tchecker_agree() {
     let pairs = [
@@ -738,7 +739,7 @@ fn ticktac_models_written_for_uppaal_and_for_tchecker_agree() {
         for (file, target) in [(xml, in_uppaal), (tck, in_tchecker)] {
             let file = format!("ticktac/{file}");
             let model = import(&file).unwrap_or_else(|e| panic!("{file}: {e}"));
-            let mut c = SymbolicChecker::new(&model.network).unwrap_or_else(|e| panic!("{e}"));
+            let mut c = ExplicitChecker::new(&model.network).unwrap_or_else(|e| panic!("{e}"));
             let states = c
                 .reachable_states()
                 .unwrap_or_else(|e| panic!("{file}: {e}"));

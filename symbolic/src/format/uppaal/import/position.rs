@@ -139,7 +139,7 @@ impl<'d, 'i> Importer<'d, 'i> {
             ModelError::ProcessNameClash { .. } | ModelError::ArgumentOutOfRange { .. } => {
                 self.lines.system
             }
-            _ => match error_at(&e) {
+            _ => match e.at() {
                 Some(at) => self.line_of_at(at, defs),
                 None => self.lines.system,
             },
@@ -230,32 +230,6 @@ impl<'d, 'i> Importer<'d, 'i> {
         }
         def.line
     }
-}
-
-/// The `at` of a builder error, where it has one.
-fn error_at(e: &ModelError) -> Option<&str> {
-    use ModelError as M;
-    Some(match e {
-        M::Syntax { at, .. }
-        | M::UnknownName { at, .. }
-        | M::DuplicateName { at, .. }
-        | M::TypeMismatch { at, .. }
-        | M::ClockAsInteger { at, .. }
-        | M::DiagonalConstraint { at, .. }
-        | M::BadClockConstraint { at, .. }
-        | M::InitOutOfRange { at, .. }
-        | M::EmptyRange { at, .. }
-        | M::NotAChannel { at, .. }
-        | M::WrongArity { at, .. }
-        | M::SideEffect { at, .. }
-        | M::NotAssignable { at, .. }
-        | M::NotConstant { at, .. }
-        | M::ConstantEvaluation { at, .. }
-        | M::CallBeforeDeclaration { at, .. }
-        | M::BadReturn { at, .. }
-        | M::UnboundedClockBound { at, .. } => at,
-        _ => return None,
-    })
 }
 
 /// The length in bytes of the decoded entity `&name;`.
