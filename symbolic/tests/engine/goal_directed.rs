@@ -166,7 +166,8 @@ fn nested_formulas_and_known_reachable_sets_take_the_full_check() {
         }
     }
     let mut c = goal(&net, Options::new(), GoalSearch::Interleaved);
-    c.reachable_states().expect("count");
+    // The space the checks run on (`reachable_states` counts the full one).
+    c.explored_states().expect("count");
     let v = c.check("E<> n == 2").expect("verdict");
     assert_eq!(v.stats.direction, None);
     assert_eq!(v.reachable_states, 9u32.into());
