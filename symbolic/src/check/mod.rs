@@ -583,8 +583,8 @@ pub trait Checker {
     /// the reduced one under [`Options::active_clocks`].
     fn count_satisfying(&mut self, f: &Formula) -> Result<BigUint, CheckError>;
 
-    /// The number of reachable states of the full space (the semantics of
-    /// DESIGN.md, whatever [`Options::active_clocks`] says), with the
+    /// The number of reachable states of the full space (the semantics in
+    /// [`crate::semantics`], whatever [`Options::active_clocks`] says), with the
     /// model's own clock caps
     /// ([`Semantics::model_caps`](crate::semantics::Semantics::model_caps)).
     /// Under the reduction this explores a space no verdict needs: it is

@@ -113,7 +113,7 @@ fn the_reduced_fischer_has_fewer_states_and_the_same_verdicts() {
 }
 
 /// Without options the checks run on the reduced space and say so, while
-/// `reachable_states()` still counts the full space (DESIGN.md's 242,431
+/// `reachable_states()` still counts the full space (the semantics' 242,431
 /// states of Fischer's protocol with N = 4, K = 10).
 #[test]
 fn the_defaults_check_the_reduced_space_and_count_the_full_one() {
