@@ -103,11 +103,8 @@
 //!
 //! # Features
 //!
-//! - `cli` (on by default): the `clocksmith` command line (`check`, `export`,
-//!   `info`) and the dependencies only it needs: clap, serde and serde_json
-//!   for `--json`, indicatif for the progress spinner, num-bigint for state
-//!   counts. A library user can turn it off with `default-features = false`;
-//!   the library is the same either way.
+//! The library has no features of its own and no command-line dependencies:
+//! the `clocksmith` command is the separate `clocksmith-cli` crate.
 //!
 //! The engine's own features are set on the `clocksmith-symbolic`
 //! dependency: `testing` (random networks and queries and the differential

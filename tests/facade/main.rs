@@ -5,7 +5,6 @@
 
 mod dsl_support;
 
-mod cli;
 mod dsl_constructs;
 mod dsl_models;
 mod dsl_quantifiers;

@@ -1,5 +1,5 @@
 //! The `clocksmith` command line: verdicts, JSON, traces, exports and exit
-//! codes, on small model files written for these tests (`tests/cli/`).
+//! codes, on small model files written for these tests (`tests/models/`).
 
 use clocksmith::check::Checker;
 use clocksmith::explicit::ExplicitChecker;
@@ -10,7 +10,7 @@ use std::process::{Command, Output};
 
 fn model(name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("tests/cli")
+        .join("tests/models")
         .join(name)
 }
 
