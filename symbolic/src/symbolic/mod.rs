@@ -18,7 +18,8 @@
 //!   reachable set ([`GoalSearch`], [`Options::goal_directed`](crate::check::Options::goal_directed));
 //! - `witness`: witnesses and counterexamples read off the BDD layers,
 //!   replayed on the explicit semantics before they are returned;
-//! - `synthesis`: parameter synthesis as one fixpoint over all valuations;
+//! - `synthesis`: parameter synthesis, the valuations searched in groups
+//!   (all at once, in boxes or one by one, [`SynthesisSplit`]);
 //! - `value`: value queries (`sup`, `inf`) by a binary search on thresholds;
 //! - `work`: the work limits of one check.
 
@@ -39,4 +40,4 @@ pub use crate::encode::OrderHint;
 pub use crate::relation::PreImage;
 pub use checker::{Diagnostics, SymbolicChecker};
 pub use goal::GoalSearch;
-pub use options::{Reachability, SymbolicOptions, Tuning};
+pub use options::{Reachability, SymbolicOptions, SynthesisSplit, Tuning, SYNTHESIS_BUDGET_SHARE};

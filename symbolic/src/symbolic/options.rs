@@ -66,6 +66,10 @@ pub struct Tuning {
     /// How `E<> p` and `A[] p` at the top of a query are searched when
     /// goal-directed checks are allowed and the reachable set is not known.
     pub goal: GoalSearch,
+    /// How [`Checker::synthesize`](crate::check::Checker::synthesize) splits
+    /// the parameter space. By default chosen for each network by
+    /// measuring (see [`SynthesisSplit`]).
+    pub synthesis: Option<SynthesisSplit>,
 }
 
 impl Default for Tuning {
@@ -77,6 +81,7 @@ impl Default for Tuning {
             threads: None,
             blind_frontier_nodes: BLIND_FRONTIER_NODES,
             goal: GoalSearch::default(),
+            synthesis: None,
         }
     }
 }
@@ -122,6 +127,40 @@ impl Reachability {
         }
     }
 }
+
+/// How parameter synthesis splits the valuations into groups, each
+/// searched on its own (forward, once, not expanding the states where a
+/// transition faults) in the checker's BDD manager, the answers recombined.
+/// Every split gives the same valuations and the same model errors.
+///
+/// One group over every valuation pays once per layer of the longest run,
+/// but the union of the valuations' runs can make far larger BDDs than any
+/// one of them (the line tracer's 264 diverging trajectories); one group per
+/// valuation keeps each set as small as that valuation's; boxes lie between.
+/// Left unset ([`Tuning::synthesis`]), the split is chosen by measuring: one
+/// valuation is answered alone, and the whole space is then tried as one
+/// group with a time budget of [`SYNTHESIS_BUDGET_SHARE`] of what the
+/// others would take one by one at that pace; past it, the rest are
+/// answered one by one.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum SynthesisSplit {
+    /// One group: every valuation at once (Fischer's parametric example).
+    Whole,
+    /// One group per box: the valuations sharing the values of the first
+    /// `fixed` parameters (0 is [`SynthesisSplit::Whole`], the number of
+    /// parameters is [`SynthesisSplit::PerValuation`]).
+    Boxes {
+        /// How many leading parameters each box fixes.
+        fixed: usize,
+    },
+    /// One group per valuation.
+    PerValuation,
+}
+
+/// The share of the estimated one-by-one time that a chosen synthesis
+/// gives the whole space as one group ([`SynthesisSplit`]).
+pub const SYNTHESIS_BUDGET_SHARE: f64 = 0.5;
 
 /// The clock cap from which [`Reachability::chosen_for`] closes layers
 /// under time passing.
@@ -177,6 +216,11 @@ impl SymbolicOptions {
         self.tuning.goal = search;
         self
     }
+    /// Sets [`Tuning::synthesis`].
+    pub fn synthesis(mut self, split: SynthesisSplit) -> Self {
+        self.tuning.synthesis = Some(split);
+        self
+    }
 }
 
 impl Tuning {
@@ -207,6 +251,11 @@ impl Tuning {
     /// Sets [`Tuning::blind_frontier_nodes`].
     pub fn blind_frontier_nodes(mut self, nodes: usize) -> Self {
         self.blind_frontier_nodes = nodes;
+        self
+    }
+    /// Sets [`Tuning::synthesis`].
+    pub fn synthesis(mut self, split: SynthesisSplit) -> Self {
+        self.synthesis = Some(split);
         self
     }
 }
