@@ -1,14 +1,18 @@
 //! Goal-directed checks against the full check, in the same run: a model
 //! file's queries (or the ones given) checked by a fresh symbolic checker
 //! per run, once with every verdict computed inside the whole reachable set
-//! (as without [`Options::goal_directed`]) and once per goal-directed
-//! search ([`GoalSearch`]). Prints one JSON object per search with the
-//! median CPU seconds over the runs (wall seconds where the CPU time is not known), its ratio to the full check's, and which
-//! side answered each query; the verdicts must agree.
+//! (without [`Options::goal_directed`]) and once per goal-directed search
+//! ([`GoalSearch`], the default `Auto` first). Prints one JSON object per
+//! search with the median CPU seconds over the runs (wall seconds where
+//! the CPU time is not known), its ratio to the full check's, which side
+//! answered each query, and whether the explored states were counted; the
+//! verdicts must agree. The options are the command line's defaults (the
+//! active-clock reduction, the reachability strategy chosen for the model)
+//! unless flags say otherwise.
 //!
 //! ```text
 //! cargo run -p clocksmith-symbolic --release --example goal_bench -- \
-//!   FILE [--runs R] [--active-clocks] [--reachability bfs|chaining|delay-closed] [QUERY...]
+//!   FILE [--runs R] [--full-space] [--reachability bfs|chaining|delay-closed] [QUERY...]
 //! ```
 
 use clocksmith_symbolic::check::{Checker, Options};
@@ -20,8 +24,8 @@ use std::time::Instant;
 struct Args {
     file: String,
     runs: usize,
-    active_clocks: bool,
-    reachability: Reachability,
+    full_space: bool,
+    reachability: Option<Reachability>,
     queries: Vec<String>,
 }
 
@@ -30,8 +34,8 @@ fn args() -> Result<Args, String> {
     let mut a = Args {
         file: String::new(),
         runs: 3,
-        active_clocks: false,
-        reachability: Reachability::Bfs,
+        full_space: false,
+        reachability: None,
         queries: Vec::new(),
     };
     while let Some(s) = it.next() {
@@ -42,12 +46,12 @@ fn args() -> Result<Args, String> {
                     .and_then(|v| v.parse().ok())
                     .ok_or("--runs takes a number")?
             }
-            "--active-clocks" => a.active_clocks = true,
+            "--full-space" => a.full_space = true,
             "--reachability" => {
                 a.reachability = match it.next().as_deref() {
-                    Some("bfs") => Reachability::Bfs,
-                    Some("chaining") => Reachability::Chaining,
-                    Some("delay-closed") => Reachability::DelayClosed,
+                    Some("bfs") => Some(Reachability::Bfs),
+                    Some("chaining") => Some(Reachability::Chaining),
+                    Some("delay-closed") => Some(Reachability::DelayClosed),
                     _ => return Err("--reachability bfs|chaining|delay-closed".into()),
                 }
             }
@@ -57,7 +61,7 @@ fn args() -> Result<Args, String> {
     }
     if a.file.is_empty() {
         return Err(
-            "usage: goal_bench FILE [--runs R] [--active-clocks] [--reachability S] [QUERY...]"
+            "usage: goal_bench FILE [--runs R] [--full-space] [--reachability S] [QUERY...]"
                 .into(),
         );
     }
@@ -104,6 +108,7 @@ fn main() -> Result<(), String> {
         .collect();
     let searches = [
         None,
+        Some(GoalSearch::Auto),
         Some(GoalSearch::Interleaved),
         Some(GoalSearch::Forward),
         Some(GoalSearch::Backward),
@@ -112,14 +117,16 @@ fn main() -> Result<(), String> {
     let mut full_verdicts = None;
     for search in searches {
         let options = Options::new()
-            .active_clocks(a.active_clocks)
+            .active_clocks(!a.full_space)
             .goal_directed(search.is_some());
-        let symbolic = SymbolicOptions::new()
-            .reachability(a.reachability)
-            .goal(search.unwrap_or(GoalSearch::Full));
+        let mut symbolic = SymbolicOptions::new().goal(search.unwrap_or(GoalSearch::Full));
+        if let Some(r) = a.reachability {
+            symbolic = symbolic.reachability(r);
+        }
         let mut times = Vec::new();
         let mut verdicts = Vec::new();
         let mut sides = Vec::new();
+        let mut counted = false;
         for _ in 0..a.runs {
             let start = Instant::now();
             let cpu = cpu_seconds();
@@ -132,6 +139,8 @@ fn main() -> Result<(), String> {
                 verdicts.push(v.holds);
                 sides.push(format!("{:?}", v.stats.direction));
             }
+            // As the command line reports it: only if the set is known.
+            counted = c.known_explored_states().map_err(|e| e.to_string())?.is_some();
             times.push(match (cpu, cpu_seconds()) {
                 (Some(a), Some(b)) => b - a,
                 _ => start.elapsed().as_secs_f64(),
@@ -147,7 +156,7 @@ fn main() -> Result<(), String> {
         }
         let base = *full_seconds.get_or_insert(seconds);
         println!(
-            "{{\"file\": {:?}, \"search\": \"{}\", \"runs\": {}, \"median_cpu_seconds\": {seconds:.3}, \"ratio_to_full\": {:.3}, \"holds\": {verdicts:?}, \"answered_by\": {sides:?}}}",
+            "{{\"file\": {:?}, \"search\": \"{}\", \"runs\": {}, \"median_cpu_seconds\": {seconds:.3}, \"ratio_to_full\": {:.3}, \"holds\": {verdicts:?}, \"answered_by\": {sides:?}, \"explored_counted\": {counted}}}",
             a.file,
             search.map_or("full".to_string(), |s| format!("{s:?}")),
             a.runs,

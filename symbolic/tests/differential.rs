@@ -284,19 +284,55 @@ fn engines_agree_with_priorities() {
 }
 
 /// The symbolic checker with goal-directed checks (`Options::goal_directed`)
-/// by `search`, a fresh one for every verdict (a reachable set kept from
-/// an earlier question would answer instead), held to the full check: a
-/// goal-directed verdict must have the full check's verdict and the very
-/// same trace, and a model error the same report; it then takes the full
-/// check's count (it has none of its own). Every other question goes to
-/// the full checker. `answered` counts the verdicts the goal-directed
-/// search gave.
+/// by `search`, held to the full check: a goal-directed verdict must have
+/// the full check's verdict and the very same trace, a model error the
+/// same report, and a count (where it has one: 0 says "not counted") the
+/// same count. With `kept`, one goal-directed checker answers all of a
+/// case's queries, its forward layers kept from one to the next (and
+/// becoming the reachable set once they close); otherwise a fresh one
+/// answers each. The counts of the whole space go to the full checker, so
+/// that the goal-directed one does not know its reachable set before the
+/// queries. `answered` counts the verdicts a goal-directed search gave.
 struct GoalDirected<'n> {
     net: &'n Network,
     options: Options,
     symbolic: SymbolicOptions,
     full: SymbolicChecker,
+    kept: Option<SymbolicChecker>,
     answered: Arc<AtomicUsize>,
+}
+
+impl<'n> GoalDirected<'n> {
+    fn new(
+        net: &'n Network,
+        options: &Options,
+        symbolic: &SymbolicOptions,
+        kept: bool,
+        answered: &Arc<AtomicUsize>,
+    ) -> Result<Self, CheckError> {
+        let full = SymbolicChecker::with_options(
+            net,
+            options.clone().goal_directed(false),
+            symbolic.clone(),
+        )?;
+        let goal = options.clone().goal_directed(true);
+        let kept = match kept {
+            true => Some(SymbolicChecker::with_options(
+                net,
+                goal.clone(),
+                symbolic.clone(),
+            )?),
+            false => None,
+        };
+        Ok(GoalDirected {
+            net,
+            options: goal,
+            symbolic: symbolic.clone(),
+            full,
+            kept,
+            answered: answered.clone(),
+        })
+    }
 }
 
 impl Checker for GoalDirected<'_> {
@@ -304,9 +340,15 @@ impl Checker for GoalDirected<'_> {
         self.net
     }
     fn check_formula(&mut self, text: &str, f: &Formula) -> Result<Verdict, CheckError> {
-        let options = self.options.clone().goal_directed(true);
-        let mut c = SymbolicChecker::with_options(self.net, options, self.symbolic.clone())?;
-        let goal = c.check_formula(text, f);
+        let goal = match &mut self.kept {
+            Some(c) => c.check_formula(text, f),
+            None => SymbolicChecker::with_options(
+                self.net,
+                self.options.clone(),
+                self.symbolic.clone(),
+            )?
+            .check_formula(text, f),
+        };
         let full = self.full.check_formula(text, f);
         let differ = |g: &dyn std::fmt::Debug, v: &dyn std::fmt::Debug| {
             Err(CheckError::Internal(format!(
@@ -314,14 +356,19 @@ impl Checker for GoalDirected<'_> {
             )))
         };
         match (goal, full) {
-            (Ok(mut g), Ok(v)) => {
+            (Ok(g), Ok(v)) => {
                 if (g.holds, &g.trace) != (v.holds, &v.trace) {
                     return differ(&(g.holds, &g.trace), &(v.holds, &v.trace));
                 }
+                let counted = g.reachable_states != BigUint::default();
+                if counted && g.reachable_states != v.reachable_states {
+                    return differ(&g.reachable_states, &v.reachable_states);
+                }
                 if g.stats.direction.is_some() {
                     self.answered.fetch_add(1, Ordering::Relaxed);
+                } else if !counted {
+                    return differ(&"no count from the full check", &v.reachable_states);
                 }
-                g.reachable_states = v.reachable_states;
                 Ok(g)
             }
             (Err(g), Err(v)) if format!("{g:?}") == format!("{v:?}") => Err(g),
@@ -368,7 +415,7 @@ fn goal_directed_checks_agree() {
         queries: 8,
         ..GenConfig::default()
     };
-    for options in [Options::new(), Options::new().active_clocks(true)] {
+    for options in [Options::new().full_space(), Options::new()] {
         let answered = Arc::new(AtomicUsize::new(0));
         let mut engines = vec![Engine::new("explicit", {
             let options = options.clone();
@@ -379,42 +426,54 @@ fn goal_directed_checks_agree() {
                 )?))
             }
         })];
-        // Breadth-first and delay-closed forward layers; the second
-        // backend where it is compiled in.
+        // The default search with its layers kept between queries; each
+        // forced search, breadth-first and delay-closed; the second
+        // backend where it is compiled in. `true`: one checker per case.
         let mut configs = vec![
-            symbolic_options(false).goal(GoalSearch::Forward),
-            symbolic_options(false)
-                .goal(GoalSearch::Forward)
-                .reachability(Reachability::DelayClosed),
-            symbolic_options(false).goal(GoalSearch::Backward),
-            symbolic_options(false)
-                .goal(GoalSearch::Interleaved)
-                .reachability(Reachability::DelayClosed),
+            (symbolic_options(false), true),
+            (symbolic_options(false).goal(GoalSearch::Forward), true),
+            (
+                symbolic_options(false)
+                    .goal(GoalSearch::Forward)
+                    .reachability(Reachability::DelayClosed),
+                true,
+            ),
+            (symbolic_options(false).goal(GoalSearch::Backward), false),
+            (
+                symbolic_options(false)
+                    .goal(GoalSearch::Interleaved)
+                    .reachability(Reachability::DelayClosed),
+                true,
+            ),
+            (
+                symbolic_options(false)
+                    .goal(GoalSearch::Auto)
+                    .reachability(Reachability::DelayClosed),
+                false,
+            ),
         ];
         if Backend::Biodivine.is_compiled_in() {
-            configs.push(
+            configs.push((
                 symbolic_options(false)
                     .goal(GoalSearch::Interleaved)
                     .backend(Backend::Biodivine),
-            );
+                false,
+            ));
         }
-        for symbolic in configs {
+        for (symbolic, kept) in configs {
             let (options, answered) = (options.clone(), answered.clone());
             engines.push(Engine::new(
                 format!(
-                    "symbolic, goal-directed {:?} ({:?}, {:?})",
-                    symbolic.tuning.goal, symbolic.tuning.reachability, symbolic.backend
+                    "symbolic, goal-directed {:?} ({:?}, {:?}, {})",
+                    symbolic.tuning.goal,
+                    symbolic.tuning.reachability,
+                    symbolic.backend,
+                    if kept { "one checker" } else { "fresh checkers" }
                 ),
                 move |net| {
-                    let full =
-                        SymbolicChecker::with_options(net, options.clone(), symbolic.clone())?;
-                    Ok(Box::new(GoalDirected {
-                        net,
-                        options: options.clone(),
-                        symbolic: symbolic.clone(),
-                        full,
-                        answered: answered.clone(),
-                    }))
+                    Ok(Box::new(GoalDirected::new(
+                        net, &options, &symbolic, kept, &answered,
+                    )?))
                 },
             ));
         }

@@ -149,10 +149,11 @@ pub struct Options {
     /// [`crate::symbolic::GoalSearch`]) where that set is not known yet.
     /// Verdicts, traces and model errors are the same; the verdict's
     /// [`Verdict::reachable_states`] is then 0, not counted, unless the
-    /// set was computed anyway ([`Stats::direction`] says which side
-    /// answered). Off by default, so that every verdict counts. Each
-    /// question searches afresh, so on a model whose reachable set is
-    /// cheap, several such queries can cost more than that set.
+    /// forward layers closed (the reachable set is then known and counted;
+    /// [`Stats::direction`] says which side answered). The forward layers
+    /// are kept for later questions, and become the reachable set once
+    /// they close. **On by default**; off, every verdict counts its space
+    /// first.
     pub goal_directed: bool,
 }
 
@@ -176,14 +177,15 @@ pub struct Limits {
     pub cancel: Option<Arc<AtomicBool>>,
 }
 
-/// The active-clock reduction on, no time divergence, no limits.
+/// The active-clock reduction and goal-directed checks on, no time
+/// divergence, no limits.
 impl Default for Options {
     fn default() -> Self {
         Options {
             time_divergence: false,
             active_clocks: true,
             limits: Limits::default(),
-            goal_directed: false,
+            goal_directed: true,
         }
     }
 }
@@ -361,6 +363,9 @@ pub struct Verdict {
     /// query's clock caps ([`Formula::clock_caps`]): more than
     /// [`Checker::reachable_states`] when the query compares a clock with a
     /// larger constant than the model does, and the same on every asking.
+    /// 0 (never a count: the initial state is reachable) where the
+    /// symbolic checker answered by a goal-directed search before the
+    /// reachable set was known ([`Options::goal_directed`]).
     pub reachable_states: BigUint,
     /// Which state space `reachable_states` counts. Under the active-clock
     /// reduction the space also depends on the clocks the query reads
@@ -597,6 +602,14 @@ pub trait Checker {
     /// clock for a query; a query reading clocks keeps those, so its
     /// [`Verdict::reachable_states`] may be larger).
     fn explored_states(&mut self) -> Result<(BigUint, StateSpace), CheckError>;
+
+    /// [`Checker::explored_states`] where the space's reachable set is
+    /// known, `None` where it is not and would have to be computed for
+    /// the count alone (the symbolic checker's goal-directed checks answer
+    /// without it, see [`Options::goal_directed`]). By default the count.
+    fn known_explored_states(&mut self) -> Result<Option<(BigUint, StateSpace)>, CheckError> {
+        self.explored_states().map(Some)
+    }
 
     /// The parameter valuations for which `query` holds in the initial
     /// state (see [the module docs](crate::check#parameters-and-what-a-check-means)).

@@ -3,7 +3,7 @@
 
 use super::eval::{holds_initially, sat};
 use super::options::{Reachability, SymbolicOptions, Tuning};
-use super::reach::{Reach, Search};
+use super::reach::{Forward, Reach, Search};
 use super::witness::{with_query_faults, Extractor};
 use super::work::{work_error, Fail, Work};
 use crate::bdd::BddOptions;
@@ -49,6 +49,13 @@ pub(super) struct Encoded {
     pub rel: Relation,
     /// `None` until computed.
     pub reach: Option<Reach>,
+    /// Forward layers computed by goal-directed checks before the
+    /// reachable set is known, continued by later ones and by the
+    /// reachable set's search.
+    pub forward: Option<Forward>,
+    /// Breadth-first layers for the traces of goal-directed checks whose
+    /// forward layers are closed under time passing.
+    pub trace_layers: Option<Forward>,
     /// Satisfaction sets of formulas checked so far (shared subformulas are
     /// evaluated once), for the fairness setting they were computed in.
     pub memo: HashMap<Formula, StateSet>,
@@ -276,6 +283,8 @@ impl SymbolicChecker {
                 rel,
                 net: net.clone(),
                 reach: None,
+                forward: None,
+                trace_layers: None,
                 memo: HashMap::new(),
             })
         })();
@@ -323,10 +332,11 @@ impl SymbolicChecker {
             time_divergence: time_div,
             options: &symbolic,
         };
-        let r = search.reachable(init, work);
+        let r = search.reachable_from(init, model.forward.take(), work);
         match r {
             Ok(reach) => {
                 model.reach = Some(reach);
+                model.trace_layers = None;
                 Ok(())
             }
             Err(f) => Err(work.error(m, f)),
@@ -471,6 +481,14 @@ impl Checker for SymbolicChecker {
         Ok((self.count_space(&key)?, key.space()))
     }
 
+    fn known_explored_states(&mut self) -> Result<Option<(BigUint, StateSpace)>, CheckError> {
+        let key = SpaceKey::model(&self.net, &self.options);
+        if self.models.get(&key).is_none_or(|m| m.reach.is_none()) {
+            return Ok(None);
+        }
+        self.explored_states().map(Some)
+    }
+
     /// One fixpoint over all valuations at once: the parameters are state
     /// variables no transition writes and the initial set holds one state
     /// per valuation, so `f`'s satisfaction set restricted to the initial
@@ -517,10 +535,13 @@ impl SymbolicChecker {
             self.ensure_reach(key, &mut work)?;
         }
         let (_, holds, trace) = self.run_check(key, f, &mut work, Want::Trace)?;
-        let reachable_states = if work.direction.is_some() {
-            BigUint::default()
-        } else {
+        // A goal-directed answer counts the space only if its forward
+        // layers closed (or the set was known): 0 says "not counted".
+        let known = self.model(key)?.reach.is_some();
+        let reachable_states = if known {
             self.reachable_count(key)?
+        } else {
+            BigUint::default()
         };
         let stats = self.finish_stats(&work);
         self.verdict_of(key, text, holds, reachable_states, trace, stats)

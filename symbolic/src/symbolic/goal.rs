@@ -36,8 +36,9 @@
 //! reachable set for the next question (a forward side that closes has
 //! found one, but it is not kept).
 
-use super::checker::{Evidence, SymbolicChecker, Want};
+use super::checker::{Encoded, Evidence, SymbolicChecker, Want};
 use super::options::Reachability;
+use super::reach::{Forward, Search as ReachSearch};
 use super::witness::{backtrack, replayed};
 use super::work::{Fail, Work};
 use crate::bdd::Manager;
@@ -45,7 +46,7 @@ use crate::check::space::SpaceKey;
 use crate::check::{CheckError, Direction, TraceKind};
 use crate::ctl::Formula;
 use crate::encode::expr::{Env, Evaluator};
-use crate::relation::{PreImage, Relation, StateSet, TickPowers};
+use crate::relation::{PreImage, Relation, StateSet};
 
 /// How `E<> p` and `A[] p` at the top of a formula are searched when the
 /// reachable set is not known yet (see [`Tuning::goal`](super::Tuning::goal)).
@@ -53,14 +54,24 @@ use crate::relation::{PreImage, Relation, StateSet, TickPowers};
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 #[non_exhaustive]
 pub enum GoalSearch {
+    /// Both sides as [`GoalSearch::Interleaved`], the backward side
+    /// spending (in BDD nodes of the frontiers it steps from) no more than
+    /// the forward side has in the same question. The forward layers are
+    /// kept for later questions and the backward side's work is not, so a
+    /// question costs at most about twice the forward layers it adds: a
+    /// model with many queries is not much slower than with the whole
+    /// reachable set computed first, and one whose target is far forward
+    /// but near backward (Fischer's mutual exclusion) is answered by the
+    /// backward fixpoint.
+    #[default]
+    Auto,
     /// Always compute the whole reachable set first.
     Full,
     /// Forward layers, stopping at the first one meeting the target.
     Forward,
     /// A backward fixpoint from the target, stopping at the initial state.
     Backward,
-    /// Both, each step to the side whose frontier is smaller.
-    #[default]
+    /// Both, each step to the side whose frontier has fewer nodes.
     Interleaved,
 }
 
@@ -83,10 +94,6 @@ struct Found {
     reached: bool,
     /// The side whose step decided.
     by: Direction,
-    /// The breadth-first layers so far (the first the initial states), or
-    /// only the initial states when the forward side's layers were closed
-    /// under time passing.
-    layers: Vec<StateSet>,
 }
 
 /// `p`'s states over all encodings, with the states where one of its
@@ -168,129 +175,104 @@ fn goal_of(
     }))
 }
 
-/// A search for a reachable state of `goal`, on the relation `rel`.
+/// A search for a reachable state of a goal, on the relation `rel`, its
+/// forward side continuing `forward` (the layers kept from earlier
+/// questions).
 struct Search<'a> {
     m: &'a Manager,
     rel: &'a Relation,
     how: PreImage,
-    init: &'a StateSet,
-    /// With delay-closed reachability ([`Reachability::DelayClosed`]), the
-    /// tick's powers: the forward side's layers are then closed under time
-    /// passing (one per action step; a trace's breadth-first layers are
-    /// computed apart).
-    delays: Option<TickPowers>,
+    forward: &'a mut Forward,
 }
 
 impl Search<'_> {
     /// Whether a state of `goal` is reachable, by `strategy` (not `Full`).
-    fn run(&self, goal: &StateSet, strategy: GoalSearch, work: &mut Work) -> Result<Found, Fail> {
+    /// The layers kept answer first; a search that goes on adds its
+    /// forward layers to them.
+    fn run(&mut self, goal: &StateSet, strategy: GoalSearch, work: &mut Work) -> Result<Found, Fail> {
         let m = self.m;
         let rel = self.rel;
-        let start = match &self.delays {
-            Some(d) => d.close(m, self.init)?,
-            None => self.init.clone(),
-        };
-        let mut layers = vec![start.clone()];
-        let mut seen = start;
-        let mut back = goal.clone();
-        let mut back_frontier = goal.clone();
-        let bfs = self.delays.is_none();
-        let found = |reached, by, layers| {
-            Ok(Found {
-                reached,
-                by,
-                layers: if bfs { layers } else { vec![self.init.clone()] },
-            })
-        };
-        if !seen.intersect(m, goal)?.is_empty() {
-            return found(true, Direction::Forward, layers);
+        let found = |reached, by| Ok(Found { reached, by });
+        if !self.forward.all.intersect(m, goal)?.is_empty() {
+            return found(true, Direction::Forward);
+        }
+        if self.forward.closed {
+            return found(false, Direction::Forward);
         }
         if goal.is_empty() {
-            return found(false, Direction::Backward, layers);
+            return found(false, Direction::Backward);
         }
+        let mut back = goal.clone();
+        let mut back_frontier = goal.clone();
+        // BDD nodes of the frontiers each side stepped from, in this search.
+        let (mut forward_spent, mut backward_spent) = (0usize, 0usize);
         let mut k = 0usize;
         loop {
             k += 1;
+            let forward_nodes = self.forward.frontier()?.bdd().node_count();
+            let backward_nodes = back_frontier.bdd().node_count();
             let forward = match strategy {
                 GoalSearch::Forward => true,
                 GoalSearch::Backward => false,
-                _ => {
-                    let last = layers.last().map_or(0, |l| l.bdd().node_count());
-                    last <= back_frontier.bdd().node_count()
+                GoalSearch::Auto => {
+                    forward_nodes <= backward_nodes
+                        || backward_spent.saturating_add(backward_nodes) > forward_spent
                 }
+                _ => forward_nodes <= backward_nodes,
             };
             if forward {
                 work.step(m, || format!("goal search forward layer {k}"))?;
-                let Some(frontier) = layers.last() else {
-                    return Err(Fail::Check(CheckError::Internal("no forward layer".into())));
-                };
-                let img = match &self.delays {
-                    Some(d) => d.close(m, &rel.post_of(m, rel.actions(), frontier)?)?,
-                    None => rel.post_of(m, &rel.partitions, frontier)?,
-                };
-                // United first, subtracted after (see `Search::reachable`).
-                let grown = seen.union(m, &img)?;
-                if grown == seen {
-                    return found(false, Direction::Forward, layers);
+                forward_spent = forward_spent.saturating_add(forward_nodes);
+                if !self.forward.step(m, rel)? {
+                    return found(false, Direction::Forward);
                 }
-                let new = grown.minus(m, &seen)?;
-                seen = grown;
-                let met = !new.intersect(m, &back)?.is_empty();
-                layers.push(new);
-                if met {
-                    return found(true, Direction::Forward, layers);
+                let new = self.forward.frontier()?;
+                if !new.intersect(m, &back)?.is_empty() {
+                    return found(true, Direction::Forward);
                 }
             } else {
                 work.step(m, || format!("goal search backward iteration {k}"))?;
+                backward_spent = backward_spent.saturating_add(backward_nodes);
                 let pre = rel.pre_of(m, &rel.partitions, &back_frontier, self.how)?;
                 let grown = back.union(m, &pre)?;
                 if grown == back {
-                    return found(false, Direction::Backward, layers);
+                    return found(false, Direction::Backward);
                 }
                 let new = grown.minus(m, &back)?;
                 back = grown;
-                let met = !new.intersect(m, &seen)?.is_empty();
+                let met = !new.intersect(m, &self.forward.all)?.is_empty();
                 back_frontier = new;
                 if met {
-                    return found(true, Direction::Backward, layers);
+                    return found(true, Direction::Backward);
                 }
             }
         }
     }
+}
 
-    /// The forward layers from `layers` on, up to the first meeting
-    /// `target` (which is reachable).
-    fn layers_to(
-        &self,
-        mut layers: Vec<StateSet>,
-        target: &StateSet,
-        work: &mut Work,
-    ) -> Result<Vec<StateSet>, Fail> {
-        let m = self.m;
-        let rel = self.rel;
-        let mut seen = StateSet::from_bdd(m.ff());
-        for l in &layers {
-            seen = seen.union(m, l)?;
+/// The breadth-first layers of `bfs` up to the first meeting `target`
+/// (which is reachable), computing more if needed: the layers of a
+/// shortest run to it.
+fn layers_to<'a>(
+    m: &Manager,
+    rel: &Relation,
+    bfs: &'a mut Forward,
+    target: &StateSet,
+    work: &mut Work,
+) -> Result<&'a [StateSet], Fail> {
+    let mut k = 0;
+    loop {
+        while k < bfs.layers.len() {
+            if !bfs.layers[k].intersect(m, target)?.is_empty() {
+                return Ok(&bfs.layers[..=k]);
+            }
+            k += 1;
         }
-        loop {
-            let Some(last) = layers.last() else {
-                return Err(Fail::Check(CheckError::Internal("no forward layer".into())));
-            };
-            if !last.intersect(m, target)?.is_empty() {
-                return Ok(layers);
-            }
-            let k = layers.len();
-            work.step(m, || format!("goal trace layer {k}"))?;
-            let img = rel.post_of(m, &rel.partitions, last)?;
-            let grown = seen.union(m, &img)?;
-            if grown == seen {
-                return Err(Fail::Check(CheckError::Internal(
-                    "a goal found reachable is not met by the forward layers".into(),
-                )));
-            }
-            let new = grown.minus(m, &seen)?;
-            seen = grown;
-            layers.push(new);
+        work.step(m, || format!("goal trace layer {k}"))?;
+        if !bfs.step(m, rel)? {
+            return Err(Fail::Check(CheckError::Internal(
+                "a goal found reachable is not met by the forward layers".into(),
+            )));
         }
     }
 }
@@ -303,7 +285,9 @@ impl SymbolicChecker {
     /// the verdict and its trace, time divergence is on (the target must
     /// then start a fair run, which needs the reachable set), the network
     /// has several initial states, `f` is not of the form, or a fault may
-    /// be reachable (whose report the full check gives).
+    /// be reachable (whose report the full check gives). The forward
+    /// layers are kept in the encoding; once they close, they are its
+    /// reachable set.
     pub(super) fn goal_directed(
         &mut self,
         key: &SpaceKey,
@@ -321,56 +305,73 @@ impl SymbolicChecker {
         {
             return Ok(None);
         }
-        let how = self.symbolic.tuning.pre_image;
-        let reachability = self.symbolic.tuning.reachability;
+        let mut symbolic = self.symbolic.clone();
         let model = self.ensure_model(key)?;
         if model.reach.is_some() {
             return Ok(None);
         }
-        let reachability =
-            reachability.unwrap_or_else(|| Reachability::chosen_for(&model.net, &key.caps));
+        let reachability = symbolic
+            .tuning
+            .reachability
+            .unwrap_or_else(|| Reachability::chosen_for(&model.net, &key.caps));
+        symbolic.tuning.reachability = Some(reachability);
+        let how = symbolic.tuning.pre_image;
+        let blind_nodes = symbolic.tuning.blind_frontier_nodes;
         let net = model.net.clone();
-        let m = &model.enc.manager;
-        let rel = &model.rel;
-        let ev = Evaluator {
-            net: &net,
-            enc: &model.enc,
-        };
+        let Encoded {
+            enc,
+            rel,
+            reach,
+            forward,
+            trace_layers,
+            ..
+        } = model;
+        let m = &enc.manager;
+        let ev = Evaluator { net: &net, enc };
         let init = StateSet::from_bdd(rel.initial.clone());
         let answer = (|| -> Result<Option<(bool, Option<Evidence>, Direction)>, Fail> {
-            let delays = match reachability {
-                Reachability::DelayClosed => TickPowers::new(m, rel.tick())?,
-                _ => None,
+            let Some(goal) = goal_of(m, &ev, rel, f)? else {
+                return Ok(None);
             };
-            let search = Search {
+            let kept = match forward.take() {
+                Some(kept) => kept,
+                None if reachability == Reachability::DelayClosed => {
+                    match Forward::delay_closed(m, rel, &init, blind_nodes)? {
+                        Some(layers) => layers,
+                        None => Forward::breadth_first(&init, blind_nodes),
+                    }
+                }
+                None => Forward::breadth_first(&init, blind_nodes),
+            };
+            let mut search = Search {
                 m,
                 rel,
                 how,
-                init: &init,
-                delays,
-            };
-            let Some(goal) = goal_of(m, &ev, rel, f)? else {
-                return Ok(None);
+                forward: forward.insert(kept),
             };
             let everything = goal.target.union(m, &goal.faults)?;
             let found = search.run(&everything, strategy, work)?;
             if !found.reached {
                 return Ok(Some((!goal.holds_if_reached, None, found.by)));
             }
-            if !goal.faults.is_empty() {
-                let faulty = search.run(&goal.faults, strategy, work)?;
-                if faulty.reached {
-                    return Ok(None);
-                }
+            if !goal.faults.is_empty() && search.run(&goal.faults, strategy, work)?.reached {
+                return Ok(None);
             }
             let trace = match goal.kind {
                 Some(kind) if want == Want::Trace => {
-                    let layers = search.layers_to(found.layers, &goal.target, work)?;
+                    let bfs = if search.forward.is_breadth_first() {
+                        &mut *search.forward
+                    } else {
+                        trace_layers.get_or_insert_with(|| {
+                            Forward::breadth_first(&init, blind_nodes)
+                        })
+                    };
+                    let layers = layers_to(m, rel, bfs, &goal.target, work)?;
                     let Some(last) = layers.last() else {
                         return Err(Fail::Check(CheckError::Internal("no forward layer".into())));
                     };
                     let hit = last.intersect(m, &goal.target)?;
-                    let trace = backtrack(&net, &key.caps, &model.enc, rel, &layers, &hit)?;
+                    let trace = backtrack(&net, &key.caps, enc, rel, layers, &hit)?;
                     replayed(&net, &key.caps, &trace)?;
                     Some((kind, trace))
                 }
@@ -378,6 +379,23 @@ impl SymbolicChecker {
             };
             Ok(Some((goal.holds_if_reached, trace, found.by)))
         })();
+        // Forward layers that closed are the reachable set.
+        let closed = answer.is_ok() && forward.as_ref().is_some_and(|f| f.closed);
+        let answer = answer.and_then(|a| {
+            if closed {
+                let search = ReachSearch {
+                    net: &net,
+                    caps: &key.caps,
+                    enc,
+                    rel,
+                    time_divergence: false,
+                    options: &symbolic,
+                };
+                *reach = Some(search.reachable_from(init.clone(), forward.take(), work)?);
+                *trace_layers = None;
+            }
+            Ok(a)
+        });
         match answer {
             Ok(Some((holds, trace, by))) => {
                 work.direction = Some(by);

@@ -396,17 +396,23 @@ pub fn compare(
         };
         let answers: Vec<Answer> = verdicts
             .iter()
-            .map(|r| {
-                answer_of(r, |v| {
-                    format!(
-                        "{} ({} reachable states)",
-                        if v.holds { "holds" } else { "fails" },
-                        v.reachable_states
-                    )
-                })
-            })
+            .map(|r| answer_of(r, |v| if v.holds { "holds" } else { "fails" }.to_string()))
             .collect();
-        out.inconclusive |= !agree(question, &names, &answers, &of)?;
+        out.inconclusive |= !agree(question.clone(), &names, &answers, &of)?;
+        // The counts of the verdicts that have one: a goal-directed check
+        // may answer before the reachable set is known, and says so by 0.
+        let (counted, counts): (Vec<String>, Vec<Answer>) = names
+            .iter()
+            .zip(&verdicts)
+            .filter_map(|(name, r)| match r {
+                Ok(v) if v.reachable_states != BigUint::default() => Some((
+                    name.clone(),
+                    Answer::Value(format!("{} reachable states", v.reachable_states)),
+                )),
+                _ => None,
+            })
+            .unzip();
+        agree(question, &counted, &counts, &of)?;
         out.holds.push(
             verdicts
                 .iter()

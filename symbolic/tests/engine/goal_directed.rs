@@ -10,10 +10,11 @@ use clocksmith_symbolic::symbolic::{GoalSearch, Reachability, SymbolicChecker, S
 use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
 
-const SEARCHES: [GoalSearch; 3] = [
+const SEARCHES: [GoalSearch; 4] = [
     GoalSearch::Forward,
     GoalSearch::Backward,
     GoalSearch::Interleaved,
+    GoalSearch::Auto,
 ];
 
 /// `P` counts `n` up from 0, one step at a time, while `n < last`; `n`
@@ -44,8 +45,10 @@ fn counter(last: i64) -> Network {
     counter_with(last, false)
 }
 
+/// The full check: every verdict inside the whole reachable set.
 fn full(net: &Network, options: Options) -> SymbolicChecker {
-    SymbolicChecker::with_options(net, options, SymbolicOptions::new()).expect("checker")
+    SymbolicChecker::with_options(net, options.goal_directed(false), SymbolicOptions::new())
+        .expect("checker")
 }
 
 fn goal(net: &Network, options: Options, search: GoalSearch) -> SymbolicChecker {
@@ -105,6 +108,7 @@ fn answers_without_the_reachable_set() {
         assert_eq!(directions[0], Some(Direction::Forward), "{query}");
         assert_eq!(directions[1], Some(Direction::Backward), "{query}");
         assert!(directions[2].is_some(), "{query}");
+        assert!(directions[3].is_some(), "{query}");
     }
     // Without `Q`, no fault to rule out by a second search.
     let net = counter_with(8, true);
@@ -235,5 +239,67 @@ fn searches_respect_the_limits() {
             ),
             "{search:?}: {r:?}"
         );
+    }
+}
+
+/// The forward layers are kept: a later question continues them, and once
+/// they close they are the reachable set, counted, and later questions are
+/// answered inside it.
+#[test]
+fn forward_layers_are_kept_between_questions() {
+    // The counter with a location `R.Never` that no run reaches, and no
+    // fault.
+    let mut b = NetworkBuilder::new();
+    b.int("n", 0, 8, 0);
+    let p = b.automaton("P");
+    p.location("L").initial();
+    p.edge("L", "L").guard("n < 8").update("n = n + 1");
+    let r = b.automaton("R");
+    r.location("Idle").initial();
+    r.location("Never");
+    r.edge("Idle", "Never").guard("n > 8");
+    let net = b.build().expect("the counter builds");
+    let mut c = goal(&net, Options::new(), GoalSearch::Forward);
+    c.check("E<> n == 4").expect("verdict");
+    let fresh = goal(&net, Options::new(), GoalSearch::Forward)
+        .check("E<> n == 5")
+        .expect("verdict");
+    let next = c.check("E<> n == 5").expect("verdict");
+    assert_eq!((next.holds, &next.trace), (fresh.holds, &fresh.trace));
+    assert!(
+        next.stats.iterations < fresh.stats.iterations,
+        "{} iterations after `E<> n == 4`, {} fresh",
+        next.stats.iterations,
+        fresh.stats.iterations
+    );
+    assert_eq!(next.reachable_states, 0u32.into(), "not counted");
+    assert_eq!(c.known_explored_states().expect("count"), None);
+    // Forward, `A[] not R.Never` holds once the layers close.
+    let closing = c.check("A[] not R.Never").expect("verdict");
+    assert_eq!(closing.stats.direction, Some(Direction::Forward));
+    assert_eq!(closing.reachable_states, 9u32.into());
+    let known = c.known_explored_states().expect("count");
+    assert_eq!(known.map(|(n, _)| n), Some(9u32.into()));
+    let later = c.check("E<> n == 7").expect("verdict");
+    assert_eq!(later.stats.direction, None);
+    assert_eq!(later.reachable_states, 9u32.into());
+}
+
+/// With the default options a goal-directed check answers, and a model
+/// error found by one is reported as the full check reports it.
+#[test]
+fn goal_directed_checks_are_the_default() {
+    let net = counter(8);
+    let v = SymbolicChecker::new(&net)
+        .expect("checker")
+        .check("E<> n == 2")
+        .expect("verdict");
+    assert!(v.stats.direction.is_some());
+    let net = counter(9);
+    let want = full(&net, Options::new()).check("E<> n == 2");
+    let got = SymbolicChecker::new(&net).expect("checker").check("E<> n == 2");
+    match (got, want) {
+        (Err(CheckError::Fault(g)), Err(CheckError::Fault(w))) => assert_eq!(g, w),
+        (g, w) => panic!("{g:?}, the full check {w:?}"),
     }
 }
