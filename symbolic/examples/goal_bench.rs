@@ -61,8 +61,7 @@ fn args() -> Result<Args, String> {
     }
     if a.file.is_empty() {
         return Err(
-            "usage: goal_bench FILE [--runs R] [--full-space] [--reachability S] [QUERY...]"
-                .into(),
+            "usage: goal_bench FILE [--runs R] [--full-space] [--reachability S] [QUERY...]".into(),
         );
     }
     Ok(a)
@@ -140,7 +139,10 @@ fn main() -> Result<(), String> {
                 sides.push(format!("{:?}", v.stats.direction));
             }
             // As the command line reports it: only if the set is known.
-            counted = c.known_explored_states().map_err(|e| e.to_string())?.is_some();
+            counted = c
+                .known_explored_states()
+                .map_err(|e| e.to_string())?
+                .is_some();
             times.push(match (cpu, cpu_seconds()) {
                 (Some(a), Some(b)) => b - a,
                 _ => start.elapsed().as_secs_f64(),

@@ -468,7 +468,11 @@ fn goal_directed_checks_agree() {
                     symbolic.tuning.goal,
                     symbolic.tuning.reachability,
                     symbolic.backend,
-                    if kept { "one checker" } else { "fresh checkers" }
+                    if kept {
+                        "one checker"
+                    } else {
+                        "fresh checkers"
+                    }
                 ),
                 move |net| {
                     Ok(Box::new(GoalDirected::new(

@@ -75,8 +75,8 @@ mod delay;
 mod image;
 mod priority;
 
-pub(crate) use blind::{BlindWrites, Projections};
 pub(crate) use blind::BLIND_FRONTIER_NODES;
+pub(crate) use blind::{BlindWrites, Projections};
 pub(crate) use build::build_relation;
 pub(crate) use delay::TickPowers;
 pub use image::PreImage;

@@ -189,7 +189,12 @@ impl Search<'_> {
     /// Whether a state of `goal` is reachable, by `strategy` (not `Full`).
     /// The layers kept answer first; a search that goes on adds its
     /// forward layers to them.
-    fn run(&mut self, goal: &StateSet, strategy: GoalSearch, work: &mut Work) -> Result<Found, Fail> {
+    fn run(
+        &mut self,
+        goal: &StateSet,
+        strategy: GoalSearch,
+        work: &mut Work,
+    ) -> Result<Found, Fail> {
         let m = self.m;
         let rel = self.rel;
         let found = |reached, by| Ok(Found { reached, by });
@@ -362,9 +367,8 @@ impl SymbolicChecker {
                     let bfs = if search.forward.is_breadth_first() {
                         &mut *search.forward
                     } else {
-                        trace_layers.get_or_insert_with(|| {
-                            Forward::breadth_first(&init, blind_nodes)
-                        })
+                        trace_layers
+                            .get_or_insert_with(|| Forward::breadth_first(&init, blind_nodes))
                     };
                     let layers = layers_to(m, rel, bfs, &goal.target, work)?;
                     let Some(last) = layers.last() else {

@@ -178,7 +178,10 @@ impl Forward {
         let Some(frontier) = self.layers.last() else {
             return Err(Fail::Check(CheckError::Internal("no forward layer".into())));
         };
-        let img = match (&self.delays, self.blind.post_actions(m, rel, frontier, projections)?) {
+        let img = match (
+            &self.delays,
+            self.blind.post_actions(m, rel, frontier, projections)?,
+        ) {
             (Some(delays), Some((moved, carried))) => {
                 self.projections = Some(carried.next.map(|p| delays.close(m, p))?);
                 delays.close(m, &moved)?
@@ -296,7 +299,11 @@ impl Search<'_> {
     /// kept instead of going on.
     fn breadth_first(&self, mut forward: Forward, work: &mut Work) -> Result<Reach, Fail> {
         let Search {
-            net, caps, enc, rel, ..
+            net,
+            caps,
+            enc,
+            rel,
+            ..
         } = *self;
         let m = &enc.manager;
         let fault = StateSet::from_bdd(rel.fault.clone());

@@ -99,7 +99,9 @@ fn the_reduced_fischer_has_fewer_states_and_the_same_verdicts() {
             .check(q)
             .unwrap();
         let so = SymbolicOptions::default();
-        let sym = SymbolicChecker::with_options(&net, reduced_options(), so)
+        // Counted: no goal-directed answer before the reachable set.
+        let counted = reduced_options().goal_directed(false);
+        let sym = SymbolicChecker::with_options(&net, counted, so)
             .unwrap()
             .check(q)
             .unwrap();
@@ -126,7 +128,11 @@ fn the_defaults_check_the_reduced_space_and_count_the_full_one() {
     assert_eq!(v.space, StateSpace::ActiveClocks);
     let (explored, space) = sym.explored_states().unwrap();
     assert_eq!(space, StateSpace::ActiveClocks);
-    assert_eq!(v.reachable_states, explored);
+    // Answered goal-directed before the reachable set was known, the first
+    // verdict may have no count (0); asked again, inside the set, it has.
+    assert!([0u32.into(), explored.clone()].contains(&v.reachable_states));
+    let again = sym.check("A[] not (P(1).cs and P(2).cs)").unwrap();
+    assert_eq!(again.reachable_states, explored);
     assert_eq!(sym.reachable_states().unwrap(), 242_431u32.into());
     assert!(explored < 242_431u32.into());
 
@@ -268,10 +274,13 @@ fn random_networks_keep_their_verdicts_under_the_reduction() {
                 }
             }
             if let (Ok(sv), Ok(ev)) = (&s, &ex.check_formula(&text, &f)) {
-                assert_eq!(
-                    sv.reachable_states, ev.reachable_states,
-                    "seed {seed}: `{text}` reduced counts"
-                );
+                // A goal-directed verdict may have no count (0).
+                if sv.reachable_states != 0u32.into() {
+                    assert_eq!(
+                        sv.reachable_states, ev.reachable_states,
+                        "seed {seed}: `{text}` reduced counts"
+                    );
+                }
             }
             assert_eq!(
                 answer(s),

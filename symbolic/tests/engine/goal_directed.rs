@@ -297,7 +297,9 @@ fn goal_directed_checks_are_the_default() {
     assert!(v.stats.direction.is_some());
     let net = counter(9);
     let want = full(&net, Options::new()).check("E<> n == 2");
-    let got = SymbolicChecker::new(&net).expect("checker").check("E<> n == 2");
+    let got = SymbolicChecker::new(&net)
+        .expect("checker")
+        .check("E<> n == 2");
     match (got, want) {
         (Err(CheckError::Fault(g)), Err(CheckError::Fault(w))) => assert_eq!(g, w),
         (g, w) => panic!("{g:?}, the full check {w:?}"),

@@ -335,7 +335,11 @@ fn same_verdicts(net: &Network, queries: &[&str]) {
                 let ve = e.check_formula(q, &f).unwrap();
                 let vs = s.check_formula(q, &f).unwrap();
                 assert_eq!(vs.holds, ve.holds, "{q} (fair: {fair})");
-                assert_eq!(vs.reachable_states, ve.reachable_states, "{q}");
+                // A goal-directed verdict before the reachable set is
+                // known has no count (0).
+                if vs.reachable_states != 0u32.into() {
+                    assert_eq!(vs.reachable_states, ve.reachable_states, "{q}");
+                }
                 let ce = e.count_satisfying(&f).unwrap();
                 let cs = s.count_satisfying(&f).unwrap();
                 assert_eq!(cs, ce, "satisfying states of {q} (fair: {fair})");
@@ -562,8 +566,13 @@ fn answers_do_not_depend_on_the_order_of_questions() {
     let backward: Vec<usize> = forward.iter().rev().copied().collect();
     let shuffled = vec![4, 1, 5, 0, 3, 2, 4, 0];
     // On both spaces; `reachable_states()` counts the full one either way.
+    // Every verdict counts its space: no goal-directed answer before the
+    // reachable set is known, whose count would be 0.
     for (fair, reduced) in [(false, false), (true, false), (false, true), (true, true)] {
-        let options = Options::new().active_clocks(reduced).time_divergence(fair);
+        let options = Options::new()
+            .active_clocks(reduced)
+            .time_divergence(fair)
+            .goal_directed(false);
         let fresh: Vec<Answer> = (0..queries.len())
             .map(|i| {
                 let mut c = ExplicitChecker::with_options(&net, options.clone()).unwrap();
