@@ -52,6 +52,8 @@ pub(super) struct Encoded {
     /// Satisfaction sets of formulas checked so far (shared subformulas are
     /// evaluated once), for the fairness setting they were computed in.
     pub memo: HashMap<Formula, StateSet>,
+    /// The searches of parameter synthesis so far (see `synthesis.rs`).
+    pub synthesis: super::synthesis::SynthesisCache,
 }
 
 /// Figures about one encoding of a network ([`SymbolicChecker::diagnostics`]).
@@ -277,6 +279,7 @@ impl SymbolicChecker {
                 net: net.clone(),
                 reach: None,
                 memo: HashMap::new(),
+                synthesis: Default::default(),
             })
         })();
         built.map_err(|f| match f {
@@ -471,14 +474,14 @@ impl Checker for SymbolicChecker {
         Ok((self.count_space(&key)?, key.space()))
     }
 
-    /// One fixpoint over all valuations at once: the parameters are state
-    /// variables no transition writes and the initial set holds one state
-    /// per valuation, so `f`'s satisfaction set restricted to the initial
-    /// states, read on the parameters, is the answer.
-    ///
-    /// Where some valuations commit a model error, those are found by one
-    /// forward search that stops at faults, and the fixpoint is computed
-    /// from the other valuations' initial states.
+    /// The parameters are state variables no transition writes, so a group
+    /// of valuations is searched at once from their initial states: one
+    /// forward search that does not expand the states where a transition
+    /// faults gives the valuations with a model error, and `f` is read off
+    /// the other valuations' reachable states. The valuations are split
+    /// into groups as [`Tuning::synthesis`] says, or as measured on the
+    /// network (see [`SynthesisSplit`](super::SynthesisSplit)); the
+    /// searches are kept for later syntheses on the same space.
     fn synthesize_formula(&mut self, text: &str, f: &Formula) -> Result<Synthesis, CheckError> {
         let key = SpaceKey::query(&self.net, f, &self.options);
         let r = self.synthesis(&key, text, f);

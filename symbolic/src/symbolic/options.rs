@@ -137,11 +137,13 @@ impl Reachability {
 /// but the union of the valuations' runs can make far larger BDDs than any
 /// one of them (the line tracer's 264 diverging trajectories); one group per
 /// valuation keeps each set as small as that valuation's; boxes lie between.
-/// Left unset ([`Tuning::synthesis`]), the split is chosen by measuring: one
-/// valuation is answered alone, and the whole space is then tried as one
-/// group with a time budget of [`SYNTHESIS_BUDGET_SHARE`] of what the
-/// others would take one by one at that pace; past it, the rest are
-/// answered one by one.
+/// Left unset ([`Tuning::synthesis`]), the split is chosen by measuring:
+/// one valuation is answered alone, then the whole space is searched as
+/// one group, and given up for one-by-one answers once it has taken
+/// [`SYNTHESIS_BUDGET_SHARE`] of the time the other valuations would take
+/// at that pace, or once one of its layers takes longer than a layer of
+/// every valuation alone. Each group's search is kept for later syntheses
+/// on the same checker (another query searches nothing again).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 #[non_exhaustive]
 pub enum SynthesisSplit {
@@ -160,7 +162,7 @@ pub enum SynthesisSplit {
 
 /// The share of the estimated one-by-one time that a chosen synthesis
 /// gives the whole space as one group ([`SynthesisSplit`]).
-pub const SYNTHESIS_BUDGET_SHARE: f64 = 0.5;
+pub const SYNTHESIS_BUDGET_SHARE: f64 = 1.0;
 
 /// The clock cap from which [`Reachability::chosen_for`] closes layers
 /// under time passing.

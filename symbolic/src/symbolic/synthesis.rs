@@ -19,7 +19,7 @@ use crate::model::{Network, Valuation};
 use crate::relation::{PreImage, StateSet};
 use crate::semantics::Semantics;
 use num_bigint::BigUint;
-use std::cell::OnceCell;
+use std::cell::{OnceCell, RefCell};
 use std::collections::{BTreeMap, HashMap};
 use std::time::{Duration, Instant};
 
@@ -53,6 +53,46 @@ fn groups(split: SynthesisSplit, valuations: &[Valuation]) -> Vec<Vec<usize>> {
     boxes.into_values().collect()
 }
 
+/// The searches of parameter synthesis on one encoding, kept for later
+/// syntheses (another query over the same valuations searches nothing).
+#[derive(Default)]
+pub(super) struct SynthesisCache {
+    /// Each group's search, by its valuations' indices.
+    groups: HashMap<Vec<usize>, Searched>,
+    /// Whether the chosen split gave the whole space up: later syntheses
+    /// answer one valuation at a time straight away.
+    whole_given_up: bool,
+}
+
+/// One group's forward search.
+struct Searched {
+    /// The valuations with a reachable model error.
+    faulty: Vec<usize>,
+    /// The others.
+    clean: Vec<usize>,
+    /// The clean valuations' initial states.
+    init: StateSet,
+    /// The clean valuations' reachable states (`None` without any).
+    reach: Option<Reach>,
+    /// Satisfaction sets computed in `reach`.
+    memo: HashMap<Formula, StateSet>,
+    /// How long the search took, and its breadth-first layers.
+    seconds: f64,
+    layers: usize,
+}
+
+/// When a search of the whole space gives up ([`Groups::chosen`]).
+struct Budget {
+    /// The deadline.
+    until: Instant,
+    /// The longest a layer may take.
+    layer: Duration,
+}
+
+/// Layers of a budgeted search not held to [`Budget::layer`]: the first
+/// images fill the apply cache.
+const WARM_LAYERS: usize = 2;
+
 /// One encoding and what synthesis reads from it.
 struct Groups<'a> {
     model: &'a Encoded,
@@ -63,6 +103,7 @@ struct Groups<'a> {
     /// Whether each valuation has one initial state (one initial location
     /// per process), so that `E<> p` reads off the reachable set.
     single_initial: bool,
+    cache: RefCell<SynthesisCache>,
 }
 
 impl SymbolicChecker {
@@ -77,30 +118,33 @@ impl SymbolicChecker {
     ) -> Result<Synthesis, CheckError> {
         let key = key.clone();
         let mut work = Work::new(&self.options);
-        self.ensure_model(&key)?;
+        let cache = std::mem::take(&mut self.ensure_model(&key)?.synthesis);
         let valuations = self.net.valuations();
         let split = self.symbolic.tuning.synthesis;
         let model = self.model(&key)?;
         let m = &model.enc.manager;
-        let answer = (|| -> Result<Answer, Fail> {
+        let answered = (|| -> Result<(Answer, SynthesisCache), Fail> {
             let g = Groups::new(
                 model,
                 self.options.time_divergence,
                 self.symbolic.tuning.pre_image,
                 &valuations,
+                cache,
             )?;
-            match split {
-                None => g.chosen(f, &mut work),
+            let answer = match split {
+                None => g.chosen(f, &mut work)?,
                 Some(split) => {
                     let mut answer = Answer::default();
                     for group in groups(split, &valuations) {
                         answer.extend(g.answer_all(f, &mut work, &group)?);
                     }
-                    Ok(answer)
+                    answer
                 }
-            }
-        })()
-        .map_err(|e| work_error(m, e))?;
+            };
+            Ok((answer, g.cache.into_inner()))
+        })();
+        let (answer, cache) = answered.map_err(|e| work_error(m, e))?;
+        self.ensure_model(&key)?.synthesis = cache;
         let pick = |ix: &[usize]| -> Vec<Valuation> {
             ix.iter().map(|&i| valuations[i].clone()).collect()
         };
@@ -194,6 +238,7 @@ impl<'a> Groups<'a> {
         time_divergence: bool,
         how: PreImage,
         valuations: &[Valuation],
+        cache: SynthesisCache,
     ) -> Result<Groups<'a>, Fail> {
         let (m, enc) = (&model.enc.manager, &model.enc);
         let mut cubes = Vec::with_capacity(valuations.len());
@@ -214,37 +259,63 @@ impl<'a> Groups<'a> {
             how,
             cubes,
             single_initial,
+            cache: RefCell::new(cache),
         })
     }
 
-    /// The split measured on this network (see [`SynthesisSplit`]): one
-    /// valuation answered alone gives the pace of one-by-one answers; the
-    /// whole space as one group gets [`SYNTHESIS_BUDGET_SHARE`] of the time
-    /// the others would take at that pace, and past it the rest are
-    /// answered one by one. So the choice costs at most that share more
-    /// than answering one by one, and nothing where the whole space wins.
+    /// The split measured on this network (see [`SynthesisSplit`]). The
+    /// middle valuation is answered alone first: its time and layers give
+    /// the pace of one-by-one answers. The whole space is then searched as
+    /// one group, and given up once it has taken [`SYNTHESIS_BUDGET_SHARE`]
+    /// of the time the other valuations would take at that pace, or once
+    /// one of its layers (after [`WARM_LAYERS`]) takes longer than one
+    /// layer of every valuation alone; the valuations are then answered one
+    /// by one (the first search reused). A whole space given up is not
+    /// tried again by later syntheses on the same space.
     fn chosen(&self, f: &Formula, work: &mut Work) -> Result<Answer, Fail> {
         let n = self.cubes.len();
         let all: Vec<usize> = (0..n).collect();
-        if n <= 1 {
+        let (known, given_up) = {
+            let cache = self.cache.borrow();
+            (
+                cache.groups.contains_key(all.as_slice()),
+                cache.whole_given_up,
+            )
+        };
+        if n <= 1 || known {
             return self.answer_all(f, work, &all);
         }
-        let start = Instant::now();
-        let mut answer = self.answer_all(f, work, &[0])?;
-        let budget = start
-            .elapsed()
-            .mul_f64(SYNTHESIS_BUDGET_SHARE * (n - 1) as f64)
-            .max(Duration::from_millis(1));
-        if let Some(whole) = self.answer(f, work, &all, Some(Instant::now() + budget))? {
-            return Ok(whole);
+        if !given_up {
+            let probe = n / 2;
+            let mut answer = self.answer_all(f, work, &[probe])?;
+            let (seconds, layers) = self
+                .cache
+                .borrow()
+                .groups
+                .get([probe].as_slice())
+                .map_or((0.0, 1), |s| (s.seconds, s.layers.max(1)));
+            let budget = Budget {
+                until: Instant::now()
+                    + Duration::from_secs_f64(seconds * SYNTHESIS_BUDGET_SHARE * (n - 1) as f64),
+                layer: Duration::from_secs_f64(seconds / layers as f64 * n as f64),
+            };
+            if let Some(whole) = self.answer(f, work, &all, Some(&budget))? {
+                return Ok(whole);
+            }
+            self.cache.borrow_mut().whole_given_up = true;
+            for i in (0..n).filter(|&i| i != probe) {
+                answer.extend(self.answer_all(f, work, &[i])?);
+            }
+            return Ok(answer);
         }
-        for i in 1..n {
+        let mut answer = Answer::default();
+        for i in 0..n {
             answer.extend(self.answer_all(f, work, &[i])?);
         }
         Ok(answer)
     }
 
-    /// [`Groups::answer`] without a time budget.
+    /// [`Groups::answer`] without a budget.
     fn answer_all(&self, f: &Formula, work: &mut Work, group: &[usize]) -> Result<Answer, Fail> {
         self.answer(f, work, group, None)?.ok_or_else(|| {
             Fail::Check(CheckError::Internal(
@@ -253,38 +324,81 @@ impl<'a> Groups<'a> {
         })
     }
 
-    /// The answer of the valuations `group`, from one forward search from
-    /// their initial states that does not expand the states where a
-    /// transition faults: a valuation whose search meets such a state
-    /// commits a model error (parameters never change, so a state's
-    /// parameters are its valuation's); the others' reachable states are
-    /// the search's, cut to their parameters. `None` when `give_up` passes
-    /// first.
+    /// The answer of the valuations `group`, from their search (made if
+    /// not kept); `None` when the search runs past `budget`.
     fn answer(
         &self,
         f: &Formula,
         work: &mut Work,
         group: &[usize],
-        give_up: Option<Instant>,
+        budget: Option<&Budget>,
     ) -> Result<Option<Answer>, Fail> {
         let model = self.model;
         let (m, enc, rel) = (&model.enc.manager, &model.enc, &model.rel);
+        let mut cache = self.cache.borrow_mut();
+        if !cache.groups.contains_key(group) {
+            let Some(searched) = self.search(work, group, budget)? else {
+                return Ok(None);
+            };
+            cache.groups.insert(group.to_vec(), searched);
+        }
+        let Some(Searched {
+            faulty,
+            clean,
+            init,
+            reach,
+            memo,
+            ..
+        }) = cache.groups.get_mut(group)
+        else {
+            return Err(Fail::Check(CheckError::Internal(
+                "a synthesis group's search was not kept".into(),
+            )));
+        };
+        let mut answer = Answer {
+            holding: Vec::new(),
+            faulty: faulty.clone(),
+        };
+        let Some(reach) = reach else {
+            return Ok(Some(answer));
+        };
+        let net: &Network = &model.net;
+        let mut fx = reach.fixpoints(m, rel, self.how, work);
+        let ev = Evaluator { net, enc };
+        let held = self.holding(&mut fx, &ev, memo, f, clean, init);
+        answer.holding = with_query_faults(net, enc, &mut fx, held)?;
+        Ok(Some(answer))
+    }
+
+    /// The search of the valuations `group`: one forward search from their
+    /// initial states that does not expand the states where a transition
+    /// faults. A valuation whose search meets such a state commits a model
+    /// error (parameters never change, so a state's parameters are its
+    /// valuation's); the others' reachable states are the search's, cut to
+    /// their parameters. `None` when it runs past `budget`.
+    fn search(
+        &self,
+        work: &mut Work,
+        group: &[usize],
+        budget: Option<&Budget>,
+    ) -> Result<Option<Searched>, Fail> {
+        let start = Instant::now();
+        let rel = &self.model.rel;
+        let m = &self.model.enc.manager;
         let mut inside = m.ff();
         for &i in group {
             inside = m.or(&inside, &self.cubes[i])?;
         }
-        let init = StateSet::from_bdd(m.and(&rel.initial, &inside)?);
+        let mut init = StateSet::from_bdd(m.and(&rel.initial, &inside)?);
         let fault = StateSet::from_bdd(rel.fault.clone());
         let mut all = init.clone();
         let mut frontier = init.clone();
-        let mut layers = vec![init];
+        let mut layers = 1;
         let mut bad = StateSet::from_bdd(m.ff());
         loop {
-            let k = layers.len() - 1;
+            let k = layers - 1;
             work.step(m, || format!("synthesis layer {k}"))?;
-            if give_up.is_some_and(|t| Instant::now() >= t) {
-                return Ok(None);
-            }
+            let layer_start = Instant::now();
             bad = bad.union(m, &frontier.intersect(m, &fault)?)?;
             let expand = frontier.minus(m, &fault)?;
             let img = rel.post_of(m, &rel.partitions, &expand)?;
@@ -293,54 +407,51 @@ impl<'a> Groups<'a> {
             if grown == all {
                 break;
             }
-            let new = grown.minus(m, &all)?;
+            frontier = grown.minus(m, &all)?;
             all = grown;
-            layers.push(new.clone());
-            frontier = new;
+            layers += 1;
+            if let Some(b) = budget {
+                let now = Instant::now();
+                if now >= b.until || (k >= WARM_LAYERS && now - layer_start > b.layer) {
+                    return Ok(None);
+                }
+            }
         }
-        let mut answer = Answer::default();
-        let mut clean = Vec::with_capacity(group.len());
+        let (mut faulty, mut clean) = (Vec::new(), Vec::with_capacity(group.len()));
         for &i in group {
             if m.and(bad.bdd(), &self.cubes[i])?.is_false() {
                 clean.push(i);
             } else {
-                answer.faulty.push(i);
+                faulty.push(i);
                 inside = m.diff(&inside, &self.cubes[i])?;
             }
         }
-        if clean.is_empty() {
-            return Ok(Some(answer));
-        }
-        if !answer.faulty.is_empty() {
-            // The clean valuations' layers are still their breadth-first
-            // distances: valuations share no state.
+        if !faulty.is_empty() {
             let inside = StateSet::from_bdd(inside);
             all = all.intersect(m, &inside)?;
-            for layer in &mut layers {
-                *layer = layer.intersect(m, &inside)?;
-            }
-            while layers.last().is_some_and(StateSet::is_empty) {
-                layers.pop();
-            }
+            init = init.intersect(m, &inside)?;
         }
-        let init = layers
-            .first()
-            .cloned()
-            .unwrap_or_else(|| StateSet::from_bdd(m.ff()));
-        let reach = self.closed(all, layers, work)?;
-        let net: &Network = &model.net;
-        let mut fx = reach.fixpoints(m, rel, self.how, work);
-        let ev = Evaluator { net, enc };
-        let mut memo = HashMap::new();
-        let held = self.holding(&mut fx, &ev, &mut memo, f, &clean, &init);
-        answer.holding = with_query_faults(net, enc, &mut fx, held)?;
-        Ok(Some(answer))
+        // The layers are not kept: synthesis gives no trace, and a kept
+        // search per valuation would hold every one of them.
+        let reach = if clean.is_empty() {
+            None
+        } else {
+            Some(self.closed(all, work)?)
+        };
+        Ok(Some(Searched {
+            faulty,
+            clean,
+            init,
+            reach,
+            memo: HashMap::new(),
+            seconds: start.elapsed().as_secs_f64(),
+            layers,
+        }))
     }
 
-    /// The reachable set `all` (free of faults, `layers` its breadth-first
-    /// layers) with its time-locks and, under time divergence, its fair
-    /// states, as the fixpoints need it.
-    fn closed(&self, all: StateSet, layers: Vec<StateSet>, work: &mut Work) -> Result<Reach, Fail> {
+    /// The reachable set `all` (free of faults) with its time-locks and,
+    /// under time divergence, its fair states, as the fixpoints need it.
+    fn closed(&self, all: StateSet, work: &mut Work) -> Result<Reach, Fail> {
         let (m, rel) = (&self.model.enc.manager, &self.model.rel);
         let mut enabled = m.ff();
         for p in &rel.partitions {
@@ -349,7 +460,7 @@ impl<'a> Groups<'a> {
         let dead = all.minus(m, &StateSet::from_bdd(enabled))?;
         let mut reach = Reach {
             all,
-            layers,
+            layers: Vec::new(),
             dead,
             fair: None,
             ranges: OnceCell::new(),

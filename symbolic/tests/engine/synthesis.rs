@@ -1,6 +1,7 @@
 //! Differential testing of parameter synthesis: on random networks with one
-//! or two network parameters, the symbolic checker's synthesis (one
-//! fixpoint over all valuations at once) must list exactly the valuations
+//! or two network parameters, the symbolic checker's synthesis (with the
+//! split of the valuations it chooses, and with each split forced) must
+//! list exactly the valuations and the model errors
 //! the explicit sweep (one explicit check per valuation, the oracle) finds,
 //! and for valuations outside the set both engines must give the same
 //! verdict and state count, with a counterexample that is a run of that
@@ -14,7 +15,7 @@ use clocksmith_symbolic::check::{CheckError, Checker, Options, Synthesis};
 use clocksmith_symbolic::ctl::Formula;
 use clocksmith_symbolic::explicit::ExplicitChecker;
 use clocksmith_symbolic::model::Network;
-use clocksmith_symbolic::symbolic::{SymbolicChecker, SymbolicOptions};
+use clocksmith_symbolic::symbolic::{SymbolicChecker, SymbolicOptions, SynthesisSplit};
 use clocksmith_symbolic::testing::{
     cases_from_env, check_trace, first_seed_from_env, gen_case, query_text, run_campaign, Engine,
     GenConfig,
@@ -28,6 +29,17 @@ fn symbolic(net: &Network) -> Result<SymbolicChecker, CheckError> {
         net,
         Options::new(),
         SymbolicOptions::new().cache_capacity(1 << 10),
+    )
+}
+
+/// A symbolic checker whose syntheses split the valuations by `split`.
+fn symbolic_split(net: &Network, split: SynthesisSplit) -> Result<SymbolicChecker, CheckError> {
+    SymbolicChecker::with_options(
+        net,
+        Options::new(),
+        SymbolicOptions::new()
+            .cache_capacity(1 << 10)
+            .synthesis(split),
     )
 }
 
@@ -125,4 +137,47 @@ fn engines_agree_on_parametric_networks() {
         Ok(stats) => eprintln!("parametric: {stats}"),
         Err(failure) => panic!("{failure}"),
     }
+}
+
+#[test]
+fn every_split_gives_the_answers_of_the_sweep() {
+    let (first, cases) = (first_seed_from_env(), cases_from_env(CASES / 3));
+    let config = GenConfig::with_parameters();
+    let splits = [
+        SynthesisSplit::Whole,
+        SynthesisSplit::Boxes { fixed: 1 },
+        SynthesisSplit::PerValuation,
+    ];
+    let mut compared = [0u32; 3];
+    for seed in first..first + cases {
+        let case = gen_case(seed, &config);
+        let net = case
+            .net
+            .build()
+            .unwrap_or_else(|e| panic!("seed {seed}: {e}\n{case}"));
+        let mut exp = ExplicitChecker::new(&net).unwrap();
+        let mut sym: Vec<SymbolicChecker> = splits
+            .iter()
+            .map(|&s| symbolic_split(&net, s).unwrap())
+            .collect();
+        for q in &case.queries {
+            let text = query_text(q);
+            let f = Formula::resolve(&net, q).unwrap();
+            let e = exp.synthesize_formula(&text, &f);
+            for (i, (c, split)) in sym.iter_mut().zip(&splits).enumerate() {
+                let here = || format!("seed {seed}, query `{text}`, {split:?}\n{case}");
+                match (c.synthesize_formula(&text, &f), &e) {
+                    (Ok(s), Ok(e)) => {
+                        compared[i] += 1;
+                        assert_eq!(s.valuations(), e.valuations(), "{}", here());
+                        assert_eq!(s.faulty(), e.faulty(), "{}", here());
+                    }
+                    (Err(a), Err(b)) if kind(&a) == kind(b) => {}
+                    (s, e) => panic!("{}: symbolic {s:?}, explicit {e:?}", here()),
+                }
+            }
+        }
+    }
+    eprintln!("{cases} cases, syntheses compared per split {splits:?}: {compared:?}");
+    assert!(cases < 30 || compared.iter().all(|&n| n > 0));
 }
