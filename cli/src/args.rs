@@ -55,7 +55,9 @@ pub(crate) struct CheckArgs {
     #[arg(long)]
     pub time_divergence: bool,
     /// Also count the reachable states of the full space (the semantics'
-    /// own, without the active-clock reduction): `reachable_states`.
+    /// own, without the active-clock reduction): `reachable_states`; and
+    /// the explored states even where goal-directed checks answered every
+    /// query without them.
     #[arg(long)]
     pub count: bool,
     /// Check on the active-clock reduced space: each clock held at 0 where
@@ -72,6 +74,13 @@ pub(crate) struct CheckArgs {
     /// default chosen from the model's clocks.
     #[arg(long, value_enum)]
     pub reachability: Option<ReachabilityArg>,
+    /// How the symbolic engine answers `E<> p`, `A[] p` and their
+    /// negations before the reachable set is known (same verdicts and
+    /// traces); by default `auto`. With `full`, every query is checked
+    /// inside the whole reachable set and the explored states are always
+    /// counted.
+    #[arg(long, value_enum)]
+    pub goal: Option<GoalArg>,
     /// Worker threads of the symbolic engine's BDD package; by default
     /// chosen from the cores and the model's size.
     #[arg(long, value_name = "N",
@@ -142,6 +151,34 @@ impl From<ReachabilityArg> for clocksmith::symbolic::Reachability {
             ReachabilityArg::Bfs => Self::Bfs,
             ReachabilityArg::Chaining => Self::Chaining,
             ReachabilityArg::DelayClosed => Self::DelayClosed,
+        }
+    }
+}
+
+/// `--goal`: [`clocksmith::symbolic::GoalSearch`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum GoalArg {
+    /// Forward and backward interleaved, the backward side spending no
+    /// more than the forward side; forward layers kept for later queries.
+    Auto,
+    /// The whole reachable set first.
+    Full,
+    /// Forward layers up to the first meeting the target.
+    Forward,
+    /// A backward fixpoint from the target.
+    Backward,
+    /// Both, each step to the side with the smaller frontier.
+    Interleaved,
+}
+
+impl From<GoalArg> for clocksmith::symbolic::GoalSearch {
+    fn from(g: GoalArg) -> Self {
+        match g {
+            GoalArg::Auto => Self::Auto,
+            GoalArg::Full => Self::Full,
+            GoalArg::Forward => Self::Forward,
+            GoalArg::Backward => Self::Backward,
+            GoalArg::Interleaved => Self::Interleaved,
         }
     }
 }

@@ -22,7 +22,9 @@ struct Report {
     model: String,
     engine: Engine,
     /// The states of the space the checks explore (a number, or a decimal
-    /// string when it does not fit in 64 bits).
+    /// string when it does not fit in 64 bits); `null` when the queries
+    /// were answered without that space's reachable set (goal-directed
+    /// checks, see `--goal`) and `--count` did not ask for it.
     explored_states: Value,
     /// Which space `explored_states` counts: `active-clocks` (the reduced
     /// space, the default), or `full` with `--full-space`.
@@ -79,8 +81,8 @@ struct StepReport {
 
 /// The state counts of a run.
 struct Counts {
-    /// The states of the space the checks explore.
-    explored: BigUint,
+    /// The states of the space the checks explore, if counted.
+    explored: Option<BigUint>,
     /// Which space that is.
     space: StateSpace,
     /// With `--count`: the full space's.
@@ -105,19 +107,11 @@ pub(crate) fn run(args: &CheckArgs) -> Result<ExitCode, String> {
     let progress = Progress::new();
 
     let mut checker = make_checker(args, net).map_err(|e| explain(net, &e))?;
-    progress.say("explored states");
-    let explored = checker.explored_states().map_err(|e| explain(net, &e))?;
-    let reachable = if args.count {
-        progress.say("reachable states of the full space");
-        Some(checker.reachable_states().map_err(|e| explain(net, &e))?)
-    } else {
-        None
-    };
-    let counts = Counts {
-        explored: explored.0,
-        space: explored.1,
-        reachable,
-    };
+    // A model error is reported before any query, as the count finds it.
+    if args.count || queries.is_empty() {
+        progress.say("explored states");
+        checker.explored_states().map_err(|e| explain(net, &e))?;
+    }
 
     let mut results = Vec::new();
     for (i, query) in queries.iter().enumerate() {
@@ -144,6 +138,27 @@ pub(crate) fn run(args: &CheckArgs) -> Result<ExitCode, String> {
         };
         results.push((text.clone(), outcome, start.elapsed().as_secs_f64()));
     }
+    // Counted where the queries computed the reachable set (or `--count`
+    // did): goal-directed checks may have answered without it.
+    progress.say("explored states");
+    // A model error found with the set is the queries' error already.
+    let explored = checker.known_explored_states().unwrap_or(None);
+    let space = match &explored {
+        Some((_, space)) => *space,
+        None if args.full_space => StateSpace::Full,
+        None => StateSpace::ActiveClocks,
+    };
+    let reachable = if args.count {
+        progress.say("reachable states of the full space");
+        Some(checker.reachable_states().map_err(|e| explain(net, &e))?)
+    } else {
+        None
+    };
+    let counts = Counts {
+        explored: explored.map(|(n, _)| n),
+        space,
+        reachable,
+    };
     progress.done();
 
     if args.json {
@@ -195,6 +210,9 @@ fn make_checker<'n>(
             if let Some(n) = args.threads {
                 symbolic = symbolic.threads(n);
             }
+            if let Some(g) = args.goal {
+                symbolic = symbolic.goal(g.into());
+            }
             if let Some(n) = args.cache {
                 // At most 2^30 (the parser's range), which fits a usize.
                 symbolic = symbolic.cache_capacity(usize::try_from(n).unwrap_or(usize::MAX));
@@ -225,11 +243,14 @@ fn print_table(
         StateSpace::ActiveClocks => " (active-clock reduced space)",
         StateSpace::Full => " (full space)",
     };
-    println!(
-        "{}: {} explored states{of}",
-        args.input.model.display(),
-        counts.explored
-    );
+    match &counts.explored {
+        Some(n) => println!("{}: {n} explored states{of}", args.input.model.display()),
+        None => println!(
+            "{}: explored states not counted{of}: the queries were answered by \
+             goal-directed searches, without the whole reachable set (--count counts it)",
+            args.input.model.display()
+        ),
+    }
     if let Some(n) = &counts.reachable {
         println!("{n} reachable states in the full space");
     }
@@ -306,7 +327,7 @@ fn print_json(
     let report = Report {
         model: args.input.model.display().to_string(),
         engine: args.engine,
-        explored_states: count_value(&counts.explored),
+        explored_states: counts.explored.as_ref().map_or(Value::Null, count_value),
         space: space_name(counts.space),
         reachable_states: counts.reachable.as_ref().map(count_value),
         queries,

@@ -47,6 +47,7 @@ use crate::check::{CheckError, Direction, TraceKind};
 use crate::ctl::Formula;
 use crate::encode::expr::{Env, Evaluator};
 use crate::relation::{PreImage, Relation, StateSet};
+use std::time::{Duration, Instant};
 
 /// How `E<> p` and `A[] p` at the top of a formula are searched when the
 /// reachable set is not known yet (see [`Tuning::goal`](super::Tuning::goal)).
@@ -54,15 +55,16 @@ use crate::relation::{PreImage, Relation, StateSet};
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 #[non_exhaustive]
 pub enum GoalSearch {
-    /// Both sides as [`GoalSearch::Interleaved`], the backward side
-    /// spending (in BDD nodes of the frontiers it steps from) no more than
-    /// the forward side has in the same question. The forward layers are
-    /// kept for later questions and the backward side's work is not, so a
-    /// question costs at most about twice the forward layers it adds: a
-    /// model with many queries is not much slower than with the whole
-    /// reachable set computed first, and one whose target is far forward
-    /// but near backward (Fischer's mutual exclusion) is answered by the
-    /// backward fixpoint.
+    /// Both sides as [`GoalSearch::Interleaved`], except that the backward
+    /// side gets no step while it has taken more time than the forward
+    /// side in the same question. The forward layers are kept for later
+    /// questions and the backward side's work is not, so a question costs
+    /// at most about twice the forward layers it adds: a model with many
+    /// queries is not much slower than with the whole reachable set
+    /// computed first, and one whose target is far forward but near
+    /// backward (Fischer's mutual exclusion) is answered by the backward
+    /// fixpoint. Which side answers can vary from run to run (it depends
+    /// on time); the verdict and the trace do not.
     #[default]
     Auto,
     /// Always compute the whole reachable set first.
@@ -209,8 +211,8 @@ impl Search<'_> {
         }
         let mut back = goal.clone();
         let mut back_frontier = goal.clone();
-        // BDD nodes of the frontiers each side stepped from, in this search.
-        let (mut forward_spent, mut backward_spent) = (0usize, 0usize);
+        // The time each side has taken in this search.
+        let (mut forward_spent, mut backward_spent) = (Duration::ZERO, Duration::ZERO);
         let mut k = 0usize;
         loop {
             k += 1;
@@ -220,15 +222,16 @@ impl Search<'_> {
                 GoalSearch::Forward => true,
                 GoalSearch::Backward => false,
                 GoalSearch::Auto => {
-                    forward_nodes <= backward_nodes
-                        || backward_spent.saturating_add(backward_nodes) > forward_spent
+                    forward_nodes <= backward_nodes || backward_spent > forward_spent
                 }
                 _ => forward_nodes <= backward_nodes,
             };
             if forward {
                 work.step(m, || format!("goal search forward layer {k}"))?;
-                forward_spent = forward_spent.saturating_add(forward_nodes);
-                if !self.forward.step(m, rel)? {
+                let start = Instant::now();
+                let stepped = self.forward.step(m, rel)?;
+                forward_spent += start.elapsed();
+                if !stepped {
                     return found(false, Direction::Forward);
                 }
                 let new = self.forward.frontier()?;
@@ -237,7 +240,7 @@ impl Search<'_> {
                 }
             } else {
                 work.step(m, || format!("goal search backward iteration {k}"))?;
-                backward_spent = backward_spent.saturating_add(backward_nodes);
+                let start = Instant::now();
                 let pre = rel.pre_of(m, &rel.partitions, &back_frontier, self.how)?;
                 let grown = back.union(m, &pre)?;
                 if grown == back {
@@ -246,6 +249,7 @@ impl Search<'_> {
                 let new = grown.minus(m, &back)?;
                 back = grown;
                 let met = !new.intersect(m, &self.forward.all)?.is_empty();
+                backward_spent += start.elapsed();
                 back_frontier = new;
                 if met {
                     return found(true, Direction::Backward);
