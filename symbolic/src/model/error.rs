@@ -115,6 +115,28 @@ pub enum ModelError {
         /// Upper bound.
         hi: i64,
     },
+    /// An array length below one.
+    #[error("{at}: `{name}` has length {len}; an array has at least one element")]
+    BadLength {
+        /// Where.
+        at: String,
+        /// The array.
+        name: String,
+        /// The length it was given.
+        len: i64,
+    },
+    /// A declaration or a system larger than clocksmith's bounds (see
+    /// [`model::limits`](crate::model::limits)): a file of a few bytes must
+    /// not make the builder allocate gigabytes.
+    #[error("{at}: {what}, more than the {limit} clocksmith allows")]
+    TooLarge {
+        /// Where.
+        at: String,
+        /// What is too large, with its size (`the array `a` of 100000000 elements`).
+        what: String,
+        /// The bound.
+        limit: u64,
+    },
     /// A template without an initial location.
     #[error("template {template}: no initial location")]
     NoInitialLocation {
@@ -265,6 +287,8 @@ impl ModelError {
             | M::BadClockConstraint { at, .. }
             | M::InitOutOfRange { at, .. }
             | M::EmptyRange { at, .. }
+            | M::BadLength { at, .. }
+            | M::TooLarge { at, .. }
             | M::NotAChannel { at, .. }
             | M::WrongArity { at, .. }
             | M::SideEffect { at, .. }

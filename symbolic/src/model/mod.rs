@@ -9,6 +9,7 @@ mod build;
 mod display;
 mod error;
 mod interval;
+pub mod limits;
 mod ops;
 pub(crate) mod resolve;
 

@@ -7,6 +7,7 @@ use super::{
     TemplateBuilder,
 };
 use crate::model::error::ModelError;
+use crate::model::limits::{MAX_ARRAY_LEN, MAX_DECLARED};
 use crate::model::resolve::{Context, Entity, Resolver, Scope};
 use crate::model::{
     Array, ArrayId, Channel, ChannelArray, ChannelArrayId, ChannelId, ChannelRef, Clock, ClockId,
@@ -156,18 +157,11 @@ pub(super) fn declare(
                     None => None,
                     Some(l) => {
                         let n = scoped_constant(net, scope, pid, &at, l)?;
-                        if n < 1 || n > u32::MAX as i64 {
-                            return Err(ModelError::EmptyRange {
-                                at,
-                                name: v.name.clone(),
-                                lo: 0,
-                                hi: n - 1,
-                            });
-                        }
-                        Some(n as u32)
+                        Some(array_length(&at, &v.name, n)?)
                     }
                 };
                 let count = len.unwrap_or(1) as usize;
+                room(net.vars.len(), count, &at, "variables")?;
                 let mut inits = Vec::new();
                 for i in &v.init {
                     let value = scoped_constant(net, scope, pid, &at, i)?;
@@ -231,6 +225,7 @@ pub(super) fn declare(
             }
             Decl::Clock(name) => {
                 let at = format!("{owner_desc} of clock `{name}`");
+                room(net.clocks.len(), 1, &at, "clocks")?;
                 scope.declare(&at, name, Entity::Clock(ClockId(net.clocks.len() as u32)))?;
                 net.clocks.push(Clock {
                     name: qualified(prefix, name),
@@ -243,6 +238,7 @@ pub(super) fn declare(
                 let qname = qualified(prefix, name);
                 match len {
                     None => {
+                        room(net.channels.len(), 1, &at, "channels")?;
                         scope.declare(
                             &at,
                             name,
@@ -256,14 +252,8 @@ pub(super) fn declare(
                     }
                     Some(l) => {
                         let n = scoped_constant(net, scope, pid, &at, l)?;
-                        if n < 1 || n > u32::MAX as i64 {
-                            return Err(ModelError::EmptyRange {
-                                at,
-                                name: name.clone(),
-                                lo: 0,
-                                hi: n - 1,
-                            });
-                        }
+                        let n = array_length(&at, name, n)?;
+                        room(net.channels.len(), n as usize, &at, "channels")?;
                         let id = ChannelArrayId(net.channel_arrays.len() as u32);
                         scope.declare(&at, name, Entity::ChannelArray(id))?;
                         let first = ChannelId(net.channels.len() as u32);
@@ -277,7 +267,7 @@ pub(super) fn declare(
                         net.channel_arrays.push(ChannelArray {
                             name: qname,
                             first,
-                            len: n as u32,
+                            len: n,
                         });
                     }
                 }
@@ -290,6 +280,43 @@ pub(super) fn declare(
                 scope.declare(&at, &f.name, Entity::Function(id))?;
             }
         }
+    }
+    Ok(())
+}
+
+/// The length `n` of the array `name`, checked against
+/// [`MAX_ARRAY_LEN`].
+fn array_length(at: &str, name: &str, n: i64) -> Result<u32, ModelError> {
+    if n < 1 {
+        return Err(ModelError::BadLength {
+            at: at.to_string(),
+            name: name.to_string(),
+            len: n,
+        });
+    }
+    if n > MAX_ARRAY_LEN {
+        return Err(ModelError::TooLarge {
+            at: at.to_string(),
+            what: format!("the array `{name}` has {n} elements"),
+            limit: MAX_ARRAY_LEN as u64,
+        });
+    }
+    // MAX_ARRAY_LEN fits in u32.
+    Ok(n as u32)
+}
+
+/// An error unless `adding` more `what` (variables, clocks, channels) fit
+/// beside the `declared` ones within [`MAX_DECLARED`].
+fn room(declared: usize, adding: usize, at: &str, what: &str) -> Result<(), ModelError> {
+    if declared.saturating_add(adding) > MAX_DECLARED {
+        return Err(ModelError::TooLarge {
+            at: at.to_string(),
+            what: format!(
+                "the network would have {} {what}",
+                declared.saturating_add(adding)
+            ),
+            limit: MAX_DECLARED as u64,
+        });
     }
     Ok(())
 }
@@ -332,8 +359,9 @@ pub(super) fn skeleton(
 ) -> Result<Process, ModelError> {
     let mut locations = Vec::new();
     let mut initial: Option<(usize, &str)> = None;
+    let mut names = std::collections::HashSet::new();
     for (i, l) in t.locations.iter().enumerate() {
-        if t.locations[..i].iter().any(|m| m.name == l.name) {
+        if !names.insert(l.name.as_str()) {
             return Err(ModelError::DuplicateName {
                 at: format!("template {}, locations", t.name),
                 name: l.name.clone(),

@@ -15,9 +15,11 @@ use clock_caps::compute_clock_caps;
 use instantiate::{declare, global_constant, instantiate, skeleton};
 
 use super::error::ModelError;
+use super::limits::MAX_PROCESSES;
 use super::resolve::Scope;
 use super::{ChannelKind, Direction, LocationKind, Network, ProcessId, Type};
 use crate::syntax::{self, ast};
+use std::collections::HashSet;
 
 /// Something the builder accepts as an expression: a syntax tree, text in
 /// the expression syntax (parsed when the network is built), or an integer.
@@ -640,6 +642,7 @@ impl NetworkBuilder {
 
         let instances = self.instances_to_build(&net)?;
         let mut specs = Vec::new();
+        let mut process_names = HashSet::new();
         for (alias, template, args) in instances {
             let name = match (&alias, args.is_empty()) {
                 (Some(a), _) => a.clone(),
@@ -649,7 +652,7 @@ impl NetworkBuilder {
                     format!("{}({})", template.name, a.join(", "))
                 }
             };
-            if net.processes.iter().any(|p| p.name == name) {
+            if !process_names.insert(name.clone()) {
                 return Err(ModelError::ProcessNameClash { name });
             }
             net.processes.push(skeleton(template, &name, &args)?);
@@ -679,6 +682,15 @@ impl NetworkBuilder {
         } else {
             &self.system
         };
+        let mut names = HashSet::new();
+        for t in &self.templates {
+            if !names.insert(t.name.as_str()) {
+                return Err(ModelError::DuplicateName {
+                    at: "templates".into(),
+                    name: t.name.clone(),
+                });
+            }
+        }
         let mut out = Vec::new();
         for entry in entries {
             let Some(t) = self.templates.iter().find(|t| t.name == entry.template) else {
@@ -724,9 +736,28 @@ impl NetworkBuilder {
                             });
                         }
                     }
+                    if out.len() >= MAX_PROCESSES {
+                        return Err(ModelError::TooLarge {
+                            at: "system".into(),
+                            what: format!("the system lists more than {MAX_PROCESSES} processes"),
+                            limit: MAX_PROCESSES as u64,
+                        });
+                    }
                     out.push((entry.alias.clone(), t, args.clone()));
                 }
                 None => {
+                    let count = ranges.iter().fold(1u128, |n, (_, lo, hi)| {
+                        n.saturating_mul((i128::from(*hi) - i128::from(*lo) + 1) as u128)
+                    });
+                    if count.saturating_add(out.len() as u128) > MAX_PROCESSES as u128 {
+                        return Err(ModelError::TooLarge {
+                            at: format!("system, template {}", t.name),
+                            what: format!(
+                                "one process per valuation of its parameters makes {count} processes"
+                            ),
+                            limit: MAX_PROCESSES as u64,
+                        });
+                    }
                     let mut all: Vec<Vec<i64>> = vec![Vec::new()];
                     for (_, lo, hi) in &ranges {
                         all = all
