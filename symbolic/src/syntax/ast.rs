@@ -465,3 +465,30 @@ impl Query {
         }
     }
 }
+
+impl Expr {
+    /// The depth of the tree (a leaf is 1), or `cap + 1` where it is deeper
+    /// than `cap`: the walk goes no deeper than that, so it is safe on any
+    /// tree, however it was built.
+    pub(crate) fn depth_up_to(&self, cap: usize) -> usize {
+        if cap == 0 {
+            return 1;
+        }
+        let below = |e: &Expr| e.depth_up_to(cap - 1);
+        let children = match self {
+            Expr::Int(_) | Expr::Bool(_) | Expr::Name(_) => 0,
+            Expr::Index(a, b) | Expr::Binary(_, a, b) => below(a).max(below(b)),
+            Expr::Call(_, args) => args.iter().map(below).max().unwrap_or(0),
+            Expr::Unary(_, a) => below(a),
+            Expr::Cond(a, b, c) => below(a).max(below(b)).max(below(c)),
+            Expr::Quantified { range, body, .. } => {
+                let range = match range {
+                    QuantRange::Bounds(lo, hi) => below(lo).max(below(hi)),
+                    _ => 0,
+                };
+                range.max(below(body))
+            }
+        };
+        (children + 1).min(cap + 1)
+    }
+}

@@ -19,6 +19,7 @@ struct Grammar;
 /// Reads a model in TChecker's text format. See the [module docs](super)
 /// for the mapping and what is rejected.
 pub fn import(text: &str) -> Result<Model, ImportError> {
+    check_nesting(text)?;
     let mut file = Grammar::parse(Rule::file, text).map_err(syntax_error)?;
     let mut reader = Reader::default();
     let decls: Vec<Pair<Rule>> = file.next().into_iter().flat_map(Pair::into_inner).collect();
@@ -35,6 +36,33 @@ pub fn import(text: &str) -> Result<Model, ImportError> {
         reader.declaration(decl)?;
     }
     reader.finish()
+}
+
+/// An error unless brackets nest at most
+/// [`MAX_NESTING`](crate::syntax::MAX_NESTING) deep (`#` comments aside):
+/// the reader recurses once per level, and so would every walk of the
+/// trees it builds.
+fn check_nesting(text: &str) -> Result<(), ImportError> {
+    let limit = crate::syntax::MAX_NESTING;
+    let mut depth = 0usize;
+    for (k, line) in text.lines().enumerate() {
+        let code = line.split('#').next().unwrap_or("");
+        for (column, c) in code.chars().enumerate() {
+            match c {
+                '(' | '[' | '{' => depth += 1,
+                ')' | ']' | '}' => depth = depth.saturating_sub(1),
+                _ => continue,
+            }
+            if depth > limit {
+                return Err(ImportError::Syntax {
+                    line: k + 1,
+                    column: column + 1,
+                    message: format!("nested too deeply (the limit is {limit} levels)"),
+                });
+            }
+        }
+    }
+    Ok(())
 }
 
 fn syntax_error(e: pest::error::Error<Rule>) -> ImportError {
@@ -69,12 +97,15 @@ fn describe(rule: &Rule) -> String {
     }
 }
 
+// `Pair::line_col` looks the line up in the index pest keeps for the
+// whole parse; `Position::line_col` would count from the start of the file
+// on every call, which made reading a file quadratic in its length.
 fn line_of(pair: &Pair<Rule>) -> usize {
-    pair.as_span().start_pos().line_col().0
+    pair.line_col().0
 }
 
 fn column_of(pair: &Pair<Rule>) -> usize {
-    pair.as_span().start_pos().line_col().1
+    pair.line_col().1
 }
 
 fn unsupported(line: usize, construct: &str, why: &str) -> ImportError {
@@ -160,6 +191,8 @@ struct Reader {
     /// The tables of zeros of local arrays (see [`LocalArray`]): name and
     /// length.
     local_tables: BTreeMap<String, i64>,
+    /// How many `if` and `while` blocks enclose the statements being read.
+    block_depth: usize,
 }
 
 impl Reader {
@@ -243,6 +276,13 @@ impl Reader {
             return Err(invalid(
                 &size_pair,
                 "an array has at least one element".into(),
+            ));
+        }
+        let limit = crate::model::limits::MAX_ARRAY_LEN;
+        if size > limit {
+            return Err(invalid(
+                &size_pair,
+                format!("an array of {size} elements is more than the {limit} clocksmith allows"),
             ));
         }
         let (kind, name) = if rule == Rule::clock_decl {
@@ -751,7 +791,7 @@ impl Reader {
             items,
             pos: 0,
         };
-        parser.binary(0)
+        Ok(parser.binary(0)?.0)
     }
 
     fn primary(&self, pair: Pair<Rule>, locals: &[Local]) -> Result<Typed, ImportError> {
@@ -927,6 +967,28 @@ impl Reader {
         pair: Pair<Rule>,
         locals: &mut Vec<Local>,
     ) -> Result<Vec<ast::Stmt>, ImportError> {
+        // Blocks (`if`, `while`) nest at most MAX_NESTING deep: each level
+        // is a recursion here and in every walk of the statements.
+        self.block_depth += 1;
+        let out = self.block(pair, locals);
+        self.block_depth -= 1;
+        out
+    }
+
+    fn block(
+        &mut self,
+        pair: Pair<Rule>,
+        locals: &mut Vec<Local>,
+    ) -> Result<Vec<ast::Stmt>, ImportError> {
+        if self.block_depth > crate::syntax::MAX_NESTING {
+            return Err(invalid(
+                &pair,
+                format!(
+                    "nested too deeply (the limit is {} levels)",
+                    crate::syntax::MAX_NESTING
+                ),
+            ));
+        }
         let mut out = Vec::new();
         for s in pair.into_inner() {
             let line = line_of(&s);
@@ -1349,8 +1411,11 @@ struct ExprParser<'r, 'i> {
 }
 
 impl<'i> ExprParser<'_, 'i> {
-    fn binary(&mut self, min: u8) -> Result<Typed, ImportError> {
-        let mut lhs = self.unary()?;
+    /// The expression from the current item on, and the depth of its tree,
+    /// bounded by [`MAX_DEPTH`](crate::syntax::MAX_DEPTH) so that no walk of
+    /// it can exhaust the stack.
+    fn binary(&mut self, min: u8) -> Result<(Typed, usize), ImportError> {
+        let (mut lhs, mut depth) = self.unary()?;
         while let Some(op) = self
             .items
             .get(self.pos)
@@ -1362,30 +1427,69 @@ impl<'i> ExprParser<'_, 'i> {
                 break;
             }
             self.pos += 1;
-            let rhs = self.binary(l)?;
+            let (rhs, rhs_depth) = self.binary(l)?;
             lhs = combine(&op, lhs, rhs)?;
+            // `combine` adds at most two levels (`a != 0` for a term used
+            // as a predicate).
+            depth = bounded(&op, 2 + depth.max(rhs_depth))?;
         }
-        Ok(lhs)
+        Ok((lhs, depth))
     }
 
-    fn unary(&mut self) -> Result<Typed, ImportError> {
-        let item = self.items[self.pos].clone();
-        self.pos += 1;
-        if item.as_rule() == Rule::prefix {
-            let line = line_of(&item);
-            // The operand as written, for the message (`x` in `! x`).
-            let written = self.items.get(self.pos).map_or("", |p| p.as_str().trim());
-            let written = written.to_string();
-            let operand = self.unary()?;
-            return match (item.as_str(), operand) {
-                ("-", Typed::Int(e)) => Ok(Typed::Int(ast::Expr::Unary(UnOp::Neg, Box::new(e)))),
-                ("!", Typed::Int(e)) => Ok(Typed::Bool(e.binary(BinOp::Eq, ast::Expr::Int(0)))),
-                ("!", Typed::Bool(e)) => Ok(Typed::Bool(ast::Expr::Unary(UnOp::Not, Box::new(e)))),
-                (_, Typed::Clock(c)) => Err(model_error(line, clock_as_int(&c))),
-                _ => Err(model_error(line, clock_as_int(&written))),
-            };
+    /// A primary after its prefix operators, applied innermost first (a
+    /// loop: thousands of `!` in a row must not recurse).
+    fn unary(&mut self) -> Result<(Typed, usize), ImportError> {
+        let first = self.pos;
+        while self
+            .items
+            .get(self.pos)
+            .is_some_and(|p| p.as_rule() == Rule::prefix)
+        {
+            self.pos += 1;
         }
-        self.reader.primary(item, self.locals)
+        let Some(item) = self.items.get(self.pos).cloned() else {
+            unreachable!("grammar: a primary follows the prefixes");
+        };
+        self.pos += 1;
+        // The operand as written, for the message (`x` in `! x`).
+        let written = item.as_str().trim().to_string();
+        let mut operand = self.reader.primary(item.clone(), self.locals)?;
+        let mut depth = bounded(&item, typed_depth(&operand))?;
+        for prefix in self.items[first..self.pos - 1].iter().rev() {
+            let line = line_of(prefix);
+            operand = match (prefix.as_str(), operand) {
+                ("-", Typed::Int(e)) => Typed::Int(ast::Expr::Unary(UnOp::Neg, Box::new(e))),
+                ("!", Typed::Int(e)) => Typed::Bool(e.binary(BinOp::Eq, ast::Expr::Int(0))),
+                ("!", Typed::Bool(e)) => Typed::Bool(ast::Expr::Unary(UnOp::Not, Box::new(e))),
+                (_, Typed::Clock(c)) => return Err(model_error(line, clock_as_int(&c))),
+                _ => return Err(model_error(line, clock_as_int(&written))),
+            };
+            depth = bounded(prefix, depth + 1)?;
+        }
+        Ok((operand, depth))
+    }
+}
+
+/// `depth`, or an error at `at` when it is past [`MAX_DEPTH`](crate::syntax::MAX_DEPTH).
+fn bounded(at: &Pair<Rule>, depth: usize) -> Result<usize, ImportError> {
+    let limit = crate::syntax::MAX_DEPTH;
+    if depth > limit {
+        return Err(invalid(
+            at,
+            format!("nested too deeply (the limit is {limit} levels)"),
+        ));
+    }
+    Ok(depth)
+}
+
+/// The depth of the tree of `t`, capped just past
+/// [`MAX_DEPTH`](crate::syntax::MAX_DEPTH).
+fn typed_depth(t: &Typed) -> usize {
+    let cap = crate::syntax::MAX_DEPTH;
+    match t {
+        Typed::Int(e) | Typed::Bool(e) => e.depth_up_to(cap),
+        Typed::ClockSum(_, e) => 1 + e.depth_up_to(cap),
+        Typed::Clock(_) | Typed::ClockDiff => 1,
     }
 }
 
