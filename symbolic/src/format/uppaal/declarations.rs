@@ -206,10 +206,7 @@ fn run(rule: Rule, text: &str) -> Result<P<'_>, ParseError> {
             '(' | '[' | '{' => {
                 depth += 1;
                 if depth > MAX_NESTING {
-                    return Err(ParseError {
-                        at: i,
-                        message: format!("brackets nested deeper than {MAX_NESTING}"),
-                    });
+                    return Err(too_deep(i, MAX_NESTING));
                 }
             }
             ')' | ']' | '}' => depth = depth.saturating_sub(1),
@@ -217,7 +214,19 @@ fn run(rule: Rule, text: &str) -> Result<P<'_>, ParseError> {
         }
     }
     match Grammar::parse(rule, text) {
-        Ok(mut pairs) => Ok(pairs.next().expect("the entry rule matched")),
+        Ok(mut pairs) => {
+            let main = pairs.next().expect("the entry rule matched");
+            check_depth(&main)?;
+            Ok(main)
+        }
+        Err(e) if matches!(e.variant, pest::error::ErrorVariant::CustomError { .. }) => {
+            // pest's only custom errors are its call and stack limits.
+            let at = match e.location {
+                pest::error::InputLocation::Pos(p) => p,
+                pest::error::InputLocation::Span((s, _)) => s,
+            };
+            Err(too_deep(at, MAX_NESTING))
+        }
         Err(e) => {
             let at = match e.location {
                 pest::error::InputLocation::Pos(p) => p,
@@ -239,6 +248,36 @@ fn run(rule: Rule, text: &str) -> Result<P<'_>, ParseError> {
             Err(ParseError { at, message })
         }
     }
+}
+
+/// The deepest tree of rules a label may parse to: statements nest without
+/// brackets (`if (a) if (b) …`, `else if` chains), and each level is a
+/// recursion in every walk of the tree, here and in the importer.
+const MAX_RULE_DEPTH: usize = 4 * MAX_NESTING;
+
+fn too_deep(at: usize, limit: usize) -> ParseError {
+    ParseError {
+        at,
+        message: format!("nested too deeply (the limit is {limit} levels)"),
+    }
+}
+
+/// An error unless the tree of `main` is at most [`MAX_RULE_DEPTH`] deep;
+/// a loop over its tokens, so that the check itself cannot recurse.
+fn check_depth(main: &P<'_>) -> Result<(), ParseError> {
+    let mut depth = 0usize;
+    for token in main.clone().tokens() {
+        match token {
+            pest::Token::Start { pos, .. } => {
+                depth += 1;
+                if depth > MAX_RULE_DEPTH {
+                    return Err(too_deep(pos.pos(), MAX_RULE_DEPTH));
+                }
+            }
+            pest::Token::End { .. } => depth = depth.saturating_sub(1),
+        }
+    }
+    Ok(())
 }
 
 /// Parses a declaration section (global or template-local).

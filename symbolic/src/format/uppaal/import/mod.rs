@@ -17,9 +17,11 @@
 //!   into the model's scalars and one-dimensional arrays.
 //! - `query`: field and element paths in queries, flattened like labels.
 //! - `rates`: clock rates in invariants (stopwatches, `x' == 0`).
+//! - `entities`: a bound on what the document's own entities expand to.
 //! - `position`: where a label's text stands in the file, and the errors
 //!   that point there, builder errors mapped back to lines included.
 
+mod entities;
 mod lower;
 mod position;
 mod query;
@@ -45,7 +47,12 @@ struct Label<'a> {
     /// The text as written in the file, and where it starts.
     raw: &'a str,
     raw_start: usize,
-    doc: &'a roxmltree::Document<'a>,
+    /// The whole file.
+    file: &'a str,
+    /// Where the decoded text differs from the raw one (empty when it does
+    /// not), and the file's lines.
+    shifts: &'a [position::Shift],
+    index: &'a position::TextIndex,
     /// What the label is (`guard`, `declaration`, `system`, …), for messages.
     what: &'a str,
     line: usize,
@@ -263,6 +270,7 @@ struct Lines {
 
 struct Importer<'d, 'i> {
     doc: &'d roxmltree::Document<'i>,
+    index: &'d position::TextIndex,
     scopes: Scopes,
     lines: Lines,
     /// The groups of the `chan priority` declaration, lowest first.

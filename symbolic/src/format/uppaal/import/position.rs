@@ -7,41 +7,113 @@ use crate::format::uppaal::declarations as decl;
 use crate::format::ImportError;
 use crate::model::ModelError;
 use crate::syntax::SyntaxError;
+use std::collections::HashMap;
 
-impl Label<'_> {
-    /// The file line and column of byte `at` of the decoded text: the
-    /// decoded text is walked along the raw one, entity by entity.
-    fn pos(&self, at: usize) -> (usize, usize) {
-        let raw = self.raw;
-        let (mut decoded, mut i) = (0, 0);
-        while decoded < at && i < raw.len() {
-            let rest = &raw[i..];
-            if rest.starts_with("<![CDATA[") {
-                i += 9;
-                continue;
+/// The lines of the file and, for each text node whose decoded text is not
+/// its raw text, where the two differ: computed once per file, so that the
+/// position of a declaration costs a binary search, not a walk from the
+/// start of the file (which made reading a long declaration section
+/// quadratic).
+pub(super) struct TextIndex {
+    /// The offset of each line's first byte.
+    line_starts: Vec<usize>,
+    /// By the raw start of a text node: its entities, CDATA markers and
+    /// line ends `\r\n`, in order.
+    shifts: HashMap<usize, Vec<Shift>>,
+}
+
+/// A stretch of a label's raw text that decodes to a different length: an
+/// entity, a CDATA marker, a `\r\n`.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Shift {
+    /// Where it starts in the decoded text.
+    decoded: usize,
+    /// Where the decoded and the raw text go on after it.
+    decoded_after: usize,
+    raw_after: usize,
+}
+
+impl TextIndex {
+    pub(super) fn new(doc: &roxmltree::Document<'_>) -> TextIndex {
+        let text = doc.input_text();
+        let line_starts = std::iter::once(0)
+            .chain(text.match_indices('\n').map(|(i, _)| i + 1))
+            .collect();
+        let mut shifts = HashMap::new();
+        for node in doc.descendants().filter(|n| n.is_text()) {
+            let range = node.range();
+            let raw = text.get(range.clone()).unwrap_or("");
+            if node.text() != Some(raw) {
+                shifts.insert(range.start, shifts_of(raw));
             }
-            if rest.starts_with("]]>") {
-                i += 3;
-                continue;
-            }
-            if rest.starts_with("\r\n") {
-                decoded += 1;
-                i += 2;
-                continue;
-            }
-            if rest.starts_with('&') {
-                if let Some(semi) = rest.find(';') {
-                    decoded += entity_len(&rest[1..semi]);
-                    i += semi + 1;
-                    continue;
-                }
-            }
+        }
+        TextIndex {
+            line_starts,
+            shifts,
+        }
+    }
+
+    /// The 1-based line and column (in characters) of byte `pos` of the file.
+    fn line_col(&self, text: &str, pos: usize) -> (usize, usize) {
+        let line = self.line(pos);
+        let start = self.line_starts[line - 1];
+        let column = text
+            .get(start..pos.min(text.len()))
+            .map_or(0, |s| s.chars().count());
+        (line, column + 1)
+    }
+
+    /// The 1-based line of byte `pos` of the file.
+    pub(super) fn line(&self, pos: usize) -> usize {
+        // The first line starts at 0, so the count is at least 1.
+        self.line_starts.partition_point(|&s| s <= pos)
+    }
+}
+
+/// The shifts of `raw`, a text node as written, read as the decoder does.
+fn shifts_of(raw: &str) -> Vec<Shift> {
+    let mut out = Vec::new();
+    let (mut decoded, mut i) = (0, 0);
+    while i < raw.len() {
+        let rest = &raw[i..];
+        let (raw_len, decoded_len) = if rest.starts_with("<![CDATA[") {
+            (9, 0)
+        } else if rest.starts_with("]]>") {
+            (3, 0)
+        } else if rest.starts_with("\r\n") {
+            (2, 1)
+        } else if let Some(semi) = rest.starts_with('&').then(|| rest.find(';')).flatten() {
+            (semi + 1, entity_len(&rest[1..semi]))
+        } else {
             let c = rest.chars().next().map_or(1, char::len_utf8);
             decoded += c;
             i += c;
-        }
-        let pos = self.doc.text_pos_at(self.raw_start + i);
-        (pos.row as usize, pos.col as usize)
+            continue;
+        };
+        out.push(Shift {
+            decoded,
+            decoded_after: decoded + decoded_len,
+            raw_after: i + raw_len,
+        });
+        decoded += decoded_len;
+        i += raw_len;
+    }
+    out
+}
+
+impl Label<'_> {
+    /// The file line and column of byte `at` of the decoded text. A shift
+    /// that starts before `at` is taken whole, so that a position inside
+    /// an entity is the one after it.
+    fn pos(&self, at: usize) -> (usize, usize) {
+        let before = self.shifts.partition_point(|s| s.decoded < at);
+        let raw = match before.checked_sub(1).map(|k| self.shifts[k]) {
+            None => at,
+            Some(s) if at >= s.decoded_after => s.raw_after + (at - s.decoded_after),
+            Some(s) => s.raw_after,
+        };
+        let raw = raw.min(self.raw.len());
+        self.index.line_col(self.file, self.raw_start + raw)
     }
     pub(super) fn line(&self, at: usize) -> usize {
         self.pos(at).0
@@ -114,14 +186,20 @@ impl<'d, 'i> Importer<'d, 'i> {
             text,
             raw,
             raw_start: range.start,
-            doc: self.doc,
+            file: self.doc.input_text(),
+            shifts: self
+                .index
+                .shifts
+                .get(&range.start)
+                .map_or(&[], Vec::as_slice),
+            index: self.index,
             what: node.attribute("kind").unwrap_or(node.tag_name().name()),
-            line: self.doc.text_pos_at(range.start).row as usize,
+            line: self.index.line(range.start),
         }
     }
 
     pub(super) fn node_line(&self, node: roxmltree::Node<'_, '_>) -> usize {
-        self.doc.text_pos_at(node.range().start).row as usize
+        self.index.line(node.range().start)
     }
 
     // ----------------------------------------------------------------- errors

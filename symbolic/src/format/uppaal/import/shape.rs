@@ -32,7 +32,7 @@ use std::collections::HashMap;
 const FIELD: &str = "__field__";
 
 /// The most elements one flattened declaration may have.
-const MAX_ELEMENTS: i64 = 1 << 16;
+const MAX_ELEMENTS: i64 = crate::model::limits::MAX_ARRAY_LEN;
 
 /// The layout of a flattened variable's type.
 #[derive(Clone, Debug)]
@@ -61,7 +61,7 @@ impl Leaf {
         leaf_name(head, &self.fields)
     }
     fn elements(&self) -> i64 {
-        self.dims.iter().product()
+        self.dims.iter().fold(1i64, |n, d| n.saturating_mul(*d))
     }
 }
 
@@ -296,7 +296,11 @@ impl<'d, 'i> Importer<'d, 'i> {
         if shape.elements() > MAX_ELEMENTS {
             return Err(label.unsupported(
                 d.at,
-                &format!("arrays and structs of more than {MAX_ELEMENTS} elements"),
+                &format!(
+                    "the array or struct `{}` of {} elements, more than {MAX_ELEMENTS}",
+                    d.name,
+                    shape.elements()
+                ),
                 "each element is a variable of the model",
             ));
         }
@@ -447,7 +451,11 @@ impl<'d, 'i> Importer<'d, 'i> {
         if shape.elements() > MAX_ELEMENTS {
             return Err(label.unsupported(
                 d.at,
-                &format!("local arrays and structs of more than {MAX_ELEMENTS} elements"),
+                &format!(
+                    "the local array or struct `{}` of {} elements, more than {MAX_ELEMENTS}",
+                    d.name,
+                    shape.elements()
+                ),
                 "each element is a local of the function",
             ));
         }

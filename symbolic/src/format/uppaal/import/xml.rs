@@ -3,7 +3,7 @@
 //! builder calls.
 
 use super::lower::{find_word, first_variable};
-use super::position::{syntax_at, unsupported_at};
+use super::position::{syntax_at, unsupported_at, TextIndex};
 use super::{Action, EdgeDef, Entry, Importer, Label, Lines, Result, Scalar, Scopes, TemplateDef};
 use crate::ctl::Formula;
 use crate::format::uppaal::declarations::{self as decl, Text};
@@ -13,7 +13,7 @@ use crate::syntax::{self, ast};
 use std::collections::{HashMap, HashSet};
 
 /// The most processes one template of the system line may make.
-const MAX_VALUATIONS: i64 = 4096;
+const MAX_VALUATIONS: i128 = 4096;
 
 macro_rules! apply_actions {
     ($b:expr, $actions:expr) => {
@@ -56,6 +56,7 @@ macro_rules! apply_actions {
 
 /// Reads an UPPAAL XML model. See the [module docs](crate::format::uppaal).
 pub fn import(xml: &str) -> Result<Model> {
+    super::entities::check_expansion(xml)?;
     let options = roxmltree::ParsingOptions {
         allow_dtd: true,
         ..Default::default()
@@ -72,8 +73,10 @@ pub fn import(xml: &str) -> Result<Model> {
     if root.tag_name().name() != "nta" {
         return Err(syntax_at(&doc, root, "the root element must be `nta`"));
     }
+    let index = TextIndex::new(&doc);
     let mut imp = Importer {
         doc: &doc,
+        index: &index,
         scopes: Scopes::new(),
         lines: Lines::default(),
         inline: Vec::new(),
@@ -128,9 +131,20 @@ pub fn import(xml: &str) -> Result<Model> {
     global_lines.extend(sys_lines);
     imp.lines.globals = global_lines;
 
-    let mut defs = Vec::new();
+    let mut defs: Vec<TemplateDef> = Vec::new();
+    let mut template_names = HashSet::new();
     for t in &templates {
-        defs.push(imp.template(*t, None)?);
+        let def = imp.template(*t, None)?;
+        if !template_names.insert(def.name.clone()) {
+            return Err(ImportError::Model {
+                line: def.line,
+                error: ModelError::DuplicateName {
+                    at: "templates".into(),
+                    name: def.name,
+                },
+            });
+        }
+        defs.push(def);
     }
 
     let tables = imp
@@ -345,11 +359,29 @@ impl<'d, 'i> Importer<'d, 'i> {
                             None => {}
                         }
                     }
-                    names.insert(id, lname.clone());
+                    if branchpoints.contains(&id)
+                        || names.insert(id.clone(), lname.clone()).is_some()
+                    {
+                        return Err(syntax_at(
+                            self.doc,
+                            n,
+                            &format!(
+                                "two locations of template `{}` have the id `{id}`",
+                                def.name
+                            ),
+                        ));
+                    }
                     def.locations.push((lname, kind, invariant, stopped));
                 }
                 "branchpoint" => {
-                    branchpoints.insert(n.attribute("id").unwrap_or_default().to_string());
+                    let id = n.attribute("id").unwrap_or_default().to_string();
+                    if names.contains_key(&id) || !branchpoints.insert(id.clone()) {
+                        return Err(syntax_at(
+                            self.doc,
+                            n,
+                            &format!("two nodes of template `{}` have the id `{id}`", def.name),
+                        ));
+                    }
                 }
                 _ => {}
             }
@@ -727,10 +759,11 @@ impl<'d, 'i> Importer<'d, 'i> {
     /// A template listed in `system` with free parameters gets one process
     /// per valuation; UPPAAL wants bounded parameters there, and so do we.
     fn check_valuations(&self, label: Label<'_>, at: usize, def: &TemplateDef) -> Result<()> {
-        let mut count: i64 = 1;
+        let mut count: i128 = 1;
         for (_, lo, hi) in &def.params {
             if let (Some(lo), Some(hi)) = (self.eval(lo), self.eval(hi)) {
-                count = count.saturating_mul((hi - lo + 1).max(0));
+                let values = (i128::from(hi) - i128::from(lo) + 1).max(0);
+                count = count.saturating_mul(values);
             }
         }
         if count > MAX_VALUATIONS {
