@@ -336,8 +336,14 @@ fn expectation(rule: Rule) -> &'static [Expected] {
         | Rule::value_head
         | Rule::value_main => &[],
         Rule::kw_value => &[X::Token("sup"), X::Token("inf")],
-        // Silent rules are never reported.
-        Rule::WHITESPACE
+        // Silent rules are never reported, nor are lookaheads.
+        Rule::until_ahead
+        | Rule::ahead_flat
+        | Rule::ahead_any
+        | Rule::ahead_word
+        | Rule::ahead_nested
+        | Rule::ahead_inner
+        | Rule::WHITESPACE
         | Rule::COMMENT
         | Rule::word_char
         | Rule::word_start
