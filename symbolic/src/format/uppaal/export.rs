@@ -23,6 +23,7 @@ use crate::syntax::ast::{BinOp, UnOp};
 use crate::syntax::{self, ast};
 use std::collections::{HashMap, HashSet};
 use std::fmt::Write;
+use std::rc::Rc;
 
 const FORMAT: &str = "UPPAAL";
 
@@ -121,13 +122,30 @@ const RESERVED: &[&str] = &[
     "abs",
 ];
 
-/// Gives out UPPAAL identifiers, unique among those it gave before.
+/// Gives out UPPAAL identifiers, unique among those it gave before and
+/// those of the scope it is within.
 #[derive(Clone, Debug, Default)]
 struct Namer {
     taken: HashSet<String>,
+    /// The names of the enclosing (global) scope, shared by every template
+    /// scope rather than copied into each, which made exporting N
+    /// processes (N global names) quadratic.
+    outer: Rc<HashSet<String>>,
 }
 
 impl Namer {
+    /// A namer for a scope within one whose names are `outer`.
+    fn within(outer: &Rc<HashSet<String>>) -> Namer {
+        Namer {
+            taken: HashSet::new(),
+            outer: Rc::clone(outer),
+        }
+    }
+
+    fn is_taken(&self, name: &str) -> bool {
+        self.taken.contains(name) || self.outer.contains(name)
+    }
+
     fn name(&mut self, wanted: &str) -> String {
         let mut base: String = wanted
             .chars()
@@ -142,7 +160,7 @@ impl Namer {
         }
         let mut name = base.clone();
         let mut k = 1;
-        while RESERVED.contains(&name.as_str()) || self.taken.contains(&name) {
+        while RESERVED.contains(&name.as_str()) || self.is_taken(&name) {
             name = format!("{base}_{k}");
             k += 1;
         }
@@ -184,6 +202,49 @@ struct Names {
     /// Original name → UPPAAL name, globals and per process, for queries.
     global_map: HashMap<String, String>,
     local_maps: Vec<HashMap<String, String>>,
+    /// What each scope declares (`None`: the globals), so that writing the
+    /// declarations of N processes does not scan the network N times.
+    owned: HashMap<Option<ProcessId>, Owned>,
+}
+
+/// The indices, in id order, of what one scope declares.
+#[derive(Debug, Default)]
+struct Owned {
+    constants: Vec<usize>,
+    tables: Vec<usize>,
+    vars: Vec<usize>,
+    clocks: Vec<usize>,
+    channels: Vec<usize>,
+    channel_arrays: Vec<usize>,
+    functions: Vec<usize>,
+}
+
+impl Owned {
+    fn of(net: &Network, names: &Names) -> HashMap<Option<ProcessId>, Owned> {
+        let mut owned: HashMap<Option<ProcessId>, Owned> = HashMap::new();
+        for (i, owner) in names.constant_owner.iter().enumerate() {
+            owned.entry(*owner).or_default().constants.push(i);
+        }
+        for (i, owner) in names.table_owner.iter().enumerate() {
+            owned.entry(*owner).or_default().tables.push(i);
+        }
+        for (i, v) in net.vars().iter().enumerate() {
+            owned.entry(v.owner).or_default().vars.push(i);
+        }
+        for (i, c) in net.clocks().iter().enumerate() {
+            owned.entry(c.owner).or_default().clocks.push(i);
+        }
+        for (i, owner) in names.channel_owner.iter().enumerate() {
+            owned.entry(*owner).or_default().channels.push(i);
+        }
+        for (i, owner) in names.channel_array_owner.iter().enumerate() {
+            owned.entry(*owner).or_default().channel_arrays.push(i);
+        }
+        for (i, owner) in names.function_owner.iter().enumerate() {
+            owned.entry(*owner).or_default().functions.push(i);
+        }
+        owned
+    }
 }
 
 /// Writes `net` as an UPPAAL XML file with `queries` (in clocksmith's query
@@ -224,7 +285,8 @@ pub fn export(net: &Network, queries: &[&str]) -> Result<String> {
                     grouped.insert(*m, g.template.clone());
                 }
                 // The other members are written with the first.
-                while pids.next_if(|p| g.members.contains(p)).is_some() {}
+                let members: HashSet<ProcessId> = g.members.iter().copied().collect();
+                while pids.next_if(|p| members.contains(p)).is_some() {}
                 continue;
             }
         }
@@ -323,6 +385,7 @@ impl Names {
             local_namers: vec![Namer::default(); n],
             global_map: HashMap::new(),
             local_maps: vec![HashMap::new(); n],
+            owned: HashMap::new(),
         };
         // Process (template) names first: they are global identifiers; a
         // group's template keeps its own name, or the group is dropped.
@@ -381,6 +444,13 @@ impl Names {
         names.functions = vec![String::new(); net.functions().len()];
         names.constants = vec![String::new(); net.constants().len()];
         for pass_local in [false, true] {
+            if pass_local {
+                // The globals are all named: each template scope avoids them.
+                let outer = Rc::new(std::mem::take(&mut global.taken));
+                for namer in names.local_namers.iter_mut() {
+                    *namer = Namer::within(&outer);
+                }
+            }
             for (owner, full, slot) in &pending {
                 if owner.is_some() != pass_local {
                     continue;
@@ -393,11 +463,7 @@ impl Names {
                         g
                     }
                     Some(p) => {
-                        let namer = &mut names.local_namers[p.index()];
-                        if namer.taken.is_empty() {
-                            namer.taken = global.taken.clone();
-                        }
-                        let g = namer.name(&local);
+                        let g = names.local_namers[p.index()].name(&local);
                         names.local_maps[p.index()].insert(local.clone(), g.clone());
                         g
                     }
@@ -414,11 +480,6 @@ impl Names {
                 }
             }
         }
-        for namer in names.local_namers.iter_mut() {
-            if namer.taken.is_empty() {
-                namer.taken = global.taken.clone();
-            }
-        }
         // A group's parameters share its template's scope, in every member.
         for g in groups.iter_mut() {
             for k in 0..g.ranges.len() {
@@ -427,7 +488,7 @@ impl Names {
                 while g
                     .members
                     .iter()
-                    .any(|m| names.local_namers[m.index()].taken.contains(&name))
+                    .any(|m| names.local_namers[m.index()].is_taken(&name))
                 {
                     name = namer.name(&name);
                 }
@@ -444,6 +505,7 @@ impl Names {
                 .locations
                 .push(p.locations.iter().map(|l| loc.name(&l.name)).collect());
         }
+        names.owned = Owned::of(net, &names);
         names
     }
 }
@@ -986,30 +1048,28 @@ impl Writer<'_> {
             Some(p) => n.local_namers[p.index()].clone(),
             None => Namer::default(),
         };
-        for (i, c) in net.constants().iter().enumerate() {
-            if n.constant_owner[i] == owner {
-                writeln!(out, "const int {} = {};", n.constants[i], c.value).ok();
-            }
+        let empty = Owned::default();
+        let owned = n.owned.get(&owner).unwrap_or(&empty);
+        for &i in &owned.constants {
+            let c = &net.constants()[i];
+            writeln!(out, "const int {} = {};", n.constants[i], c.value).ok();
         }
-        for (i, t) in net.tables().iter().enumerate() {
-            if n.table_owner[i] == owner {
-                let v: Vec<String> = t.values.iter().map(i64::to_string).collect();
-                writeln!(
-                    out,
-                    "const int {}[{}] = {{{}}};",
-                    n.tables[i],
-                    t.values.len(),
-                    v.join(", ")
-                )
-                .ok();
-            }
+        for &i in &owned.tables {
+            let t = &net.tables()[i];
+            let v: Vec<String> = t.values.iter().map(i64::to_string).collect();
+            writeln!(
+                out,
+                "const int {}[{}] = {{{}}};",
+                n.tables[i],
+                t.values.len(),
+                v.join(", ")
+            )
+            .ok();
         }
         // In id order, arrays at their first element: a file read back in
         // declares the variables with the same ids.
-        for (i, v) in net.vars().iter().enumerate() {
-            if v.owner != owner {
-                continue;
-            }
+        for &i in &owned.vars {
+            let v = &net.vars()[i];
             match v.array {
                 None => {
                     let decl = match v.ty {
@@ -1026,10 +1086,8 @@ impl Writer<'_> {
                 Some(_) => {}
             }
         }
-        for (i, c) in net.clocks().iter().enumerate() {
-            if c.owner == owner {
-                writeln!(out, "clock {};", n.clocks[i]).ok();
-            }
+        for &i in &owned.clocks {
+            writeln!(out, "clock {};", n.clocks[i]).ok();
         }
         let kind = |k: crate::model::ChannelKind| match (k.urgent, k.broadcast) {
             (false, false) => "chan",
@@ -1037,39 +1095,41 @@ impl Writer<'_> {
             (true, false) => "urgent chan",
             (true, true) => "urgent broadcast chan",
         };
+        // Checked once, with the globals, which are written first.
         for (i, c) in net.channels().iter().enumerate() {
             // An unused one is a plain `chan` (nothing synchronises on it).
-            if c.kind.rendezvous && synchronises_on(net, ChannelId(i as u32)) {
+            if owner.is_none() && c.kind.rendezvous && synchronises_on(net, ChannelId(i as u32)) {
                 return Err(unsupported(format!(
                     "the rendezvous channel `{}`: UPPAAL's channels are binary or broadcast",
                     c.name
                 )));
             }
-            if n.channel_owner[i] == owner && !n.channels[i].is_empty() {
+        }
+        for &i in &owned.channels {
+            let c = &net.channels()[i];
+            if !n.channels[i].is_empty() {
                 writeln!(out, "{} {};", kind(c.kind), n.channels[i]).ok();
             }
         }
-        for (i, a) in net.channel_arrays().iter().enumerate() {
-            if n.channel_array_owner[i] == owner {
-                let k = net.channel(a.first).kind;
-                writeln!(out, "{} {}[{}];", kind(k), n.channel_arrays[i], a.len).ok();
-            }
+        for &i in &owned.channel_arrays {
+            let a = &net.channel_arrays()[i];
+            let k = net.channel(a.first).kind;
+            writeln!(out, "{} {}[{}];", kind(k), n.channel_arrays[i], a.len).ok();
         }
         if owner.is_none() && net.channels().iter().any(|c| c.priority != 0) {
             out.push_str(&self.channel_priorities()?);
         }
-        for (i, f) in net.functions().iter().enumerate() {
-            if n.function_owner[i] == owner {
-                self.no_clock_tests(&f.body, &format!("function `{}`", f.name))?;
-                out.push_str(&self.function_text(
-                    &n.functions[i],
-                    f.returns,
-                    &f.params,
-                    f.frame,
-                    &f.body,
-                    &namer,
-                )?);
-            }
+        for &i in &owned.functions {
+            let f = &net.functions()[i];
+            self.no_clock_tests(&f.body, &format!("function `{}`", f.name))?;
+            out.push_str(&self.function_text(
+                &n.functions[i],
+                f.returns,
+                &f.params,
+                f.frame,
+                &f.body,
+                &namer,
+            )?);
         }
         Ok(out)
     }
