@@ -82,9 +82,19 @@ pub(crate) struct CheckArgs {
     #[arg(long, value_name = "N",
           value_parser = clap::value_parser!(u64).range(1..=(1 << 30)))]
     pub cache: Option<u64>,
-    /// Give up on a query after this many seconds.
+    /// Give up after this many seconds for the whole run (reading the
+    /// model, encoding it, every query): the queries not answered by then
+    /// are reported with the timeout as their error.
     #[arg(long, value_name = "SECONDS")]
     pub timeout: Option<f64>,
+    /// Give up on each query after this many seconds (the counting of the
+    /// explored states counts as one).
+    #[arg(long, value_name = "SECONDS")]
+    pub query_timeout: Option<f64>,
+    /// Give up when the process holds more than this many MiB of memory; by
+    /// default three quarters of the memory available when a check starts.
+    #[arg(long, value_name = "MIB")]
+    pub max_memory: Option<u64>,
     /// The explicit engine's limit on stored states.
     #[arg(long, value_name = "N")]
     pub max_states: Option<usize>,

@@ -3,7 +3,7 @@
 use crate::args::{CheckArgs, Engine};
 use crate::load;
 use clocksmith::check::{
-    BigUint, CheckError, Checker, ExprValue, Options, StateSpace, TraceKind, ValueBound,
+    BigUint, CheckError, Checker, Deadline, ExprValue, Options, StateSpace, TraceKind, ValueBound,
 };
 use clocksmith::ctl::Question;
 use clocksmith::explicit::ExplicitChecker;
@@ -13,7 +13,10 @@ use clocksmith::symbolic::{SymbolicChecker, SymbolicOptions};
 use indicatif::{ProgressBar, ProgressStyle};
 use serde::Serialize;
 use serde_json::{Map, Value};
+use std::fmt::Write as _;
 use std::process::ExitCode;
+use std::sync::mpsc::{self, RecvTimeoutError};
+use std::sync::{Mutex, MutexGuard};
 use std::time::{Duration, Instant};
 
 /// The JSON object printed with `--json`.
@@ -22,7 +25,8 @@ struct Report {
     model: String,
     engine: Engine,
     /// The states of the space the checks explore (a number, or a decimal
-    /// string when it does not fit in 64 bits).
+    /// string when it does not fit in 64 bits); `null` when a limit or an
+    /// error came first.
     explored_states: Value,
     /// Which space `explored_states` counts: `active-clocks` (the reduced
     /// space, the default), or `full` with `--full-space`.
@@ -79,8 +83,9 @@ struct StepReport {
 
 /// The state counts of a run.
 struct Counts {
-    /// The states of the space the checks explore.
-    explored: BigUint,
+    /// The states of the space the checks explore, unless a limit or an
+    /// error came first.
+    explored: Option<BigUint>,
     /// Which space that is.
     space: StateSpace,
     /// With `--count`: the full space's.
@@ -98,63 +103,117 @@ enum Outcome {
     Error(String),
 }
 
+/// How long after the run's deadline the watchdog ends the process itself,
+/// should a check not have stopped by then (one BDD operation running
+/// long, the model still being read).
+const WATCHDOG_GRACE: Duration = Duration::from_millis(500);
+
+/// The verdicts so far, shared with the watchdog.
+struct Results {
+    done: Vec<(String, Outcome, f64)>,
+    /// Set once the report is being written: the watchdog then keeps out.
+    reported: bool,
+}
+
 pub(crate) fn run(args: &CheckArgs) -> Result<ExitCode, String> {
+    // One deadline for the whole run, reading the model included.
+    let deadline = args.timeout.and_then(seconds).and_then(Deadline::after);
     let (model, _) = load::read(&args.input)?;
     let net = &model.network;
     let queries = load::queries(&args.queries, &model);
+    let results = Mutex::new(Results {
+        done: Vec::new(),
+        reported: false,
+    });
+    let (finished, stop_watching) = mpsc::channel::<()>();
+    std::thread::scope(|scope| {
+        if let Some(d) = deadline {
+            let (results, queries) = (&results, &queries);
+            scope.spawn(move || {
+                let wake = d.at + WATCHDOG_GRACE;
+                let wait = wake.saturating_duration_since(Instant::now());
+                if stop_watching.recv_timeout(wait) == Err(RecvTimeoutError::Timeout) {
+                    out_of_time(args, net, queries, results, d);
+                }
+            });
+        }
+        let code = check_all(args, net, &queries, deadline, &results);
+        drop(finished);
+        code
+    })
+}
+
+/// Checks every query and writes the report (holding the results' lock, so
+/// the watchdog cannot write another).
+fn check_all(
+    args: &CheckArgs,
+    net: &Network,
+    queries: &[load::Query],
+    deadline: Option<Deadline>,
+    results: &Mutex<Results>,
+) -> Result<ExitCode, String> {
     let progress = Progress::new();
-
-    let mut checker = make_checker(args, net).map_err(|e| explain(net, &e))?;
-    progress.say("explored states");
-    let explored = checker.explored_states().map_err(|e| explain(net, &e))?;
-    let reachable = if args.count {
-        progress.say("reachable states of the full space");
-        Some(checker.reachable_states().map_err(|e| explain(net, &e))?)
-    } else {
-        None
+    let counted = make_checker(args, net, deadline).and_then(|mut checker| {
+        progress.say("explored states");
+        let explored = checker.explored_states()?;
+        let reachable = if args.count {
+            progress.say("reachable states of the full space");
+            Some(checker.reachable_states()?)
+        } else {
+            None
+        };
+        let counts = Counts {
+            explored: Some(explored.0),
+            space: explored.1,
+            reachable,
+        };
+        Ok((checker, counts))
+    });
+    let (mut checker, counts) = match counted {
+        Ok(c) => c,
+        Err(e) => {
+            // Without the space no query is answered: each says why.
+            let why = explain(net, &e);
+            let mut r = lock(results);
+            r.done = queries
+                .iter()
+                .map(|q| (q.text.clone(), Outcome::Error(why.clone()), 0.0))
+                .collect();
+            r.reported = true;
+            progress.done();
+            if !args.json {
+                return Err(why);
+            }
+            let counts = Counts {
+                explored: None,
+                space: space_of(args),
+                reachable: None,
+            };
+            report(args, net, &counts, &r.done)?;
+            return Ok(ExitCode::from(2));
+        }
     };
-    let counts = Counts {
-        explored: explored.0,
-        space: explored.1,
-        reachable,
-    };
-
-    let mut results = Vec::new();
     for (i, query) in queries.iter().enumerate() {
         let text = &query.text;
         progress.say(&format!("query {}/{}: {text}", i + 1, queries.len()));
         let start = Instant::now();
-        if let Some(why) = &query.problem {
-            results.push((text.clone(), Outcome::Error(why.clone()), 0.0));
-            continue;
-        }
-        let outcome = match Question::parse(net, text) {
-            Err(e) => Outcome::Error(format!("bad query: {e}")),
-            Ok(Question::Formula(f)) => match checker.check_formula(text, &f) {
-                Ok(v) => Outcome::Verdict {
-                    holds: v.holds,
-                    trace: v.trace,
-                },
-                Err(e) => Outcome::Error(explain(net, &e)),
-            },
-            Ok(Question::Value(q)) => match checker.check_value(text, &q) {
-                Ok(v) => Outcome::Values(v.values),
-                Err(e) => Outcome::Error(explain(net, &e)),
-            },
+        let outcome = match &query.problem {
+            Some(why) => Outcome::Error(why.clone()),
+            None => check_one(&mut *checker, net, text),
         };
-        results.push((text.clone(), outcome, start.elapsed().as_secs_f64()));
+        let seconds = start.elapsed().as_secs_f64();
+        lock(results).done.push((text.clone(), outcome, seconds));
     }
     progress.done();
-
-    if args.json {
-        print_json(args, net, &counts, &results)?;
-    } else {
-        print_table(args, net, &counts, &results);
-    }
-    let failed = results
+    let mut r = lock(results);
+    r.reported = true;
+    report(args, net, &counts, &r.done)?;
+    let failed = r
+        .done
         .iter()
         .any(|(_, o, _)| matches!(o, Outcome::Verdict { holds: false, .. }));
-    let erred = results
+    let erred = r
+        .done
         .iter()
         .any(|(_, o, _)| matches!(o, Outcome::Error(_)));
     Ok(if erred {
@@ -166,18 +225,119 @@ pub(crate) fn run(args: &CheckArgs) -> Result<ExitCode, String> {
     })
 }
 
+/// One query's outcome.
+fn check_one(checker: &mut dyn Checker, net: &Network, text: &str) -> Outcome {
+    match Question::parse(net, text) {
+        Err(e) => Outcome::Error(format!("bad query: {e}")),
+        Ok(Question::Formula(f)) => match checker.check_formula(text, &f) {
+            Ok(v) => Outcome::Verdict {
+                holds: v.holds,
+                trace: v.trace,
+            },
+            Err(e) => Outcome::Error(explain(net, &e)),
+        },
+        Ok(Question::Value(q)) => match checker.check_value(text, &q) {
+            Ok(v) => Outcome::Values(v.values),
+            Err(e) => Outcome::Error(explain(net, &e)),
+        },
+    }
+}
+
+/// The watchdog's report, when the run is past its deadline and a check has
+/// not stopped: the verdicts so far, the other queries with the timeout as
+/// their error; then the process ends with status 2.
+fn out_of_time(
+    args: &CheckArgs,
+    net: &Network,
+    queries: &[load::Query],
+    results: &Mutex<Results>,
+    d: Deadline,
+) {
+    let mut r = lock(results);
+    if r.reported {
+        return;
+    }
+    r.reported = true;
+    let why = format!(
+        "work limit reached (timeout: {} s) before this query was answered",
+        d.timeout.as_secs_f64()
+    );
+    let answered = r.done.len();
+    r.done.extend(
+        queries[answered.min(queries.len())..]
+            .iter()
+            .map(|q| (q.text.clone(), Outcome::Error(why.clone()), 0.0)),
+    );
+    let outcome = if args.json {
+        let counts = Counts {
+            explored: None,
+            space: space_of(args),
+            reachable: None,
+        };
+        report(args, net, &counts, &r.done)
+    } else {
+        Err(why)
+    };
+    if let Err(message) = outcome {
+        crate::fail(&message);
+    }
+    std::process::exit(2);
+}
+
+/// The space the checks explore, as the options choose it.
+fn space_of(args: &CheckArgs) -> StateSpace {
+    if args.full_space {
+        StateSpace::Full
+    } else {
+        StateSpace::ActiveClocks
+    }
+}
+
+/// The results, whoever held them last (a panic while holding them leaves
+/// them as they were).
+fn lock(results: &Mutex<Results>) -> MutexGuard<'_, Results> {
+    results
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner())
+}
+
+/// Writes the report, as JSON or as a table.
+fn report(
+    args: &CheckArgs,
+    net: &Network,
+    counts: &Counts,
+    results: &[(String, Outcome, f64)],
+) -> Result<(), String> {
+    let text = if args.json {
+        json_text(args, net, counts, results)?
+    } else {
+        table_text(args, net, counts, results)
+    };
+    crate::emit(&text)
+}
+
+/// A number of seconds as a duration; `None` for one too large (or
+/// infinite) to represent, which means no limit.
+fn seconds(s: f64) -> Option<Duration> {
+    Duration::try_from_secs_f64(s.max(0.0)).ok()
+}
+
 fn make_checker<'n>(
     args: &CheckArgs,
     net: &'n Network,
+    deadline: Option<Deadline>,
 ) -> Result<Box<dyn Checker + 'n>, CheckError> {
     let mut options = Options::new()
         .time_divergence(args.time_divergence)
         .active_clocks(!args.full_space);
-    if let Some(s) = args.timeout {
-        // A timeout too large (or infinite) to represent means none.
-        if let Ok(d) = Duration::try_from_secs_f64(s.max(0.0)) {
-            options = options.timeout(d);
-        }
+    if let Some(d) = deadline {
+        options = options.deadline(d);
+    }
+    if let Some(d) = args.query_timeout.and_then(seconds) {
+        options = options.timeout(d);
+    }
+    if let Some(mib) = args.max_memory {
+        options = options.max_memory(mib.saturating_mul(1 << 20));
     }
     if let Some(n) = args.max_states {
         options = options.max_states(n);
@@ -215,61 +375,74 @@ fn explain(net: &Network, e: &CheckError) -> String {
     }
 }
 
-fn print_table(
+fn table_text(
     args: &CheckArgs,
     net: &Network,
     counts: &Counts,
     results: &[(String, Outcome, f64)],
-) {
+) -> String {
+    let mut out = String::new();
     let of = match counts.space {
         StateSpace::ActiveClocks => " (active-clock reduced space)",
         StateSpace::Full => " (full space)",
     };
-    println!(
+    let _ = writeln!(
+        out,
         "{}: {} explored states{of}",
         args.input.model.display(),
-        counts.explored
+        counts
+            .explored
+            .as_ref()
+            .map_or_else(|| "unknown".to_string(), BigUint::to_string)
     );
     if let Some(n) = &counts.reachable {
-        println!("{n} reachable states in the full space");
+        let _ = writeln!(out, "{n} reachable states in the full space");
     }
     if results.is_empty() {
-        println!("no queries: the file has none and none were given with -q");
+        let _ = writeln!(
+            out,
+            "no queries: the file has none and none were given with -q"
+        );
     }
     for (text, outcome, seconds) in results {
         match outcome {
             Outcome::Verdict { holds, trace } => {
                 let word = if *holds { "holds" } else { "FAILS" };
-                println!("  {word:<6} {seconds:>8.3} s  {text}");
+                let _ = writeln!(out, "  {word:<6} {seconds:>8.3} s  {text}");
                 if let (true, Some((kind, trace))) = (args.trace, trace) {
-                    println!("    {}:", kind_name(*kind));
-                    print!("{}", indent(&trace.display(net).to_string()));
+                    let _ = writeln!(out, "    {}:", kind_name(*kind));
+                    out.push_str(&indent(&trace.display(net).to_string()));
                 }
             }
             Outcome::Values(values) => {
                 let shown: Vec<String> = values.iter().map(ExprValue::to_string).collect();
-                println!("  value  {seconds:>8.3} s  {text}  [{}]", shown.join(", "));
+                let _ = writeln!(
+                    out,
+                    "  value  {seconds:>8.3} s  {text}  [{}]",
+                    shown.join(", ")
+                );
                 for v in values.iter().filter(|_| args.trace) {
                     if let Some(trace) = &v.witness {
-                        println!("    witness of {v}:");
-                        print!("{}", indent(&trace.display(net).to_string()));
+                        let _ = writeln!(out, "    witness of {v}:");
+                        out.push_str(&indent(&trace.display(net).to_string()));
                     }
                 }
             }
             Outcome::Error(message) => {
-                println!("  error  {seconds:>8.3} s  {text}");
-                print!("{}", indent(message));
+                let _ = writeln!(out, "  error  {seconds:>8.3} s  {text}");
+                out.push_str(&indent(message));
             }
         }
     }
+    out
 }
 
-fn print_json(
+fn json_text(
     args: &CheckArgs,
     net: &Network,
     counts: &Counts,
     results: &[(String, Outcome, f64)],
-) -> Result<(), String> {
+) -> Result<String, String> {
     let queries = results
         .iter()
         .map(|(text, outcome, seconds)| match outcome {
@@ -306,14 +479,13 @@ fn print_json(
     let report = Report {
         model: args.input.model.display().to_string(),
         engine: args.engine,
-        explored_states: count_value(&counts.explored),
+        explored_states: counts.explored.as_ref().map_or(Value::Null, count_value),
         space: space_name(counts.space),
         reachable_states: counts.reachable.as_ref().map(count_value),
         queries,
     };
     let text = serde_json::to_string(&report).map_err(|e| e.to_string())?;
-    println!("{text}");
-    Ok(())
+    Ok(text + "\n")
 }
 
 fn value_report(args: &CheckArgs, net: &Network, v: &ExprValue) -> ValueReport {

@@ -67,7 +67,7 @@ pub(crate) fn export(args: &ExportArgs) -> Result<ExitCode, String> {
     let text = format::export(target, &model.network, &refs)
         .map_err(|e| format!("{}: {e}", args.input.model.display()))?;
     match &args.output {
-        None => print!("{text}"),
+        None => crate::emit(&text)?,
         Some(out) => {
             std::fs::write(out, text).map_err(|e| format!("cannot write {}: {e}", out.display()))?
         }
@@ -77,7 +77,7 @@ pub(crate) fn export(args: &ExportArgs) -> Result<ExitCode, String> {
 
 pub(crate) fn info(args: &InfoArgs) -> Result<ExitCode, String> {
     let (model, format) = read(&args.input)?;
-    print!("{}", describe(&args.input.model, format, &model));
+    crate::emit(&describe(&args.input.model, format, &model))?;
     Ok(ExitCode::SUCCESS)
 }
 

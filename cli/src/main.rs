@@ -17,6 +17,7 @@ mod load;
 
 use args::{Args, Command};
 use clap::Parser;
+use std::io::Write;
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
@@ -29,8 +30,22 @@ fn main() -> ExitCode {
     match outcome {
         Ok(code) => code,
         Err(message) => {
-            eprintln!("clocksmith: {message}");
+            fail(&message);
             ExitCode::from(2)
         }
     }
+}
+
+/// Writes `text` to stdout, all of it: a closed pipe or a full disk is an
+/// error message, not a panic.
+pub(crate) fn emit(text: &str) -> Result<(), String> {
+    let mut out = std::io::stdout().lock();
+    out.write_all(text.as_bytes())
+        .and_then(|()| out.flush())
+        .map_err(|e| format!("cannot write the output: {e}"))
+}
+
+/// Says on stderr why the command failed (if stderr is still there).
+pub(crate) fn fail(message: &str) {
+    let _ = writeln!(std::io::stderr(), "clocksmith: {message}");
 }

@@ -186,6 +186,10 @@ pub(crate) enum BddError {
     /// system refused the thread or its stack).
     #[error("cannot start a BDD worker thread: {0}")]
     NoWorkerThread(String),
+    /// The check running on this thread reached its deadline, cancel flag
+    /// or memory limit (`crate::check::budget`) before the operation.
+    #[error("stopped: {0}")]
+    Stopped(crate::check::Limit),
 }
 
 /// Owner of the variables `0..num_vars` and of the node table; every

@@ -2,10 +2,22 @@
 //! substitution and restriction.
 //!
 //! Every operation may fail with [`BddError::OutOfNodes`] (after one garbage
-//! collection and retry) and with [`BddError::ForeignHandle`] for an
-//! argument made by another manager.
+//! collection and retry), with [`BddError::ForeignHandle`] for an argument
+//! made by another manager, and, except `not`, with [`BddError::Stopped`]
+//! when the running check has reached a limit.
 
 use super::{Bdd, BddError, BinOp, Manager, Substitution, VarSet};
+
+/// [`BddError::Stopped`] when the check running on this thread has reached
+/// its deadline, cancel flag or memory limit (`crate::check::budget`), so
+/// that encoding, relation building and every fixpoint stop within a few
+/// operations of it.
+fn within_budget() -> Result<(), BddError> {
+    match crate::check::budget::exceeded() {
+        Some(limit) => Err(BddError::Stopped(limit)),
+        None => Ok(()),
+    }
+}
 
 impl Manager {
     /// `¬f`. (Constant time for OxiDD's complemented edges.)
@@ -23,6 +35,7 @@ impl Manager {
     ///
     /// See [the conventions](crate::bdd#errors-and-limits).
     pub(crate) fn and(&self, f: &Bdd, g: &Bdd) -> Result<Bdd, BddError> {
+        within_budget()?;
         self.engine().apply(BinOp::And, f, g)
     }
 
@@ -32,6 +45,7 @@ impl Manager {
     ///
     /// See [the conventions](crate::bdd#errors-and-limits).
     pub(crate) fn or(&self, f: &Bdd, g: &Bdd) -> Result<Bdd, BddError> {
+        within_budget()?;
         self.engine().apply(BinOp::Or, f, g)
     }
 
@@ -41,6 +55,7 @@ impl Manager {
     ///
     /// See [the conventions](crate::bdd#errors-and-limits).
     pub(crate) fn xor(&self, f: &Bdd, g: &Bdd) -> Result<Bdd, BddError> {
+        within_budget()?;
         self.engine().apply(BinOp::Xor, f, g)
     }
 
@@ -50,6 +65,7 @@ impl Manager {
     ///
     /// See [the conventions](crate::bdd#errors-and-limits).
     pub(crate) fn iff(&self, f: &Bdd, g: &Bdd) -> Result<Bdd, BddError> {
+        within_budget()?;
         self.engine().apply(BinOp::Iff, f, g)
     }
 
@@ -59,6 +75,7 @@ impl Manager {
     ///
     /// See [the conventions](crate::bdd#errors-and-limits).
     pub(crate) fn imp(&self, f: &Bdd, g: &Bdd) -> Result<Bdd, BddError> {
+        within_budget()?;
         self.engine().apply(BinOp::Imp, f, g)
     }
 
@@ -68,6 +85,7 @@ impl Manager {
     ///
     /// See [the conventions](crate::bdd#errors-and-limits).
     pub(crate) fn diff(&self, f: &Bdd, g: &Bdd) -> Result<Bdd, BddError> {
+        within_budget()?;
         self.engine().apply(BinOp::Diff, f, g)
     }
 
@@ -77,6 +95,7 @@ impl Manager {
     ///
     /// See [the conventions](crate::bdd#errors-and-limits).
     pub(crate) fn ite(&self, f: &Bdd, g: &Bdd, h: &Bdd) -> Result<Bdd, BddError> {
+        within_budget()?;
         self.engine().ite(f, g, h)
     }
 
@@ -115,6 +134,7 @@ impl Manager {
     ///
     /// See [the conventions](crate::bdd#errors-and-limits).
     pub(crate) fn exists(&self, f: &Bdd, vars: &VarSet) -> Result<Bdd, BddError> {
+        within_budget()?;
         self.engine().exists(f, vars)
     }
 
@@ -141,6 +161,7 @@ impl Manager {
     ///
     /// See [the conventions](crate::bdd#errors-and-limits).
     pub(crate) fn and_exists(&self, f: &Bdd, g: &Bdd, vars: &VarSet) -> Result<Bdd, BddError> {
+        within_budget()?;
         self.engine().and_exists(f, g, vars)
     }
 
@@ -151,6 +172,7 @@ impl Manager {
     ///
     /// See [the conventions](crate::bdd#errors-and-limits).
     pub(crate) fn substitute(&self, f: &Bdd, subst: &Substitution) -> Result<Bdd, BddError> {
+        within_budget()?;
         self.engine().substitute(f, &subst.0)
     }
 

@@ -95,6 +95,7 @@
 //! assert_eq!(unused, ["x > 2", "P.B"]);
 //! ```
 
+pub(crate) mod budget;
 pub(crate) mod space;
 mod synthesis;
 mod vacuity;
@@ -105,9 +106,10 @@ use crate::model::{ModelError, Network, Valuation};
 use crate::semantics::{FaultReport, Trace};
 use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
-use std::time::{Duration, Instant};
+use std::time::Duration;
 use thiserror::Error;
 
+pub use budget::Deadline;
 /// The unbounded unsigned integer that state counts are given in
 /// (`num-bigint`'s).
 pub use num_bigint::BigUint;
@@ -158,9 +160,18 @@ pub struct Options {
 
 /// Bounds on the work of a check: reaching one ends the check with
 /// [`CheckError::Limit`], never with a wrong answer. None by default,
-/// except that the symbolic checker without [`Limits::max_nodes`] bounds
+/// except memory: the symbolic checker without [`Limits::max_nodes`] bounds
 /// its BDDs by a share of the machine's available memory
-/// ([`Limit::Memory`]).
+/// ([`Limit::Memory`]), and without [`Limits::max_memory`] every check
+/// stops when the process holds more than three quarters of the memory
+/// available when the check started (plus what it held then,
+/// [`Limit::ResidentMemory`]).
+///
+/// Time, cancelling and memory are checked wherever work grows: in every
+/// BDD operation (encoding, the transition relation, each fixpoint), in
+/// each step of a function or loop being evaluated, for each value of a
+/// `select`, and between the states of the explicit search; a check stops
+/// within milliseconds of its limit, unless one BDD operation runs long.
 #[derive(Clone, Debug, Default)]
 #[non_exhaustive]
 #[must_use]
@@ -170,9 +181,17 @@ pub struct Limits {
     /// The symbolic checker's limit on BDD nodes; without one, a memory
     /// limit (half the available memory, see [`Limit::Memory`]).
     pub max_nodes: Option<usize>,
-    /// Give up after this long.
+    /// Give up on a check after this long (each check has its own).
     pub timeout: Option<Duration>,
-    /// Give up when this becomes true (checked between fixpoint iterations).
+    /// Give up at this instant, whatever check is running: one deadline
+    /// for a whole run of checks. With [`Limits::timeout`] too, a check
+    /// stops at the earlier of the two.
+    pub deadline: Option<Deadline>,
+    /// Give up when the process's resident memory exceeds this many bytes;
+    /// by default three quarters of the memory available when the check
+    /// starts, plus the process's own then.
+    pub max_memory: Option<u64>,
+    /// Give up when this becomes true.
     pub cancel: Option<Arc<AtomicBool>>,
 }
 
@@ -239,11 +258,15 @@ impl Options {
         self.limits.cancel = Some(flag);
         self
     }
-
-    /// The deadline of a check starting at `start`.
-    pub(crate) fn deadline(&self, start: Instant) -> Option<Instant> {
-        // A timeout too large for the clock means no deadline.
-        self.limits.timeout.and_then(|t| start.checked_add(t))
+    /// Sets [`Limits::deadline`].
+    pub fn deadline(mut self, d: Deadline) -> Self {
+        self.limits.deadline = Some(d);
+        self
+    }
+    /// Sets [`Limits::max_memory`].
+    pub fn max_memory(mut self, bytes: u64) -> Self {
+        self.limits.max_memory = Some(bytes);
+        self
     }
 }
 
@@ -270,6 +293,16 @@ impl Limits {
     /// Sets [`Limits::cancel`].
     pub fn cancel(mut self, flag: Arc<AtomicBool>) -> Self {
         self.cancel = Some(flag);
+        self
+    }
+    /// Sets [`Limits::deadline`].
+    pub fn deadline(mut self, d: Deadline) -> Self {
+        self.deadline = Some(d);
+        self
+    }
+    /// Sets [`Limits::max_memory`].
+    pub fn max_memory(mut self, bytes: u64) -> Self {
+        self.max_memory = Some(bytes);
         self
     }
 }
@@ -482,7 +515,7 @@ impl std::fmt::Display for Verdict {
 }
 
 /// Which work limit ended a check.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Limit {
     /// [`Limits::max_states`].
     States(usize),
@@ -492,8 +525,10 @@ pub enum Limit {
     /// share of the memory available when the checker was made, in bytes
     /// (the nodes of one state space, as many as fit in it).
     Memory(u64),
-    /// [`Limits::timeout`].
+    /// [`Limits::timeout`] or [`Limits::deadline`], with its timeout.
     Timeout(Duration),
+    /// [`Limits::max_memory`] (or its default), in bytes of resident memory.
+    ResidentMemory(u64),
     /// [`Limits::cancel`].
     Cancelled,
 }
@@ -510,6 +545,11 @@ impl std::fmt::Display for Limit {
                 *bytes as f64 / (1u64 << 30) as f64
             ),
             Limit::Timeout(d) => write!(f, "timeout: {} s", d.as_secs_f64()),
+            Limit::ResidentMemory(bytes) => write!(
+                f,
+                "memory limit: {:.1} GiB resident",
+                *bytes as f64 / (1u64 << 30) as f64
+            ),
             Limit::Cancelled => f.write_str("cancelled"),
         }
     }

@@ -83,8 +83,11 @@ impl SpaceKey {
             return Ok(trace);
         }
         let lifted = crate::trace::lift(net, &self.caps, &trace).map_err(lift_error)?;
-        crate::trace::replay(net, &self.caps, &lifted)
-            .map_err(|e| CheckError::Internal(format!("a lifted trace does not replay: {e}")))?;
+        crate::trace::replay(net, &self.caps, &lifted).map_err(|e| {
+            super::budget::stopped_replay(&e).unwrap_or_else(|| {
+                CheckError::Internal(format!("a lifted trace does not replay: {e}"))
+            })
+        })?;
         Ok(lifted)
     }
 

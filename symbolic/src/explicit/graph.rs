@@ -9,62 +9,50 @@
 
 use super::bits::Bits;
 use super::store::{Layout, StateStore};
+use crate::check::budget::stopped;
 use crate::check::{CheckError, Limit, Options};
 use crate::model::Network;
 use crate::semantics::{FaultReport, Semantics, State, Trace, Transition};
-use std::sync::atomic::Ordering;
-use std::time::Instant;
 
 /// "No state".
 pub(crate) const NONE: u32 = u32::MAX;
 
-/// The work limits of one call, checked every few thousand steps.
+/// The work limits of one call, checked every few thousand steps; while it
+/// lives, its budget is also the one function evaluation and `select`
+/// enumeration answer to (`crate::check::budget`).
 #[derive(Debug)]
-pub(crate) struct Budget<'o> {
-    options: &'o Options,
-    deadline: Option<Instant>,
+pub(crate) struct Budget {
+    limits: crate::check::budget::Budget,
+    _entered: crate::check::budget::Entered,
     countdown: u32,
 }
 
-impl<'o> Budget<'o> {
+impl Budget {
     /// The budget of a call starting now.
-    pub(crate) fn new(options: &'o Options) -> Self {
+    pub(crate) fn new(options: &Options) -> Self {
+        let limits = crate::check::budget::Budget::new(options);
         Budget {
-            options,
-            deadline: options.deadline(Instant::now()),
+            _entered: limits.enter(),
+            limits,
             countdown: 0,
         }
     }
 
     /// Counts one unit of work; every 4096 units, ends the call if it ran out
-    /// of time or was cancelled (`progress` says how far it got).
+    /// of time or memory or was cancelled (`progress` says how far it got).
     pub(crate) fn step(&mut self, progress: impl FnOnce() -> String) -> Result<(), CheckError> {
         if self.countdown > 0 {
             self.countdown -= 1;
             return Ok(());
         }
         self.countdown = 4095;
-        let cancelled = self
-            .options
-            .limits
-            .cancel
-            .as_ref()
-            .is_some_and(|c| c.load(Ordering::Relaxed));
-        if cancelled {
-            return Err(CheckError::Limit {
-                limit: Limit::Cancelled,
+        match self.limits.reached() {
+            Some(limit) => Err(CheckError::Limit {
+                limit,
                 progress: progress(),
-            });
+            }),
+            None => Ok(()),
         }
-        if let (Some(d), Some(t)) = (self.deadline, self.options.limits.timeout) {
-            if Instant::now() >= d {
-                return Err(CheckError::Limit {
-                    limit: Limit::Timeout(t),
-                    progress: progress(),
-                });
-            }
-        }
-        Ok(())
     }
 }
 
@@ -102,7 +90,7 @@ impl Graph {
         net: &Network,
         caps: &[i64],
         options: &Options,
-        budget: &mut Budget<'_>,
+        budget: &mut Budget,
     ) -> Result<Graph, CheckError> {
         let sem = Semantics::with_caps(net, caps);
         let layout = Layout::new(net, sem.caps());
@@ -136,6 +124,10 @@ impl Graph {
             let successors = match sem.successors_unchecked(&state) {
                 Ok(s) => s,
                 Err(fault) => {
+                    if let Some(e) = stopped(&fault.kind, &format!("stored {} states", store.len()))
+                    {
+                        return Err(e);
+                    }
                     let ids = tree_path(&parent, i as u32);
                     let trace = materialize(&sem, &layout, &store, &ids, None)?;
                     return Err(CheckError::Fault(Box::new(FaultReport { fault, trace })));

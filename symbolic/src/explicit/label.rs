@@ -33,12 +33,12 @@ use std::collections::HashMap;
 
 /// Labels the states of one graph with formulas; remembers each
 /// subformula's set, so shared subformulas are computed once.
-pub(crate) struct Labeller<'a, 'o> {
+pub(crate) struct Labeller<'a> {
     pub(crate) net: &'a Network,
     pub(crate) g: &'a Graph,
     /// Whether path quantifiers range over time-divergent paths only.
     pub(crate) fair: bool,
-    pub(crate) budget: &'a mut Budget<'o>,
+    pub(crate) budget: &'a mut Budget,
     cache: HashMap<Formula, Bits>,
     fair_states: Option<Bits>,
     /// States labelled so far (a state counted once per operator).
@@ -47,14 +47,9 @@ pub(crate) struct Labeller<'a, 'o> {
     pub(crate) start: u32,
 }
 
-impl<'a, 'o> Labeller<'a, 'o> {
+impl<'a> Labeller<'a> {
     /// A labeller for `g`.
-    pub(crate) fn new(
-        net: &'a Network,
-        g: &'a Graph,
-        fair: bool,
-        budget: &'a mut Budget<'o>,
-    ) -> Self {
+    pub(crate) fn new(net: &'a Network, g: &'a Graph, fair: bool, budget: &'a mut Budget) -> Self {
         Labeller {
             net,
             g,
@@ -165,6 +160,10 @@ impl<'a, 'o> Labeller<'a, 'o> {
                 }
                 Ok(false) => {}
                 Err(kind) => {
+                    if let Some(e) = crate::check::budget::stopped(&kind, "labelling a query atom")
+                    {
+                        return Err(e);
+                    }
                     let ids = self.g.path_from_initial(id as u32);
                     let trace = self.g.trace(self.net, &ids, None)?;
                     let fault = Fault {

@@ -257,7 +257,7 @@ impl ExplicitChecker {
     fn graph(
         &mut self,
         key: &SpaceKey,
-        budget: &mut Budget<'_>,
+        budget: &mut Budget,
     ) -> Result<(&Network, &Graph), CheckError> {
         self.current = key.clone();
         if self.graphs.get(key).is_none() {

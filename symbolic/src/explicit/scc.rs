@@ -23,7 +23,7 @@ pub(crate) fn sccs(
     g: &Graph,
     z: &Bits,
     fair: bool,
-    budget: &mut Budget<'_>,
+    budget: &mut Budget,
 ) -> Result<Sccs, CheckError> {
     let n = g.len();
     let mut index = vec![NONE; n];

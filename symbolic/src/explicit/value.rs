@@ -45,6 +45,11 @@ impl ExplicitChecker {
                     ValueExpr::Int(e) => match ev.eval(e, &s, &[]) {
                         Ok(v) => v,
                         Err(kind) => {
+                            if let Some(e) =
+                                crate::check::budget::stopped(&kind, "evaluating a value query")
+                            {
+                                return Err(e);
+                            }
                             let ids = graph.path_from_initial(id as u32);
                             let trace = graph.trace(net, &ids, None)?;
                             let fault = Fault {

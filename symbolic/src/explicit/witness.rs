@@ -42,7 +42,7 @@ fn missing(what: &str) -> CheckError {
     ))
 }
 
-impl Labeller<'_, '_> {
+impl Labeller<'_> {
     /// The trace showing why `f` holds (`holds`) or fails in the initial
     /// state, where the outermost operator has one.
     pub(crate) fn evidence(

@@ -22,6 +22,10 @@
 //!   ([`LoopBound`](FaultKind::LoopBound)), naming the innermost function
 //!   running it.
 //!
+//! - Each loop iteration and each call first asks the running check's
+//!   budget (`crate::check::budget`): past its deadline or memory limit,
+//!   evaluation ends with [`Stopped`](FaultKind::Stopped), not a model error.
+//!
 //! A *frame* holds an edge's select values and `let` locals, or a
 //! function's parameters and locals, by [`LocalId`](crate::model::LocalId);
 //! a slot beyond the end of the frame reads as 0 (the builder sizes frames,
@@ -33,6 +37,16 @@ use crate::model::{
     MAX_LOOP_ITERATIONS,
 };
 use crate::syntax::ast::{BinOp, UnOp};
+
+/// [`FaultKind::Stopped`] when the check running on this thread has reached
+/// a limit: asked before each loop iteration and each call, so that a long
+/// or exponential computation in one update stops with its check.
+pub(crate) fn within_budget() -> Result<(), FaultKind> {
+    match crate::check::budget::exceeded() {
+        Some(limit) => Err(FaultKind::Stopped(limit)),
+        None => Ok(()),
+    }
+}
 
 impl From<ArithError> for FaultKind {
     fn from(e: ArithError) -> Self {
@@ -240,6 +254,7 @@ impl<'a> Evaluator<'a> {
         store: &mut impl Store,
         mut frame: Vec<i64>,
     ) -> Result<Option<i64>, FaultKind> {
+        within_budget()?;
         let flow = self
             .exec_in(&f.body, store, &mut frame)
             .map_err(|e| match e {
@@ -357,6 +372,7 @@ impl<'a> Evaluator<'a> {
                 body,
             } => {
                 for i in *lo..=*hi {
+                    within_budget()?;
                     set_slot(frame, local.index(), i);
                     if let Flow::Return(v) = self.exec_in(body, store, frame)? {
                         return Ok(Flow::Return(v));
@@ -376,6 +392,7 @@ impl<'a> Evaluator<'a> {
                     done = 1;
                 }
                 while self.holds(cond, store.state(), frame)? {
+                    within_budget()?;
                     if done >= MAX_LOOP_ITERATIONS {
                         return Err(FaultKind::LoopBound {
                             function: None,

@@ -206,6 +206,13 @@ pub enum FaultKind {
         /// The shift amount.
         amount: i64,
     },
+    /// Not a model error: the check evaluating the model reached a work
+    /// limit (its deadline, cancel flag or memory limit) in the middle of
+    /// an evaluation. The checkers report it as
+    /// [`CheckError::Limit`](crate::check::CheckError::Limit), never as a
+    /// model error.
+    #[error("work limit reached ({0})")]
+    Stopped(crate::check::Limit),
     /// A `while` or `do … while` loop about to start one iteration more than
     /// the bound ([`MAX_LOOP_ITERATIONS`](crate::model::MAX_LOOP_ITERATIONS)):
     /// a loop that does not end is a model error.

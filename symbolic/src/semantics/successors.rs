@@ -397,6 +397,9 @@ impl<'n> Semantics<'n> {
                         kind,
                         site: FaultSite::Guard(participant.clone()),
                     };
+                    // Each value of a select is work: a select over 2^31
+                    // values stops with its check.
+                    super::eval::within_budget().map_err(guard_fault)?;
                     if ev.holds(&edge.guard, s, &frame).map_err(guard_fault)? {
                         let sync = match &edge.sync {
                             None => None,
@@ -461,6 +464,11 @@ impl<'n> Semantics<'n> {
                     channel,
                     participants: parts,
                 };
+                // Each combination of a broadcast is work.
+                super::eval::within_budget().map_err(|kind| Fault {
+                    kind,
+                    site: FaultSite::Action(t.clone()),
+                })?;
                 if let Some(next) = self.fire(s, &t)? {
                     out.push((t, next));
                 }

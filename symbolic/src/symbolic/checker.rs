@@ -284,6 +284,10 @@ impl SymbolicChecker {
                 limit: crate::check::Limit::Nodes(limit),
                 progress: "(encoding the transition relation)".into(),
             },
+            Fail::Bdd(crate::bdd::BddError::Stopped(limit)) => CheckError::Limit {
+                limit,
+                progress: "(encoding the transition relation)".into(),
+            },
             Fail::Bdd(e) => CheckError::Internal(format!("BDD operation failed: {e}")),
             Fail::Encode(e) => CheckError::Internal(format!("cannot encode the network: {e}")),
             Fail::Check(e) => e,

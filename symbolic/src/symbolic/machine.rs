@@ -10,7 +10,7 @@ const MEMORY_SHARE: u64 = 2;
 /// Bytes of memory available to new allocations without swapping:
 /// `MemAvailable` of `/proc/meminfo`; `None` where that cannot be read
 /// (other systems than Linux).
-pub(super) fn available_memory() -> Option<u64> {
+pub(crate) fn available_memory() -> Option<u64> {
     let info = std::fs::read_to_string("/proc/meminfo").ok()?;
     mem_available(&info)
 }

@@ -26,7 +26,7 @@ mod checker;
 mod eval;
 mod fixpoint;
 mod goal;
-mod machine;
+pub(crate) mod machine;
 mod options;
 mod reach;
 mod synthesis;

@@ -274,7 +274,12 @@ fn fault_report(
     let trace = backtrack(net, caps, enc, rel, layers, bad)?;
     let sem = Semantics::with_caps(net, caps);
     let fault = match sem.successors(trace.last()) {
-        Err(StepError::Fault(f)) => f,
+        Err(StepError::Fault(f)) => {
+            if let Some(stop) = crate::check::budget::stopped(&f.kind, "finding a model error") {
+                return Err(Fail::Check(stop));
+            }
+            f
+        }
         Ok(_) => {
             return Err(Fail::Check(CheckError::Internal(
                 "the symbolic fault set holds a state in which the semantics does not fault".into(),

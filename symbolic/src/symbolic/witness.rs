@@ -171,6 +171,9 @@ fn connect(
 /// Replays `trace`; a failure is an internal error.
 pub(super) fn replayed(net: &Network, caps: &[i64], trace: &Trace) -> Result<(), Fail> {
     replay(net, caps, trace).map_err(|e| {
+        if let Some(stop) = crate::check::budget::stopped_replay(&e) {
+            return Fail::Check(stop);
+        }
         Fail::Check(CheckError::Internal(format!(
             "a symbolic trace does not replay on the explicit semantics: {e}"
         )))
@@ -195,7 +198,12 @@ fn query_fault(
     replayed(ex.net, ex.caps, &trace)?;
     let ev = crate::semantics::Evaluator::new(ex.net, ex.caps);
     let kind = match ev.holds(e, trace.last(), &[]) {
-        Err(kind) => kind,
+        Err(kind) => {
+            if let Some(stop) = crate::check::budget::stopped(&kind, "finding a query's fault") {
+                return Err(Fail::Check(stop));
+            }
+            kind
+        }
         Ok(_) => {
             return Err(internal(
                 "the symbolic query fault set disagrees with the semantics",

@@ -1,11 +1,11 @@
 //! The work limits and figures of one check, and why a computation stopped.
 
 use crate::bdd::{BddError, Manager};
+use crate::check::budget::{Budget, Entered};
 use crate::check::{CheckError, Direction, Limit, Options};
 use crate::encode::EncodeError;
 use crate::model::Expr;
 use crate::relation::StateSet;
-use std::sync::atomic::Ordering;
 use std::time::Instant;
 
 /// Why a fixpoint computation stopped early.
@@ -42,11 +42,12 @@ impl From<CheckError> for Fail {
     }
 }
 
-/// The work limits and figures of one check.
+/// The work limits and figures of one check. While it lives, its budget is
+/// the one the BDD operations and the evaluator answer to.
 pub(super) struct Work {
     pub start: Instant,
-    deadline: Option<Instant>,
-    options: Options,
+    budget: Budget,
+    _entered: Entered,
     /// Fixpoint iterations so far.
     pub iterations: u64,
     /// Peak live nodes seen at iteration boundaries.
@@ -59,11 +60,11 @@ pub(super) struct Work {
 
 impl Work {
     pub(crate) fn new(options: &Options) -> Work {
-        let start = Instant::now();
+        let budget = Budget::new(options);
         Work {
-            start,
-            deadline: options.deadline(start),
-            options: options.clone(),
+            start: Instant::now(),
+            _entered: budget.enter(),
+            budget,
             iterations: 0,
             peak_nodes: 0,
             doing: "encoding".into(),
@@ -72,27 +73,15 @@ impl Work {
     }
 
     /// Called between fixpoint iterations: counts the iteration, samples
-    /// the node count, and stops on the deadline or the cancel flag.
+    /// the node count, and stops on a limit of the budget.
     pub(crate) fn step(&mut self, m: &Manager, doing: impl FnOnce() -> String) -> Result<(), Fail> {
         self.iterations += 1;
         if let Some(n) = m.live_nodes() {
             self.peak_nodes = self.peak_nodes.max(n as u64);
         }
         m.tidy();
-        let over = self.deadline.is_some_and(|d| Instant::now() >= d);
-        let cancelled = self
-            .options
-            .limits
-            .cancel
-            .as_ref()
-            .is_some_and(|c| c.load(Ordering::Relaxed));
-        if over || cancelled {
+        if let Some(limit) = self.budget.reached() {
             self.doing = doing();
-            let limit = if cancelled {
-                Limit::Cancelled
-            } else {
-                Limit::Timeout(self.options.limits.timeout.unwrap_or_default())
-            };
             return Err(Fail::Check(CheckError::Limit {
                 limit,
                 progress: self.progress(m),
@@ -123,6 +112,10 @@ impl Work {
             Fail::Check(e) => e,
             Fail::Bdd(BddError::OutOfNodes { limit }) => CheckError::Limit {
                 limit: Limit::Nodes(limit),
+                progress: self.progress(m),
+            },
+            Fail::Bdd(BddError::Stopped(limit)) => CheckError::Limit {
+                limit,
                 progress: self.progress(m),
             },
             Fail::Bdd(e) => CheckError::Internal(format!("BDD operation failed: {e}")),
