@@ -119,7 +119,7 @@ mod assert;
 pub mod models;
 
 #[doc(hidden)]
-pub use assert::__assert_ctl;
+pub use assert::{__assert_ctl, __assert_ctl_options, __assert_ctl_with};
 
 /// The names a model and a check need.
 pub mod prelude {

@@ -3,22 +3,21 @@
 use crate::args::{CheckArgs, Engine};
 use crate::load;
 use clocksmith::check::{
-    BigUint, CheckError, Checker, ExprValue, Options, StateSpace, TraceKind, ValueBound,
+    BigUint, CheckError, Checker, ExprValue, Options, StateSpace, TraceKind, Verdict,
 };
 use clocksmith::ctl::Question;
 use clocksmith::explicit::ExplicitChecker;
 use clocksmith::model::Network;
-use clocksmith::semantics::{State, Trace};
 use clocksmith::symbolic::{SymbolicChecker, SymbolicOptions};
 use indicatif::{ProgressBar, ProgressStyle};
 use serde::Serialize;
-use serde_json::{Map, Value};
+use serde_json::Value;
 use std::process::ExitCode;
 use std::time::{Duration, Instant};
 
 /// The JSON object printed with `--json`.
 #[derive(Serialize)]
-struct Report {
+struct Report<'a> {
     model: String,
     engine: Engine,
     /// The states of the space the checks explore (a number, or a decimal
@@ -26,55 +25,29 @@ struct Report {
     explored_states: Value,
     /// Which space `explored_states` counts: `active-clocks` (the reduced
     /// space, the default), or `full` with `--full-space`.
-    space: &'static str,
+    space: StateSpace,
     /// With `--count`: the reachable states of the full space.
     #[serde(skip_serializing_if = "Option::is_none")]
     reachable_states: Option<Value>,
-    queries: Vec<QueryReport>,
+    queries: Vec<QueryReport<'a>>,
 }
 
+/// One query's entry: the verdict as the library serialises it
+/// ([`Verdict`], feature `serde`: `query`, `holds`, `reachable_states`,
+/// `space`, `stats`, with `--trace` its `trace`, for a value query its
+/// `values`), with the time the command measured; or, for a query that
+/// could not be checked, `holds: null` and the `error`.
 #[derive(Serialize)]
-struct QueryReport {
-    query: String,
-    /// `null` when the query could not be checked (see `error`).
-    holds: Option<bool>,
+struct QueryReport<'a> {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    query: Option<&'a str>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    holds: Option<Option<bool>>,
     seconds: f64,
     #[serde(skip_serializing_if = "Option::is_none")]
-    error: Option<String>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    trace: Option<TraceReport>,
-    /// A value query's values, one per expression.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    value: Option<Vec<ValueReport>>,
-}
-
-/// One expression's value: `value` is `null` when no reachable state
-/// satisfies the condition; `exact` is false for a clock at its cap, whose
-/// values there are only known to be at least `value`.
-#[derive(Serialize)]
-struct ValueReport {
-    expr: String,
-    value: Option<i64>,
-    exact: bool,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    trace: Option<TraceReport>,
-}
-
-#[derive(Serialize)]
-struct TraceReport {
-    /// `witness` or `counterexample`.
-    kind: &'static str,
-    /// Index into `states` of the state a lasso returns to.
-    loop_start: Option<usize>,
-    /// The initial state first; each later state with the transition into it.
-    states: Vec<StepReport>,
-}
-
-#[derive(Serialize)]
-struct StepReport {
-    #[serde(skip_serializing_if = "Option::is_none")]
-    transition: Option<String>,
-    state: Map<String, Value>,
+    error: Option<&'a str>,
+    #[serde(flatten, skip_serializing_if = "Option::is_none")]
+    verdict: Option<&'a Verdict>,
 }
 
 /// The state counts of a run.
@@ -87,14 +60,10 @@ struct Counts {
     reachable: Option<BigUint>,
 }
 
-/// What checking one query gave.
+/// What checking one query gave: a verdict (of a formula, or a value
+/// query's values), or why there is none.
 enum Outcome {
-    Verdict {
-        holds: bool,
-        trace: Option<(TraceKind, Trace)>,
-    },
-    /// A value query's answer.
-    Values(Vec<ExprValue>),
+    Verdict(Box<Verdict>),
     Error(String),
 }
 
@@ -102,14 +71,18 @@ pub(crate) fn run(args: &CheckArgs) -> Result<ExitCode, String> {
     let (model, _) = load::read(&args.input)?;
     let net = &model.network;
     let queries = load::queries(&args.queries, &model);
+    // Every query is parsed and resolved before any state space is built:
+    // a misspelled `-q` costs nothing. The file's queries that do not parse
+    // are reported with the others.
+    let questions = parse_all(net, &queries)?;
     let progress = Progress::new();
 
-    let mut checker = make_checker(args, net).map_err(|e| explain(net, &e))?;
+    let mut checker = make_checker(args, net).map_err(|e| e.to_string())?;
     progress.say("explored states");
-    let explored = checker.explored_states().map_err(|e| explain(net, &e))?;
+    let explored = checker.explored_states().map_err(|e| e.to_string())?;
     let reachable = if args.count {
         progress.say("reachable states of the full space");
-        Some(checker.reachable_states().map_err(|e| explain(net, &e))?)
+        Some(checker.reachable_states().map_err(|e| e.to_string())?)
     } else {
         None
     };
@@ -120,40 +93,35 @@ pub(crate) fn run(args: &CheckArgs) -> Result<ExitCode, String> {
     };
 
     let mut results = Vec::new();
-    for (i, query) in queries.iter().enumerate() {
+    for (i, (query, question)) in queries.iter().zip(&questions).enumerate() {
         let text = &query.text;
         progress.say(&format!("query {}/{}: {text}", i + 1, queries.len()));
         let start = Instant::now();
-        if let Some(why) = &query.problem {
-            results.push((text.clone(), Outcome::Error(why.clone()), 0.0));
-            continue;
-        }
-        let outcome = match Question::parse(net, text) {
-            Err(e) => Outcome::Error(format!("bad query: {e}")),
-            Ok(Question::Formula(f)) => match checker.check_formula(text, &f) {
-                Ok(v) => Outcome::Verdict {
-                    holds: v.holds,
-                    trace: v.trace,
-                },
-                Err(e) => Outcome::Error(explain(net, &e)),
-            },
-            Ok(Question::Value(q)) => match checker.check_value(text, &q) {
-                Ok(v) => Outcome::Values(v.values),
-                Err(e) => Outcome::Error(explain(net, &e)),
-            },
+        let answer = match question {
+            Err(why) => {
+                results.push((text.clone(), Outcome::Error(why.clone()), 0.0));
+                continue;
+            }
+            Ok(Question::Formula(f)) => checker.check_formula(text, f),
+            Ok(Question::Value(q)) => checker.check_value(text, q),
+        };
+        let outcome = match answer {
+            Ok(v) => Outcome::Verdict(Box::new(without_traces(v, args.trace))),
+            Err(e) => Outcome::Error(e.to_string()),
         };
         results.push((text.clone(), outcome, start.elapsed().as_secs_f64()));
     }
     progress.done();
 
     if args.json {
-        print_json(args, net, &counts, &results)?;
+        print_json(args, &counts, &results)?;
     } else {
-        print_table(args, net, &counts, &results);
+        print_table(args, &counts, &results);
     }
-    let failed = results
-        .iter()
-        .any(|(_, o, _)| matches!(o, Outcome::Verdict { holds: false, .. }));
+    let failed = results.iter().any(|(_, o, _)| match o {
+        Outcome::Verdict(v) => !v.is_value() && !v.holds,
+        Outcome::Error(_) => false,
+    });
     let erred = results
         .iter()
         .any(|(_, o, _)| matches!(o, Outcome::Error(_)));
@@ -204,23 +172,38 @@ fn make_checker<'n>(
     })
 }
 
-/// A check error as a message; a model error shows the run that reaches it.
-fn explain(net: &Network, e: &CheckError) -> String {
-    match e {
-        CheckError::Fault(report) => format!(
-            "model error: {report}\n{}",
-            indent(&report.trace.display(net).to_string())
-        ),
-        e => e.to_string(),
-    }
+/// Each query parsed and resolved, or why it cannot be checked; an error
+/// for a query of the command line that does not parse.
+fn parse_all(
+    net: &Network,
+    queries: &[load::Query],
+) -> Result<Vec<Result<Question, String>>, String> {
+    queries
+        .iter()
+        .map(|q| match &q.problem {
+            Some(why) => Ok(Err(why.clone())),
+            None => match Question::parse(net, &q.text) {
+                Ok(question) => Ok(Ok(question)),
+                Err(e) if q.given => Err(format!("bad query `{}`: {e}", q.text)),
+                Err(e) => Ok(Err(format!("bad query: {e}"))),
+            },
+        })
+        .collect()
 }
 
-fn print_table(
-    args: &CheckArgs,
-    net: &Network,
-    counts: &Counts,
-    results: &[(String, Outcome, f64)],
-) {
+/// `v` without its traces unless they are to be shown: the JSON of a
+/// verdict carries the traces it holds.
+fn without_traces(mut v: Verdict, keep: bool) -> Verdict {
+    if !keep {
+        v.trace = None;
+        for value in &mut v.values {
+            value.witness = None;
+        }
+    }
+    v
+}
+
+fn print_table(args: &CheckArgs, counts: &Counts, results: &[(String, Outcome, f64)]) {
     let of = match counts.space {
         StateSpace::ActiveClocks => " (active-clock reduced space)",
         StateSpace::Full => " (full space)",
@@ -237,28 +220,36 @@ fn print_table(
         println!("no queries: the file has none and none were given with -q");
     }
     for (text, outcome, seconds) in results {
-        match outcome {
-            Outcome::Verdict { holds, trace } => {
-                let word = if *holds { "holds" } else { "FAILS" };
-                println!("  {word:<6} {seconds:>8.3} s  {text}");
-                if let (true, Some((kind, trace))) = (args.trace, trace) {
-                    println!("    {}:", kind_name(*kind));
-                    print!("{}", indent(&trace.display(net).to_string()));
-                }
-            }
-            Outcome::Values(values) => {
-                let shown: Vec<String> = values.iter().map(ExprValue::to_string).collect();
-                println!("  value  {seconds:>8.3} s  {text}  [{}]", shown.join(", "));
-                for v in values.iter().filter(|_| args.trace) {
-                    if let Some(trace) = &v.witness {
-                        println!("    witness of {v}:");
-                        print!("{}", indent(&trace.display(net).to_string()));
-                    }
-                }
-            }
+        let v = match outcome {
+            Outcome::Verdict(v) => v,
             Outcome::Error(message) => {
                 println!("  error  {seconds:>8.3} s  {text}");
                 print!("{}", indent(message));
+                continue;
+            }
+        };
+        // An answer read off sets kept from earlier queries took no time
+        // of its own worth showing.
+        let time = if v.stats.cached {
+            format!("{:>10}", "cached")
+        } else {
+            format!("{seconds:>8.3} s")
+        };
+        if v.is_value() {
+            let shown: Vec<String> = v.values.iter().map(ExprValue::to_string).collect();
+            println!("  value  {time}  {text}  [{}]", shown.join(", "));
+            for value in &v.values {
+                if let Some(table) = value.witness_table().filter(|_| value.witness.is_some()) {
+                    println!("    witness of {value}:");
+                    print!("{}", indent(table));
+                }
+            }
+        } else {
+            let word = if v.holds { "holds" } else { "FAILS" };
+            println!("  {word:<6} {time}  {text}");
+            if let (Some((kind, _)), Some(table)) = (&v.trace, v.trace_table()) {
+                println!("    {}:", kind_name(*kind));
+                print!("{}", indent(table));
             }
         }
     }
@@ -266,40 +257,25 @@ fn print_table(
 
 fn print_json(
     args: &CheckArgs,
-    net: &Network,
     counts: &Counts,
     results: &[(String, Outcome, f64)],
 ) -> Result<(), String> {
     let queries = results
         .iter()
         .map(|(text, outcome, seconds)| match outcome {
-            Outcome::Verdict { holds, trace } => QueryReport {
-                query: text.clone(),
-                holds: Some(*holds),
-                seconds: *seconds,
-                error: None,
-                trace: trace
-                    .as_ref()
-                    .filter(|_| args.trace)
-                    .map(|(kind, t)| trace_report(net, *kind, t)),
-                value: None,
-            },
-            Outcome::Values(values) => QueryReport {
-                query: text.clone(),
-                // Whether some reachable state satisfies the condition.
-                holds: Some(values.iter().any(|v| v.bound.is_some())),
-                seconds: *seconds,
-                error: None,
-                trace: None,
-                value: Some(values.iter().map(|v| value_report(args, net, v)).collect()),
-            },
-            Outcome::Error(message) => QueryReport {
-                query: text.clone(),
+            Outcome::Verdict(v) => QueryReport {
+                query: None,
                 holds: None,
                 seconds: *seconds,
-                error: Some(message.clone()),
-                trace: None,
-                value: None,
+                error: None,
+                verdict: Some(v),
+            },
+            Outcome::Error(message) => QueryReport {
+                query: Some(text),
+                holds: Some(None),
+                seconds: *seconds,
+                error: Some(message),
+                verdict: None,
             },
         })
         .collect();
@@ -307,7 +283,7 @@ fn print_json(
         model: args.input.model.display().to_string(),
         engine: args.engine,
         explored_states: count_value(&counts.explored),
-        space: space_name(counts.space),
+        space: counts.space,
         reachable_states: counts.reachable.as_ref().map(count_value),
         queries,
     };
@@ -316,74 +292,12 @@ fn print_json(
     Ok(())
 }
 
-fn value_report(args: &CheckArgs, net: &Network, v: &ExprValue) -> ValueReport {
-    let (value, exact) = match v.bound {
-        Some(ValueBound::Exact(n)) => (Some(n), true),
-        Some(ValueBound::AtLeast(n)) => (Some(n), false),
-        None => (None, true),
-    };
-    ValueReport {
-        expr: v.expr.clone(),
-        value,
-        exact,
-        trace: v
-            .witness
-            .as_ref()
-            .filter(|_| args.trace)
-            .map(|t| trace_report(net, TraceKind::Witness, t)),
-    }
-}
-
 /// A count as a JSON number, or a decimal string beyond 64 bits.
 fn count_value(n: &BigUint) -> Value {
     match u64::try_from(n) {
         Ok(n) => Value::from(n),
         Err(_) => Value::from(n.to_string()),
     }
-}
-
-/// The state space a count is of, as the JSON names it.
-fn space_name(space: StateSpace) -> &'static str {
-    match space {
-        StateSpace::ActiveClocks => "active-clocks",
-        StateSpace::Full => "full",
-    }
-}
-
-fn trace_report(net: &Network, kind: TraceKind, trace: &Trace) -> TraceReport {
-    let mut states = vec![StepReport {
-        transition: None,
-        state: state_map(net, &trace.initial),
-    }];
-    states.extend(trace.steps.iter().map(|(t, s)| StepReport {
-        transition: Some(t.display(net).to_string()),
-        state: state_map(net, s),
-    }));
-    TraceReport {
-        kind: kind_name(kind),
-        loop_start: trace.loop_start,
-        states,
-    }
-}
-
-/// A state as `{"P1": "req", "id": 1, "P1.x": 0, ...}`: each process's
-/// location by its name, then variables (booleans as booleans) and clocks.
-fn state_map(net: &Network, s: &State) -> Map<String, Value> {
-    let mut m = Map::new();
-    for (p, l) in net.processes().iter().zip(&s.locations) {
-        m.insert(p.name.clone(), Value::from(p.location(*l).name.clone()));
-    }
-    for (v, x) in net.vars().iter().zip(&s.vars) {
-        let value = match v.ty {
-            clocksmith::model::Type::Bool => Value::from(*x != 0),
-            clocksmith::model::Type::Int => Value::from(*x),
-        };
-        m.insert(v.name.clone(), value);
-    }
-    for (c, x) in net.clocks().iter().zip(&s.clocks) {
-        m.insert(c.name.clone(), Value::from(*x));
-    }
-    m
 }
 
 fn kind_name(kind: TraceKind) -> &'static str {

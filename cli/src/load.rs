@@ -28,6 +28,8 @@ pub(crate) fn read(input: &Input) -> Result<(Model, Format), String> {
 pub(crate) struct Query {
     pub(crate) text: String,
     pub(crate) problem: Option<String>,
+    /// Given on the command line (not read from the file).
+    pub(crate) given: bool,
 }
 
 /// The queries to work on: those of the command line, else the file's
@@ -40,6 +42,7 @@ pub(crate) fn queries(given: &[String], model: &Model) -> Vec<Query> {
             .map(|q| Query {
                 text: q.text.clone(),
                 problem: q.problem.clone(),
+                given: false,
             })
             .collect()
     } else {
@@ -48,6 +51,7 @@ pub(crate) fn queries(given: &[String], model: &Model) -> Vec<Query> {
             .map(|q| Query {
                 text: q.clone(),
                 problem: None,
+                given: true,
             })
             .collect()
     }

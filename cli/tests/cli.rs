@@ -109,6 +109,40 @@ fn a_failing_query_exits_1_with_a_counterexample_on_both_engines() {
             "the counterexample ends with two processes in cs: {last}"
         );
         assert!(states[1]["transition"].is_string());
+        // The rows: the initial state, then actions, synchronisations and
+        // delays (consecutive ticks folded into one), numbered by the state
+        // they lead to.
+        assert_eq!(states[0]["kind"], "initial");
+        assert_eq!(states[0]["step"], 0);
+        let mut previous = ("initial", 0);
+        for row in &states[1..] {
+            let kind = row["kind"].as_str().unwrap();
+            let step = row["step"].as_u64().unwrap();
+            match kind {
+                "delay" => {
+                    let k = row["delay"].as_u64().unwrap();
+                    assert!(k >= 1, "{row}");
+                    assert_eq!(step, previous.1 + k, "{row}");
+                    assert_ne!(previous.0, "delay", "ticks are folded: {row}");
+                    assert_eq!(row["transition"], format!("delay {k}"));
+                }
+                "action" | "sync" => {
+                    assert_eq!(step, previous.1 + 1, "{row}");
+                    let moves = row["moves"].as_array().unwrap();
+                    assert_eq!(moves.len(), if kind == "sync" { 2 } else { 1 }, "{row}");
+                    for m in moves {
+                        assert!(m["process"].is_string() && m["edge"].is_u64(), "{m}");
+                        assert!(m["source"].is_string() && m["target"].is_string(), "{m}");
+                    }
+                }
+                other => panic!("unexpected row kind {other}: {row}"),
+            }
+            previous = (kind, step);
+        }
+        assert!(states.iter().any(|r| r["kind"] == "delay"), "{trace}");
+        // The figures of the check, as the library serialises them.
+        assert!(mutex["stats"]["iterations"].is_u64(), "{mutex}");
+        assert_eq!(mutex["stats"]["cached"], false);
     }
 }
 
@@ -313,6 +347,8 @@ fn errors_in_the_input_exit_2_and_name_the_line() {
     let out = clocksmith(&["check", missing.to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(2));
 
+    // A query of the command line that does not parse is an input error
+    // too, reported before any state space is built.
     let path = model("fischer.xml");
     let out = clocksmith(&[
         "check",
@@ -322,12 +358,42 @@ fn errors_in_the_input_exit_2_and_name_the_line() {
         "--json",
     ]);
     assert_eq!(out.status.code(), Some(2));
-    let report = json(&out);
-    assert!(report["queries"][0]["holds"].is_null());
-    assert!(report["queries"][0]["error"]
-        .as_str()
-        .unwrap()
-        .contains("nowhere"));
+    assert!(out.stdout.is_empty());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("bad query `E<> P(1).nowhere`") && err.contains("nowhere"),
+        "{err}"
+    );
+}
+
+/// Every query is parsed and resolved before any state space is built: with
+/// a work limit that stops the first exploration (the symbolic engine's
+/// encoding, the explicit engine's graph) at once, a misspelled query among
+/// good ones is what is reported, not the limit.
+#[test]
+fn queries_are_parsed_before_any_state_space_is_built() {
+    let path = model("fischer_weak.xml");
+    let path = path.to_str().unwrap();
+    for limit in [
+        ["--engine", "symbolic", "--max-nodes", "1"],
+        ["--engine", "explicit", "--max-states", "1"],
+    ] {
+        // With good queries only, the limit ends the run: it explores first.
+        let mut args = vec!["check", path, "-q", "E<> P(1).cs"];
+        args.extend(limit);
+        let out = clocksmith(&args);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{limit:?}");
+        assert!(err.contains("limit"), "{limit:?}: {err}");
+        // A bad query among them is reported instead, before exploring.
+        let mut args = vec!["check", path, "-q", "E<> P(1).cs", "-q", "E<> P(9).cs"];
+        args.extend(limit);
+        let out = clocksmith(&args);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{limit:?}");
+        assert!(err.contains("bad query `E<> P(9).cs`"), "{limit:?}: {err}");
+        assert!(!err.contains("limit"), "{limit:?}: {err}");
+    }
 }
 
 #[test]
@@ -449,7 +515,7 @@ fn value_queries_give_values() {
         );
         let report = json(&out);
         let queries = report["queries"].as_array().unwrap();
-        let values: Vec<&Value> = queries.iter().map(|q| &q["value"]).collect();
+        let values: Vec<&Value> = queries.iter().map(|q| &q["values"]).collect();
         let one = |expr: &str, value: Value, exact: bool| serde_json::json!({"expr": expr, "value": value, "exact": exact});
         let expected = [
             Value::from(vec![one("n", 8.into(), true)]),
@@ -484,7 +550,7 @@ fn value_queries_give_values() {
         "--trace",
     ]);
     let report = json(&out);
-    let value = &report["queries"][0]["value"][0];
+    let value = &report["queries"][0]["values"][0];
     assert_eq!(value["value"], 5);
     let states = value["trace"]["states"].as_array().unwrap();
     assert_eq!(states.last().unwrap()["state"]["n"], 5);

@@ -52,3 +52,12 @@ pub mod syntax;
 #[cfg(feature = "testing")]
 pub mod testing;
 pub mod trace;
+
+/// Whether this crate was compiled with optimisations (`opt-level` above
+/// 0). Unoptimised, the engine is more than ten times slower: a debug
+/// `cargo test` of a crate that depends on it can set
+/// `[profile.dev.package.clocksmith-symbolic] opt-level = 3` in its own
+/// `Cargo.toml` to build only the engine optimised.
+pub fn optimised_build() -> bool {
+    !matches!(env!("CLOCKSMITH_ENGINE_OPT_LEVEL"), "" | "0")
+}

@@ -103,6 +103,7 @@ mod value;
 use crate::ctl::{Formula, QueryError, Question, ValueQuery};
 use crate::model::{ModelError, Network, Valuation};
 use crate::semantics::{FaultReport, Trace};
+use crate::trace::TraceView;
 use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
@@ -276,6 +277,8 @@ impl Limits {
 
 /// What a trace attached to a verdict shows.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "lowercase"))]
 pub enum TraceKind {
     /// A run showing that the query holds (`E<>`, `EX`, `E[ U ]`, `E[]`).
     Witness,
@@ -285,6 +288,7 @@ pub enum TraceKind {
 
 /// Figures about one check.
 #[derive(Clone, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[non_exhaustive]
 pub struct Stats {
     /// Wall-clock seconds.
@@ -297,11 +301,18 @@ pub struct Stats {
     /// [`Options::goal_directed`]) found the answer; `None` when the
     /// answer came from the whole reachable set.
     pub direction: Option<Direction>,
+    /// The answer needed no new fixpoint iteration: it was read off sets
+    /// the checker kept from earlier questions (the reachable set,
+    /// satisfaction sets of shared subformulas), so `iterations` and
+    /// `seconds` say nothing about what the question costs on its own.
+    pub cached: bool,
 }
 
 /// The side of a goal-directed search that found its answer: forward
 /// layers from the initial state, or a backward fixpoint from the target.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "lowercase"))]
 #[non_exhaustive]
 pub enum Direction {
     /// Forward layers from the initial state.
@@ -332,8 +343,11 @@ impl Stats {
     }
 }
 
-/// The state space a checker counts.
+/// The state space a checker counts; serialised as `"full"` or
+/// `"active-clocks"`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum StateSpace {
     /// Every state of the discrete-time semantics.
     #[default]
@@ -376,6 +390,8 @@ pub struct Verdict {
     pub values: Vec<ExprValue>,
     /// The trace as a table, rendered with the network's names.
     trace_table: Option<String>,
+    /// The trace with the network's names.
+    trace_view: Option<TraceView>,
 }
 
 impl Verdict {
@@ -389,6 +405,7 @@ impl Verdict {
         stats: Stats,
     ) -> Verdict {
         let trace_table = trace.as_ref().map(|(_, t)| t.display(net).to_string());
+        let trace_view = trace.as_ref().map(|(_, t)| t.view(net));
         Verdict {
             query: query.to_string(),
             holds,
@@ -398,6 +415,7 @@ impl Verdict {
             stats,
             values: Vec::new(),
             trace_table,
+            trace_view,
         }
     }
 
@@ -430,6 +448,60 @@ impl Verdict {
     pub fn trace_table(&self) -> Option<&str> {
         self.trace_table.as_deref()
     }
+
+    /// The trace with the network's names, ticks folded into delays, if
+    /// there is one.
+    pub fn trace_view(&self) -> Option<&TraceView> {
+        self.trace_view.as_ref()
+    }
+}
+
+/// A trace with its kind, as JSON shows it: `{"kind": "counterexample",
+/// "loop_start": null, "states": [...]}` (see [`TraceView`]).
+#[cfg(feature = "serde")]
+#[derive(serde::Serialize)]
+pub(crate) struct ShownTraceRef<'a> {
+    pub(crate) kind: TraceKind,
+    #[serde(flatten)]
+    pub(crate) view: &'a TraceView,
+}
+
+/// A state count as a JSON number, or a decimal string beyond 64 bits.
+#[cfg(feature = "serde")]
+pub(crate) struct CountRef<'a>(pub(crate) &'a BigUint);
+
+#[cfg(feature = "serde")]
+impl serde::Serialize for CountRef<'_> {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        match u64::try_from(self.0) {
+            Ok(n) => s.serialize_u64(n),
+            Err(_) => s.serialize_str(&self.0.to_string()),
+        }
+    }
+}
+
+/// `{"query", "holds", "reachable_states", "space", "stats", "trace",
+/// "values"}`: the count a number (a decimal string beyond 64 bits), the
+/// trace with names while [`Verdict::trace`] holds one, `values` only for a
+/// value query.
+#[cfg(feature = "serde")]
+impl serde::Serialize for Verdict {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let mut map = s.serialize_map(None)?;
+        map.serialize_entry("query", &self.query)?;
+        map.serialize_entry("holds", &self.holds)?;
+        map.serialize_entry("reachable_states", &CountRef(&self.reachable_states))?;
+        map.serialize_entry("space", &self.space)?;
+        map.serialize_entry("stats", &self.stats)?;
+        if let (Some((kind, _)), Some(view)) = (&self.trace, &self.trace_view) {
+            map.serialize_entry("trace", &ShownTraceRef { kind: *kind, view })?;
+        }
+        if self.is_value() {
+            map.serialize_entry("values", &self.values)?;
+        }
+        map.end()
+    }
 }
 
 /// The verdict in a line (a value query's values), the figures in
@@ -453,15 +525,22 @@ impl std::fmt::Display for Verdict {
         }
         write!(
             f,
-            "  {} reachable states{}, {:.3} s, {} iterations",
+            "  {} reachable states{}, ",
             self.reachable_states,
             match self.space {
                 StateSpace::Full => "",
                 StateSpace::ActiveClocks => " (active-clock reduced space)",
             },
-            self.stats.seconds,
-            self.stats.iterations
         )?;
+        if self.stats.cached {
+            f.write_str("answered from sets kept from earlier questions")?;
+        } else {
+            write!(
+                f,
+                "{:.3} s, {} iterations",
+                self.stats.seconds, self.stats.iterations
+            )?;
+        }
         if self.stats.peak_nodes > 0 {
             write!(f, ", peak {} BDD nodes", self.stats.peak_nodes)?;
         }
@@ -523,7 +602,7 @@ pub enum CheckError {
     #[error("bad query: {0}")]
     Query(#[from] QueryError),
     /// The model commits an error on some reachable transition.
-    #[error("model error: {}", .0.fault.kind)]
+    #[error("model error: {0}")]
     Fault(Box<FaultReport>),
     /// A work limit was reached.
     #[error("work limit reached ({limit}) {progress}")]

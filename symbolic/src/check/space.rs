@@ -7,7 +7,7 @@
 use crate::check::{CheckError, Options};
 use crate::ctl::{Formula, ValueQuery};
 use crate::model::{ClockId, Network};
-use crate::semantics::{Semantics, Trace};
+use crate::semantics::{FaultReport, Semantics, Trace};
 use std::collections::BTreeSet;
 
 /// Everything a state space (the explicit graph, or the symbolic encoding
@@ -95,11 +95,12 @@ impl SpaceKey {
         r: Result<T, CheckError>,
     ) -> Result<T, CheckError> {
         match r {
-            Err(CheckError::Fault(mut report)) if self.reduction.is_some() => {
+            Err(CheckError::Fault(report)) if self.reduction.is_some() => {
                 let lifted =
                     crate::trace::lift(net, &self.caps, &report.trace).map_err(lift_error)?;
-                report.trace = lifted;
-                Err(CheckError::Fault(report))
+                // Shown again: the run is now the full space's.
+                let report = FaultReport::new(net, report.fault, lifted);
+                Err(CheckError::Fault(Box::new(report)))
             }
             r => r,
         }

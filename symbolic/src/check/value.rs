@@ -4,10 +4,12 @@
 use crate::ctl::ValueExpr;
 use crate::model::Network;
 use crate::semantics::Trace;
+use crate::trace::TraceView;
 use std::fmt;
 
 /// The extremum of one expression, as far as the state space tells it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub enum ValueBound {
     /// The exact value.
     Exact(i64),
@@ -54,6 +56,8 @@ pub struct ExprValue {
     pub witness: Option<Trace>,
     /// The witness as a table, rendered with the network's names.
     witness_table: Option<String>,
+    /// The witness with the network's names.
+    witness_view: Option<TraceView>,
 }
 
 impl ExprValue {
@@ -65,17 +69,53 @@ impl ExprValue {
         witness: Option<Trace>,
     ) -> ExprValue {
         let witness_table = witness.as_ref().map(|t| t.display(net).to_string());
+        let witness_view = witness.as_ref().map(|t| t.view(net));
         ExprValue {
             expr: expr.into(),
             bound,
             witness,
             witness_table,
+            witness_view,
         }
     }
 
     /// The witness rendered as a table with the network's names.
     pub fn witness_table(&self) -> Option<&str> {
         self.witness_table.as_deref()
+    }
+
+    /// The witness with the network's names, ticks folded into delays.
+    pub fn witness_view(&self) -> Option<&TraceView> {
+        self.witness_view.as_ref()
+    }
+}
+
+/// `{"expr": "n", "value": 5, "exact": true, "trace": {...}}`: `value` is
+/// `null` without a state satisfying the condition, `exact` false for a
+/// clock at its cap (only known to be at least `value`), and `trace` the
+/// witness (while [`ExprValue::witness`] holds it) as
+/// [`ShownTrace`](super::ShownTrace) shows it.
+#[cfg(feature = "serde")]
+impl serde::Serialize for ExprValue {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let (value, exact) = match self.bound {
+            Some(ValueBound::Exact(n)) => (Some(n), true),
+            Some(ValueBound::AtLeast(n)) => (Some(n), false),
+            None => (None, true),
+        };
+        let mut map = s.serialize_map(None)?;
+        map.serialize_entry("expr", &self.expr)?;
+        map.serialize_entry("value", &value)?;
+        map.serialize_entry("exact", &exact)?;
+        if let (Some(_), Some(view)) = (&self.witness, &self.witness_view) {
+            let shown = super::ShownTraceRef {
+                kind: super::TraceKind::Witness,
+                view,
+            };
+            map.serialize_entry("trace", &shown)?;
+        }
+        map.end()
     }
 }
 

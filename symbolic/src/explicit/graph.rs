@@ -138,7 +138,11 @@ impl Graph {
                 Err(fault) => {
                     let ids = tree_path(&parent, i as u32);
                     let trace = materialize(&sem, &layout, &store, &ids, None)?;
-                    return Err(CheckError::Fault(Box::new(FaultReport { fault, trace })));
+                    return Err(CheckError::Fault(Box::new(FaultReport::new(
+                        sem.network(),
+                        fault,
+                        trace,
+                    ))));
                 }
             };
             targets.clear();

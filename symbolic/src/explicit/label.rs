@@ -171,7 +171,9 @@ impl<'a, 'o> Labeller<'a, 'o> {
                         kind,
                         site: FaultSite::Query,
                     };
-                    return Err(CheckError::Fault(Box::new(FaultReport { fault, trace })));
+                    return Err(CheckError::Fault(Box::new(FaultReport::new(
+                        self.net, fault, trace,
+                    ))));
                 }
             }
         }

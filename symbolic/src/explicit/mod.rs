@@ -397,6 +397,7 @@ impl Checker for ExplicitChecker {
             iterations,
             peak_nodes: 0,
             direction: None,
+            cached: false,
         };
         let total = self.net.valuation_count();
         Ok(Synthesis::new(
@@ -459,6 +460,7 @@ impl ExplicitChecker {
             iterations,
             peak_nodes: 0,
             direction: None,
+            cached: false,
         };
         let count = BigUint::from(graph.len());
         let trace = match trace {
@@ -497,6 +499,7 @@ impl ExplicitChecker {
             iterations,
             peak_nodes: 0,
             direction: None,
+            cached: false,
         };
         let mut verdict = Verdict::new(&self.net, text, holds, count, trace, stats);
         verdict.space = space;

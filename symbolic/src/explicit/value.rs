@@ -51,7 +51,9 @@ impl ExplicitChecker {
                                 kind,
                                 site: FaultSite::Query,
                             };
-                            return Err(CheckError::Fault(Box::new(FaultReport { fault, trace })));
+                            return Err(CheckError::Fault(Box::new(FaultReport::new(
+                                net, fault, trace,
+                            ))));
                         }
                     },
                 };
@@ -103,6 +105,7 @@ impl ExplicitChecker {
             iterations,
             peak_nodes: 0,
             direction: None,
+            cached: false,
         };
         let mut verdict = Verdict::of_values(&self.net, text, values, count, stats);
         verdict.space = key.space();
@@ -147,6 +150,7 @@ impl ExplicitChecker {
             iterations,
             peak_nodes: 0,
             direction: None,
+            cached: false,
         };
         let mut verdict = Verdict::of_values(&self.net, text, values, count, stats);
         verdict.space = space.unwrap_or_default();

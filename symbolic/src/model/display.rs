@@ -265,3 +265,94 @@ mod tests {
         );
     }
 }
+
+/// Statements on one line, in the syntax the parser reads (`x = x + 1;
+/// if (c) { y = 0; }`), locals named by `locals` (by frame slot, else `_k`):
+/// how a model error names the update it happened in.
+pub(crate) fn stmts_text(net: &Network, stmts: &[super::Stmt], locals: &[String]) -> String {
+    let mut out = String::new();
+    for (i, s) in stmts.iter().enumerate() {
+        if i > 0 {
+            out.push(' ');
+        }
+        stmt_text(net, s, locals, &mut out);
+    }
+    out
+}
+
+fn stmt_text(net: &Network, s: &super::Stmt, locals: &[String], out: &mut String) {
+    use super::{LValue, Stmt};
+    let e = |x: &Expr| x.display(net).with_locals(locals).to_string();
+    let local = |l: super::LocalId| {
+        locals
+            .get(l.index())
+            .cloned()
+            .unwrap_or_else(|| format!("_{}", l.index()))
+    };
+    let clock = |c: super::ClockId| {
+        net.clocks()
+            .get(c.index())
+            .map_or_else(|| format!("clock{c}"), |c| c.name.clone())
+    };
+    let block = |body: &[Stmt]| format!("{{ {} }}", stmts_text(net, body, locals));
+    let text = match s {
+        Stmt::Assign { target, value } => {
+            let target = match target {
+                LValue::Var(v) => e(&Expr::Var(*v)),
+                LValue::Elem { array, index } => e(&Expr::Elem {
+                    array: *array,
+                    index: Box::new(index.clone()),
+                }),
+                LValue::Local(l) => local(*l),
+            };
+            format!("{target} = {};", e(value))
+        }
+        Stmt::Reset { clock: c, value } => format!("{} = {};", clock(*c), e(value)),
+        Stmt::CopyClock {
+            clock: c,
+            source,
+            offset,
+        } => match offset {
+            Expr::Const(0) => format!("{} = {};", clock(*c), clock(*source)),
+            d => format!("{} = {} + {};", clock(*c), clock(*source), e(d)),
+        },
+        Stmt::If {
+            cond,
+            then,
+            otherwise,
+        } => {
+            let mut t = format!("if ({}) {}", e(cond), block(then));
+            if !otherwise.is_empty() {
+                t += &format!(" else {}", block(otherwise));
+            }
+            t
+        }
+        Stmt::For {
+            local: l,
+            lo,
+            hi,
+            body,
+        } => format!("for {} in {lo}..={hi} {}", local(*l), block(body)),
+        Stmt::While {
+            cond,
+            body,
+            do_while: false,
+        } => format!("while ({}) {}", e(cond), block(body)),
+        Stmt::While {
+            cond,
+            body,
+            do_while: true,
+        } => format!("do {} while ({});", block(body), e(cond)),
+        Stmt::Call { function, args } => {
+            let name = net
+                .functions()
+                .get(function.index())
+                .map_or_else(|| format!("fn{function}"), |f| f.name.clone());
+            let args: Vec<String> = args.iter().map(e).collect();
+            format!("{name}({});", args.join(", "))
+        }
+        Stmt::Return(None) => "return;".to_string(),
+        Stmt::Return(Some(x)) => format!("return {};", e(x)),
+    };
+    out.push_str(&text);
+}

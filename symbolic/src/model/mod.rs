@@ -17,6 +17,7 @@ pub use active_clocks::ActiveClocks;
 pub use build::{
     EdgeSpec, FunctionSpec, IntoExpr, IntoStmts, LocationSpec, NetworkBuilder, TemplateBuilder,
 };
+pub(crate) use display::stmts_text;
 pub use display::ExprDisplay;
 pub use error::ModelError;
 pub(crate) use interval::binop_interval;
@@ -29,6 +30,8 @@ macro_rules! id_type {
     ($(#[$doc:meta])* $name:ident) => {
         $(#[$doc])*
         #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+        #[cfg_attr(feature = "serde", derive(serde::Serialize))]
+        #[cfg_attr(feature = "serde", serde(transparent))]
         pub struct $name(pub u32);
 
         impl $name {

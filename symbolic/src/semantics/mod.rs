@@ -102,6 +102,7 @@ use crate::model::{ChannelId, ClockId, EdgeId, LocationId, ProcessId, VarId};
 
 /// A concrete state of a network.
 #[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct State {
     /// The location of each process, indexed by [`ProcessId`].
     pub locations: Vec<LocationId>,
@@ -113,6 +114,7 @@ pub struct State {
 
 /// One process's part in an action transition.
 #[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Participant {
     /// The process.
     pub process: ProcessId,
@@ -124,6 +126,7 @@ pub struct Participant {
 
 /// A transition between two states.
 #[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub enum Transition {
     /// All clocks advance by one.
     Tick,
@@ -261,23 +264,35 @@ impl std::fmt::Display for Fault {
     }
 }
 
-/// A reachable model error, with the run that reaches it.
+/// A reachable model error, with the run that reaches it. Made by
+/// [`FaultReport::new`](FaultReport::new), whose text names the faulting
+/// edge and its guard or update and shows the run.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct FaultReport {
     /// What went wrong, and where.
     pub fault: Fault,
     /// A shortest run from the initial state to the state where it happens.
     pub trace: Trace,
+    /// The report as text, with the network's names.
+    shown: String,
 }
 
+impl FaultReport {
+    /// A report shown as `shown` (see `trace/fault.rs`).
+    pub(crate) fn with_text(fault: Fault, trace: Trace, shown: String) -> FaultReport {
+        FaultReport {
+            fault,
+            trace,
+            shown,
+        }
+    }
+}
+
+/// What went wrong, where (the edge and its guard or update, by name), and
+/// the run as a table.
 impl std::fmt::Display for FaultReport {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(
-            f,
-            "{}, in the state reached after {} step(s)",
-            self.fault,
-            self.trace.steps.len()
-        )
+        f.write_str(&self.shown)
     }
 }
 
@@ -353,6 +368,7 @@ impl From<Fault> for StepError {
 /// For a lasso (an infinite run), the last state equals the state at index
 /// `loop_start` and the steps after that index repeat forever.
 #[derive(Clone, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Trace {
     /// The first state.
     pub initial: State,

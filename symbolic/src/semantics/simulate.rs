@@ -53,7 +53,9 @@ pub fn simulate_with(
     for _ in 0..steps {
         let mut succ = match sem.successors(trace.last()) {
             Ok(succ) => succ,
-            Err(StepError::Fault(fault)) => return Err(Box::new(FaultReport { fault, trace })),
+            Err(StepError::Fault(fault)) => {
+                return Err(Box::new(FaultReport::new(sem.network(), fault, trace)))
+            }
             // States made by the semantics are valid; nothing to report.
             Err(StepError::InvalidState(_) | StepError::ForeignExpression) => break,
         };

@@ -154,6 +154,7 @@ impl SymbolicChecker {
             iterations: work.iterations,
             peak_nodes: work.peak_nodes,
             direction: None,
+            cached: false,
         };
         Ok(c)
     }
@@ -340,6 +341,9 @@ impl SymbolicChecker {
             iterations: pending.iterations + work.iterations,
             peak_nodes: pending.peak_nodes.max(work.peak_nodes),
             direction: work.direction,
+            // Nothing iterated since the last verdict: every set this
+            // answer needed was kept from earlier questions.
+            cached: pending.iterations == 0 && work.iterations == 0,
         }
     }
 

@@ -283,5 +283,5 @@ fn fault_report(
         Err(e) => return Err(Fail::Check(CheckError::Internal(e.to_string()))),
     };
     replayed(net, caps, &trace)?;
-    Ok(FaultReport { fault, trace })
+    Ok(FaultReport::new(net, fault, trace))
 }

@@ -206,10 +206,9 @@ fn query_fault(
         kind,
         site: crate::semantics::FaultSite::Query,
     };
-    Ok(CheckError::Fault(Box::new(crate::semantics::FaultReport {
-        fault,
-        trace,
-    })))
+    Ok(CheckError::Fault(Box::new(
+        crate::semantics::FaultReport::new(ex.net, fault, trace),
+    )))
 }
 
 /// `r`, with a query atom's fault ([`Fail::QueryFault`]) turned into the

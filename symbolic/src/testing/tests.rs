@@ -441,13 +441,14 @@ struct Faulty<'n> {
 
 impl Faulty<'_> {
     fn fault<T>(&self) -> Result<T, CheckError> {
-        Err(CheckError::Fault(Box::new(FaultReport {
-            fault: Fault {
+        Err(CheckError::Fault(Box::new(FaultReport::new(
+            self.net,
+            Fault {
                 kind: FaultKind::DivisionByZero,
                 site: FaultSite::Tick,
             },
-            trace: self.trace.clone(),
-        })))
+            self.trace.clone(),
+        ))))
     }
 }
 

@@ -1,17 +1,20 @@
 //! Traces, states and transitions as text.
 //!
-//! A trace is shown as a table: one row per state, the transition that led
-//! to it, and what it changed (variables and clocks, `old -> new`); the
-//! first row shows the initial state in full. For a lasso the row where the
-//! loop starts is marked `*` and a last line says what repeats.
+//! A trace is shown as a table: one row per action and one per delay
+//! (consecutive ticks folded into `delay k`), the transition, and what it
+//! changed (variables and clocks, `old -> new`); the first row shows the
+//! initial state in full. The step column numbers the states of the
+//! trace, so a delay of `k` ticks skips `k - 1` numbers. For a lasso the row
+//! where the loop starts is marked `*` and a last line says what repeats.
 //!
 //! ```text
 //! step  transition                          changes
 //!    0  (initial)                           P(1) at A, P(2) at A; id = 0; P(1).x = 0, P(2).x = 0
-//!    1  tick                                P(1).x: 0 -> 1, P(2).x: 0 -> 1
-//!    2  P(1): A -> req                      P(1).x: 1 -> 0
+//!    3  delay 3                             P(1).x: 0 -> 3, P(2).x: 0 -> 3
+//!    4  P(1): A -> req                      P(1).x: 3 -> 0
 //! ```
 
+use super::view::{row_text, rows};
 use crate::model::{Network, Type};
 use crate::semantics::{State, Trace, Transition};
 use std::fmt;
@@ -73,26 +76,26 @@ fn value(net: &Network, var: usize, v: i64) -> String {
     }
 }
 
-fn location_name(net: &Network, p: usize, l: usize) -> String {
+pub(super) fn location_name(net: &Network, p: usize, l: usize) -> String {
     net.processes()
         .get(p)
         .and_then(|proc| proc.locations.get(l))
         .map_or_else(|| format!("loc{l}"), |l| l.name.clone())
 }
 
-fn process_name(net: &Network, p: usize) -> String {
+pub(super) fn process_name(net: &Network, p: usize) -> String {
     net.processes()
         .get(p)
         .map_or_else(|| format!("proc{p}"), |p| p.name.clone())
 }
 
-fn var_name(net: &Network, v: usize) -> String {
+pub(super) fn var_name(net: &Network, v: usize) -> String {
     net.vars()
         .get(v)
         .map_or_else(|| format!("var{v}"), |v| v.name.clone())
 }
 
-fn clock_name(net: &Network, c: usize) -> String {
+pub(super) fn clock_name(net: &Network, c: usize) -> String {
     net.clocks()
         .get(c)
         .map_or_else(|| format!("clock{c}"), |c| c.name.clone())
@@ -220,27 +223,34 @@ fn changes(net: &Network, a: &State, b: &State) -> String {
 impl fmt::Display for TraceDisplay<'_> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let (t, net) = (self.trace, self.net);
-        let mut rows = vec![("(initial)".to_string(), t.initial.display(net).to_string())];
+        let (shown, loop_row) = rows(t);
+        let mut rows = Vec::with_capacity(shown.len());
         let mut prev = &t.initial;
-        for (tr, s) in &t.steps {
-            rows.push((tr.display(net).to_string(), changes(net, prev, s)));
-            prev = s;
+        for row in &shown {
+            let text = row_text(net, row.how).unwrap_or_else(|| "(initial)".to_string());
+            let change = if row.step == 0 {
+                row.state.display(net).to_string()
+            } else {
+                changes(net, prev, row.state)
+            };
+            rows.push((row.step, text, change));
+            prev = row.state;
         }
         let width = rows
             .iter()
-            .map(|(tr, _)| tr.chars().count())
+            .map(|(_, tr, _)| tr.chars().count())
             .max()
             .unwrap_or(0)
             .max("transition".len());
-        let num_width = rows.len().saturating_sub(1).to_string().len().max(4);
+        let num_width = t.steps.len().to_string().len().max(4);
         writeln!(
             f,
             "{:>num_width$}   {:<width$}  changes",
             "step", "transition"
         )?;
-        for (i, (tr, ch)) in rows.iter().enumerate() {
-            let mark = if t.loop_start == Some(i) { '*' } else { ' ' };
-            writeln!(f, "{i:>num_width$}{mark}  {tr:<width$}  {ch}")?;
+        for (i, (step, tr, ch)) in rows.iter().enumerate() {
+            let mark = if loop_row == Some(i) { '*' } else { ' ' };
+            writeln!(f, "{step:>num_width$}{mark}  {tr:<width$}  {ch}")?;
         }
         if let Some(k) = t.loop_start {
             writeln!(

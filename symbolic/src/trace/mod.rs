@@ -4,9 +4,12 @@
 //! reduction shown in the full space.
 
 mod display;
+mod fault;
 mod lift;
 mod replay;
+mod view;
 
 pub use display::{StateDisplay, TraceDisplay, TransitionDisplay};
 pub use lift::{lift, LiftError, MAX_LIFTED_STEPS};
 pub use replay::{replay, ReplayError};
+pub use view::{MoveView, StateView, StepKind, StepView, TraceView, VarValue};

@@ -106,7 +106,7 @@ fn a_trace_reads_as_a_table() {
         "step   transition  changes\n\
         \x20  0   (initial)   P at A; n = 0\n\
         \x20  1*  P: A -> B   n: 0 -> 1\n\
-        \x20  2   tick        -\n\
+        \x20  2   delay 1     -\n\
         (lasso: the state after step 2 is state 1, marked *; steps 2..=2 repeat forever)\n"
     );
 }

@@ -20,5 +20,6 @@ mod smv_nusmv;
 mod symbolic_vs_explicit;
 mod synthesis;
 mod tchecker;
+mod trace_views;
 mod uppaal;
 mod value_queries;
