@@ -3,16 +3,15 @@
 use crate::args::{CheckArgs, Engine};
 use crate::load;
 use clocksmith::check::{
-    BigUint, CheckError, Checker, Deadline, ExprValue, Options, StateSpace, TraceKind, ValueBound,
+    BigUint, CheckError, Checker, Deadline, ExprValue, Options, StateSpace, TraceKind, Verdict,
 };
 use clocksmith::ctl::Question;
 use clocksmith::explicit::ExplicitChecker;
 use clocksmith::model::Network;
-use clocksmith::semantics::{State, Trace};
 use clocksmith::symbolic::{SymbolicChecker, SymbolicOptions};
 use indicatif::{ProgressBar, ProgressStyle};
 use serde::Serialize;
-use serde_json::{Map, Value};
+use serde_json::Value;
 use std::fmt::Write as _;
 use std::process::ExitCode;
 use std::sync::mpsc::{self, RecvTimeoutError};
@@ -21,7 +20,7 @@ use std::time::{Duration, Instant};
 
 /// The JSON object printed with `--json`.
 #[derive(Serialize)]
-struct Report {
+struct Report<'a> {
     model: String,
     engine: Engine,
     /// The states of the space the checks explore (a number, or a decimal
@@ -32,55 +31,29 @@ struct Report {
     explored_states: Value,
     /// Which space `explored_states` counts: `active-clocks` (the reduced
     /// space, the default), or `full` with `--full-space`.
-    space: &'static str,
+    space: StateSpace,
     /// With `--count`: the reachable states of the full space.
     #[serde(skip_serializing_if = "Option::is_none")]
     reachable_states: Option<Value>,
-    queries: Vec<QueryReport>,
+    queries: Vec<QueryReport<'a>>,
 }
 
+/// One query's entry: the verdict as the library serialises it
+/// ([`Verdict`], feature `serde`: `query`, `holds`, `reachable_states`,
+/// `space`, `stats`, with `--trace` its `trace`, for a value query its
+/// `values`), with the time the command measured; or, for a query that
+/// could not be checked, `holds: null` and the `error`.
 #[derive(Serialize)]
-struct QueryReport {
-    query: String,
-    /// `null` when the query could not be checked (see `error`).
-    holds: Option<bool>,
+struct QueryReport<'a> {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    query: Option<&'a str>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    holds: Option<Option<bool>>,
     seconds: f64,
     #[serde(skip_serializing_if = "Option::is_none")]
-    error: Option<String>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    trace: Option<TraceReport>,
-    /// A value query's values, one per expression.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    value: Option<Vec<ValueReport>>,
-}
-
-/// One expression's value: `value` is `null` when no reachable state
-/// satisfies the condition; `exact` is false for a clock at its cap, whose
-/// values there are only known to be at least `value`.
-#[derive(Serialize)]
-struct ValueReport {
-    expr: String,
-    value: Option<i64>,
-    exact: bool,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    trace: Option<TraceReport>,
-}
-
-#[derive(Serialize)]
-struct TraceReport {
-    /// `witness` or `counterexample`.
-    kind: &'static str,
-    /// Index into `states` of the state a lasso returns to.
-    loop_start: Option<usize>,
-    /// The initial state first; each later state with the transition into it.
-    states: Vec<StepReport>,
-}
-
-#[derive(Serialize)]
-struct StepReport {
-    #[serde(skip_serializing_if = "Option::is_none")]
-    transition: Option<String>,
-    state: Map<String, Value>,
+    error: Option<&'a str>,
+    #[serde(flatten, skip_serializing_if = "Option::is_none")]
+    verdict: Option<&'a Verdict>,
 }
 
 /// The state counts of a run.
@@ -95,14 +68,10 @@ struct Counts {
     reachable: Option<BigUint>,
 }
 
-/// What checking one query gave.
+/// What checking one query gave: a verdict (of a formula, or a value
+/// query's values), or why there is none.
 enum Outcome {
-    Verdict {
-        holds: bool,
-        trace: Option<(TraceKind, Trace)>,
-    },
-    /// A value query's answer.
-    Values(Vec<ExprValue>),
+    Verdict(Box<Verdict>),
     Error(String),
 }
 
@@ -124,6 +93,10 @@ pub(crate) fn run(args: &CheckArgs) -> Result<ExitCode, String> {
     let (model, _) = load::read(&args.input)?;
     let net = &model.network;
     let queries = load::queries(&args.queries, &model);
+    // Every query is parsed and resolved before any state space is built:
+    // a misspelled `-q` costs nothing. The file's queries that do not parse
+    // are reported with the others.
+    let questions = parse_all(net, &queries)?;
     let results = Mutex::new(Results {
         done: Vec::new(),
         reported: false,
@@ -136,11 +109,11 @@ pub(crate) fn run(args: &CheckArgs) -> Result<ExitCode, String> {
                 let wake = d.at + WATCHDOG_GRACE;
                 let wait = wake.saturating_duration_since(Instant::now());
                 if stop_watching.recv_timeout(wait) == Err(RecvTimeoutError::Timeout) {
-                    out_of_time(args, net, queries, results, d);
+                    out_of_time(args, queries, results, d);
                 }
             });
         }
-        let code = check_all(args, net, &queries, deadline, &results);
+        let code = check_all(args, net, &queries, &questions, deadline, &results);
         drop(finished);
         code
     })
@@ -152,6 +125,7 @@ fn check_all(
     args: &CheckArgs,
     net: &Network,
     queries: &[load::Query],
+    questions: &[Result<Question, String>],
     deadline: Option<Deadline>,
     results: &Mutex<Results>,
 ) -> Result<ExitCode, String> {
@@ -174,7 +148,7 @@ fn check_all(
         Ok(c) => c,
         Err(e) => {
             // Without the space no query is answered: each says why.
-            let why = explain(net, &e);
+            let why = explain(&e);
             let mut r = lock(results);
             r.done = queries
                 .iter()
@@ -190,17 +164,17 @@ fn check_all(
                 space: space_of(args),
                 reachable: None,
             };
-            report(args, net, &counts, &r.done)?;
+            report(args, &counts, &r.done)?;
             return Ok(ExitCode::from(2));
         }
     };
-    for (i, query) in queries.iter().enumerate() {
+    for (i, (query, question)) in queries.iter().zip(questions).enumerate() {
         let text = &query.text;
         progress.say(&format!("query {}/{}: {text}", i + 1, queries.len()));
         let start = Instant::now();
-        let outcome = match &query.problem {
-            Some(why) => Outcome::Error(why.clone()),
-            None => check_one(&mut *checker, net, text),
+        let outcome = match question {
+            Err(why) => Outcome::Error(why.clone()),
+            Ok(q) => check_one(&mut *checker, text, q, args.trace),
         };
         let seconds = start.elapsed().as_secs_f64();
         lock(results).done.push((text.clone(), outcome, seconds));
@@ -209,7 +183,9 @@ fn check_all(
     // did): goal-directed checks may have answered without it. A model
     // error found with the set is the queries' error already.
     let explored = checker.known_explored_states().unwrap_or(None);
-    let space = explored.as_ref().map_or_else(|| space_of(args), |(_, s)| *s);
+    let space = explored
+        .as_ref()
+        .map_or_else(|| space_of(args), |(_, s)| *s);
     let counts = Counts {
         explored: explored.map(|(n, _)| n),
         space,
@@ -218,11 +194,11 @@ fn check_all(
     progress.done();
     let mut r = lock(results);
     r.reported = true;
-    report(args, net, &counts, &r.done)?;
-    let failed = r
-        .done
-        .iter()
-        .any(|(_, o, _)| matches!(o, Outcome::Verdict { holds: false, .. }));
+    report(args, &counts, &r.done)?;
+    let failed = r.done.iter().any(|(_, o, _)| match o {
+        Outcome::Verdict(v) => !v.is_value() && !v.holds,
+        Outcome::Error(_) => false,
+    });
     let erred = r
         .done
         .iter()
@@ -236,34 +212,22 @@ fn check_all(
     })
 }
 
-/// One query's outcome.
-fn check_one(checker: &mut dyn Checker, net: &Network, text: &str) -> Outcome {
-    match Question::parse(net, text) {
-        Err(e) => Outcome::Error(format!("bad query: {e}")),
-        Ok(Question::Formula(f)) => match checker.check_formula(text, &f) {
-            Ok(v) => Outcome::Verdict {
-                holds: v.holds,
-                trace: v.trace,
-            },
-            Err(e) => Outcome::Error(explain(net, &e)),
-        },
-        Ok(Question::Value(q)) => match checker.check_value(text, &q) {
-            Ok(v) => Outcome::Values(v.values),
-            Err(e) => Outcome::Error(explain(net, &e)),
-        },
+/// One query's outcome; its traces only if they are to be shown.
+fn check_one(checker: &mut dyn Checker, text: &str, question: &Question, traces: bool) -> Outcome {
+    let answer = match question {
+        Question::Formula(f) => checker.check_formula(text, f),
+        Question::Value(q) => checker.check_value(text, q),
+    };
+    match answer {
+        Ok(v) => Outcome::Verdict(Box::new(without_traces(v, traces))),
+        Err(e) => Outcome::Error(explain(&e)),
     }
 }
 
 /// The watchdog's report, when the run is past its deadline and a check has
 /// not stopped: the verdicts so far, the other queries with the timeout as
 /// their error; then the process ends with status 2.
-fn out_of_time(
-    args: &CheckArgs,
-    net: &Network,
-    queries: &[load::Query],
-    results: &Mutex<Results>,
-    d: Deadline,
-) {
+fn out_of_time(args: &CheckArgs, queries: &[load::Query], results: &Mutex<Results>, d: Deadline) {
     let mut r = lock(results);
     if r.reported {
         return;
@@ -285,7 +249,7 @@ fn out_of_time(
             space: space_of(args),
             reachable: None,
         };
-        report(args, net, &counts, &r.done)
+        report(args, &counts, &r.done)
     } else {
         Err(why)
     };
@@ -315,14 +279,13 @@ fn lock(results: &Mutex<Results>) -> MutexGuard<'_, Results> {
 /// Writes the report, as JSON or as a table.
 fn report(
     args: &CheckArgs,
-    net: &Network,
     counts: &Counts,
     results: &[(String, Outcome, f64)],
 ) -> Result<(), String> {
     let text = if args.json {
-        json_text(args, net, counts, results)?
+        json_text(args, counts, results)?
     } else {
-        table_text(args, net, counts, results)
+        table_text(args, counts, results)
     };
     crate::emit(&text)
 }
@@ -378,23 +341,43 @@ fn make_checker<'n>(
     })
 }
 
-/// A check error as a message; a model error shows the run that reaches it.
-fn explain(net: &Network, e: &CheckError) -> String {
-    match e {
-        CheckError::Fault(report) => format!(
-            "model error: {report}\n{}",
-            indent(&report.trace.display(net).to_string())
-        ),
-        e => e.to_string(),
-    }
+/// A check error as a message (a model error's shows the run that reaches it).
+fn explain(e: &CheckError) -> String {
+    e.to_string()
 }
 
-fn table_text(
-    args: &CheckArgs,
+/// Each query parsed and resolved, or why it cannot be checked; an error
+/// for a query of the command line that does not parse.
+fn parse_all(
     net: &Network,
-    counts: &Counts,
-    results: &[(String, Outcome, f64)],
-) -> String {
+    queries: &[load::Query],
+) -> Result<Vec<Result<Question, String>>, String> {
+    queries
+        .iter()
+        .map(|q| match &q.problem {
+            Some(why) => Ok(Err(why.clone())),
+            None => match Question::parse(net, &q.text) {
+                Ok(question) => Ok(Ok(question)),
+                Err(e) if q.given => Err(format!("bad query `{}`: {e}", q.text)),
+                Err(e) => Ok(Err(format!("bad query: {e}"))),
+            },
+        })
+        .collect()
+}
+
+/// `v` without its traces unless they are to be shown: the JSON of a
+/// verdict carries the traces it holds.
+fn without_traces(mut v: Verdict, keep: bool) -> Verdict {
+    if !keep {
+        v.trace = None;
+        for value in &mut v.values {
+            value.witness = None;
+        }
+    }
+    v
+}
+
+fn table_text(args: &CheckArgs, counts: &Counts, results: &[(String, Outcome, f64)]) -> String {
     let mut out = String::new();
     let of = match counts.space {
         StateSpace::ActiveClocks => " (active-clock reduced space)",
@@ -427,32 +410,36 @@ fn table_text(
         );
     }
     for (text, outcome, seconds) in results {
-        match outcome {
-            Outcome::Verdict { holds, trace } => {
-                let word = if *holds { "holds" } else { "FAILS" };
-                let _ = writeln!(out, "  {word:<6} {seconds:>8.3} s  {text}");
-                if let (true, Some((kind, trace))) = (args.trace, trace) {
-                    let _ = writeln!(out, "    {}:", kind_name(*kind));
-                    out.push_str(&indent(&trace.display(net).to_string()));
-                }
-            }
-            Outcome::Values(values) => {
-                let shown: Vec<String> = values.iter().map(ExprValue::to_string).collect();
-                let _ = writeln!(
-                    out,
-                    "  value  {seconds:>8.3} s  {text}  [{}]",
-                    shown.join(", ")
-                );
-                for v in values.iter().filter(|_| args.trace) {
-                    if let Some(trace) = &v.witness {
-                        let _ = writeln!(out, "    witness of {v}:");
-                        out.push_str(&indent(&trace.display(net).to_string()));
-                    }
-                }
-            }
+        let v = match outcome {
+            Outcome::Verdict(v) => v,
             Outcome::Error(message) => {
                 let _ = writeln!(out, "  error  {seconds:>8.3} s  {text}");
                 out.push_str(&indent(message));
+                continue;
+            }
+        };
+        // An answer read off sets kept from earlier queries took no time
+        // of its own worth showing.
+        let time = if v.stats.cached {
+            format!("{:>10}", "cached")
+        } else {
+            format!("{seconds:>8.3} s")
+        };
+        if v.is_value() {
+            let shown: Vec<String> = v.values.iter().map(ExprValue::to_string).collect();
+            let _ = writeln!(out, "  value  {time}  {text}  [{}]", shown.join(", "));
+            for value in &v.values {
+                if let Some(table) = value.witness_table().filter(|_| value.witness.is_some()) {
+                    let _ = writeln!(out, "    witness of {value}:");
+                    out.push_str(&indent(table));
+                }
+            }
+        } else {
+            let word = if v.holds { "holds" } else { "FAILS" };
+            let _ = writeln!(out, "  {word:<6} {time}  {text}");
+            if let (Some((kind, _)), Some(table)) = (&v.trace, v.trace_table()) {
+                let _ = writeln!(out, "    {}:", kind_name(*kind));
+                out.push_str(&indent(table));
             }
         }
     }
@@ -461,40 +448,25 @@ fn table_text(
 
 fn json_text(
     args: &CheckArgs,
-    net: &Network,
     counts: &Counts,
     results: &[(String, Outcome, f64)],
 ) -> Result<String, String> {
     let queries = results
         .iter()
         .map(|(text, outcome, seconds)| match outcome {
-            Outcome::Verdict { holds, trace } => QueryReport {
-                query: text.clone(),
-                holds: Some(*holds),
-                seconds: *seconds,
-                error: None,
-                trace: trace
-                    .as_ref()
-                    .filter(|_| args.trace)
-                    .map(|(kind, t)| trace_report(net, *kind, t)),
-                value: None,
-            },
-            Outcome::Values(values) => QueryReport {
-                query: text.clone(),
-                // Whether some reachable state satisfies the condition.
-                holds: Some(values.iter().any(|v| v.bound.is_some())),
-                seconds: *seconds,
-                error: None,
-                trace: None,
-                value: Some(values.iter().map(|v| value_report(args, net, v)).collect()),
-            },
-            Outcome::Error(message) => QueryReport {
-                query: text.clone(),
+            Outcome::Verdict(v) => QueryReport {
+                query: None,
                 holds: None,
                 seconds: *seconds,
-                error: Some(message.clone()),
-                trace: None,
-                value: None,
+                error: None,
+                verdict: Some(v),
+            },
+            Outcome::Error(message) => QueryReport {
+                query: Some(text),
+                holds: Some(None),
+                seconds: *seconds,
+                error: Some(message),
+                verdict: None,
             },
         })
         .collect();
@@ -502,30 +474,12 @@ fn json_text(
         model: args.input.model.display().to_string(),
         engine: args.engine,
         explored_states: counts.explored.as_ref().map_or(Value::Null, count_value),
-        space: space_name(counts.space),
+        space: counts.space,
         reachable_states: counts.reachable.as_ref().map(count_value),
         queries,
     };
     let text = serde_json::to_string(&report).map_err(|e| e.to_string())?;
     Ok(text + "\n")
-}
-
-fn value_report(args: &CheckArgs, net: &Network, v: &ExprValue) -> ValueReport {
-    let (value, exact) = match v.bound {
-        Some(ValueBound::Exact(n)) => (Some(n), true),
-        Some(ValueBound::AtLeast(n)) => (Some(n), false),
-        None => (None, true),
-    };
-    ValueReport {
-        expr: v.expr.clone(),
-        value,
-        exact,
-        trace: v
-            .witness
-            .as_ref()
-            .filter(|_| args.trace)
-            .map(|t| trace_report(net, TraceKind::Witness, t)),
-    }
 }
 
 /// A count as a JSON number, or a decimal string beyond 64 bits.
@@ -534,50 +488,6 @@ fn count_value(n: &BigUint) -> Value {
         Ok(n) => Value::from(n),
         Err(_) => Value::from(n.to_string()),
     }
-}
-
-/// The state space a count is of, as the JSON names it.
-fn space_name(space: StateSpace) -> &'static str {
-    match space {
-        StateSpace::ActiveClocks => "active-clocks",
-        StateSpace::Full => "full",
-    }
-}
-
-fn trace_report(net: &Network, kind: TraceKind, trace: &Trace) -> TraceReport {
-    let mut states = vec![StepReport {
-        transition: None,
-        state: state_map(net, &trace.initial),
-    }];
-    states.extend(trace.steps.iter().map(|(t, s)| StepReport {
-        transition: Some(t.display(net).to_string()),
-        state: state_map(net, s),
-    }));
-    TraceReport {
-        kind: kind_name(kind),
-        loop_start: trace.loop_start,
-        states,
-    }
-}
-
-/// A state as `{"P1": "req", "id": 1, "P1.x": 0, ...}`: each process's
-/// location by its name, then variables (booleans as booleans) and clocks.
-fn state_map(net: &Network, s: &State) -> Map<String, Value> {
-    let mut m = Map::new();
-    for (p, l) in net.processes().iter().zip(&s.locations) {
-        m.insert(p.name.clone(), Value::from(p.location(*l).name.clone()));
-    }
-    for (v, x) in net.vars().iter().zip(&s.vars) {
-        let value = match v.ty {
-            clocksmith::model::Type::Bool => Value::from(*x != 0),
-            clocksmith::model::Type::Int => Value::from(*x),
-        };
-        m.insert(v.name.clone(), value);
-    }
-    for (c, x) in net.clocks().iter().zip(&s.clocks) {
-        m.insert(c.name.clone(), Value::from(*x));
-    }
-    m
 }
 
 fn kind_name(kind: TraceKind) -> &'static str {

@@ -170,7 +170,9 @@ impl<'a> Labeller<'a> {
                         kind,
                         site: FaultSite::Query,
                     };
-                    return Err(CheckError::Fault(Box::new(FaultReport { fault, trace })));
+                    return Err(CheckError::Fault(Box::new(FaultReport::new(
+                        self.net, fault, trace,
+                    ))));
                 }
             }
         }

@@ -56,7 +56,9 @@ impl ExplicitChecker {
                                 kind,
                                 site: FaultSite::Query,
                             };
-                            return Err(CheckError::Fault(Box::new(FaultReport { fault, trace })));
+                            return Err(CheckError::Fault(Box::new(FaultReport::new(
+                                net, fault, trace,
+                            ))));
                         }
                     },
                 };
@@ -108,6 +110,7 @@ impl ExplicitChecker {
             iterations,
             peak_nodes: 0,
             direction: None,
+            cached: false,
         };
         let mut verdict = Verdict::of_values(&self.net, text, values, count, stats);
         verdict.space = key.space();
@@ -152,6 +155,7 @@ impl ExplicitChecker {
             iterations,
             peak_nodes: 0,
             direction: None,
+            cached: false,
         };
         let mut verdict = Verdict::of_values(&self.net, text, values, count, stats);
         verdict.space = space.unwrap_or_default();
