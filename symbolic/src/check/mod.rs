@@ -496,6 +496,10 @@ pub enum Limit {
     Timeout(Duration),
     /// [`Limits::cancel`].
     Cancelled,
+    /// A capacity of the symbolic encoder, such as the number of
+    /// transition partitions of one edge's `select`s (the error's progress
+    /// text names the construct).
+    Capacity,
 }
 
 /// "memory limit: 5.5 GiB", "node limit: 1000 nodes", "timeout: 2 s".
@@ -511,6 +515,7 @@ impl std::fmt::Display for Limit {
             ),
             Limit::Timeout(d) => write!(f, "timeout: {} s", d.as_secs_f64()),
             Limit::Cancelled => f.write_str("cancelled"),
+            Limit::Capacity => f.write_str("encoder capacity"),
         }
     }
 }

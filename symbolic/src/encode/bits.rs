@@ -1,17 +1,23 @@
 //! Bit-vector arithmetic over BDDs: integers as two's-complement vectors of
 //! Boolean functions, each operation exact for the values in its operands'
-//! intervals.
+//! intervals, and each one that can leave `i64` returning where it does.
 //!
 //! A [`SymInt`] carries a sound [`Interval`] of its values; its width is the
-//! smallest two's-complement width holding that interval. Addition,
-//! subtraction and multiplication are computed modulo `2^w` with `w` the
-//! width of the *result's* interval, which is exact because the true result
-//! fits. Division and remainder truncate toward zero (restoring division on
-//! magnitudes, then signs fixed: the quotient is negative when the signs
-//! differ, the remainder has the dividend's sign); where the divisor is 0
-//! the result bits are meaningless, and the caller's fault BDD covers them.
-//! The bitwise operators work bit by bit on sign-extended operands, shifts
-//! are multiplexers over the shift amounts in `0..=63`.
+//! smallest two's-complement width holding that interval, at most 64.
+//! Addition, subtraction and multiplication are computed modulo `2^w` with
+//! `w` the width of the *exact* result's interval (up to 128 bits, from the
+//! operands' intervals in `i128`), which is exact because the true result
+//! fits; where that interval leaves `i64`, the result is narrowed to 64 bits
+//! and the operation also gives its *overflow*: the states whose true result
+//! is outside `i64` (its bits above 63 differ from bit 63), where the
+//! narrowed value is meaningless and the caller reports a fault, as the
+//! semantics does. Division and remainder truncate toward zero (restoring
+//! division on magnitudes, then signs fixed: the quotient is negative when
+//! the signs differ, the remainder has the dividend's sign); where the
+//! divisor is 0 the result bits are meaningless, and the caller's fault BDD
+//! covers them; `i64::MIN / −1` overflows. The bitwise operators work bit by
+//! bit on sign-extended operands, shifts are multiplexers over the shift
+//! amounts in `0..=63`, and `a << k` overflows where `a · 2^k` leaves `i64`.
 //! Operations on two constants fold through [`apply_binop`], so constant
 //! subexpressions cost nothing.
 
@@ -31,16 +37,66 @@ pub(crate) struct SymInt {
 
 /// The smallest two's-complement width holding every value of `iv` (at least 1, at most 64).
 pub(crate) fn width_for(iv: Interval) -> usize {
+    wide_width(iv.lo as i128, iv.hi as i128)
+}
+
+/// The smallest two's-complement width holding every value of `lo..=hi`
+/// (at least 1, at most 128).
+fn wide_width(lo: i128, hi: i128) -> usize {
     let mut w = 1usize;
-    while w < 64 {
-        let lo = -(1i128 << (w - 1));
-        let hi = (1i128 << (w - 1)) - 1;
-        if lo <= iv.lo as i128 && iv.hi as i128 <= hi {
+    while w < 128 {
+        let min = -(1i128 << (w - 1));
+        let max = (1i128 << (w - 1)) - 1;
+        if min <= lo && hi <= max {
             break;
         }
         w += 1;
     }
     w
+}
+
+/// An exact result that may leave `i64`: its bits at a width holding
+/// `lo..=hi`.
+struct Wide {
+    bits: Vec<Bdd>,
+    lo: i128,
+    hi: i128,
+}
+
+/// A result of 64 bits at most, and the states where the exact one left
+/// `i64` (where the value is meaningless).
+pub(crate) type Checked = (SymInt, Bdd);
+
+impl Wide {
+    /// Narrowed to `i64`: the value where it fits, and where it does not.
+    fn narrow(self, m: &Manager) -> Result<Checked, BddError> {
+        let (min, max) = (i64::MIN as i128, i64::MAX as i128);
+        if min <= self.lo && self.hi <= max {
+            let iv = Interval::new(self.lo as i64, self.hi as i64);
+            return Ok((from_const_or(m, iv, self.bits), m.ff()));
+        }
+        if self.hi < min || max < self.lo {
+            return Ok((SymInt::constant(m, 0), m.tt()));
+        }
+        // Wider than 64 bits here: the value fits where bits 63.. agree.
+        let mut bits = self.bits;
+        let sign = bits[63].clone();
+        let mut overflow = m.ff();
+        for b in &bits[64..] {
+            overflow = m.or(&overflow, &m.xor(b, &sign)?)?;
+        }
+        bits.truncate(64);
+        let iv = Interval::new(self.lo.max(min) as i64, self.hi.min(max) as i64);
+        Ok((from_const_or(m, iv, bits), overflow))
+    }
+}
+
+/// A folded constant result, or an overflow everywhere.
+fn folded(m: &Manager, v: Option<i64>) -> Checked {
+    match v {
+        Some(v) => (SymInt::constant(m, v), m.ff()),
+        None => (SymInt::constant(m, 0), m.tt()),
+    }
 }
 
 impl SymInt {
@@ -54,30 +110,25 @@ impl SymInt {
         }
     }
 
-    /// The unsigned number `value − lo` held by a slot (current or next copy).
-    pub(crate) fn slot_unsigned(m: &Manager, s: &Slot, next: bool) -> Result<SymInt, BddError> {
-        let mut bits = Vec::with_capacity(s.width as usize + 1);
-        for j in (0..s.width).rev() {
-            bits.push(m.var(if next { s.next(j) } else { s.cur(j) })?);
-        }
-        bits.push(m.ff());
-        Ok(SymInt {
-            bits,
-            iv: Interval::new(0, (1i64 << s.width) - 1),
-        })
-    }
-
-    /// The value held by a slot (current or next copy), `lo` added back.
+    /// The value held by a slot (current or next copy): its unsigned
+    /// number `value − lo` plus `lo`, modulo `2^w` for the width `w` of the
+    /// slot's range, which is exact because the value is in that range
+    /// (the domain constraint keeps it there).
     pub(crate) fn slot_value(m: &Manager, s: &Slot, next: bool) -> Result<SymInt, BddError> {
-        let u = SymInt::slot_unsigned(m, s, next)?;
-        let mut v = if s.lo == 0 {
+        let iv = Interval::new(s.lo, s.hi);
+        let w = width_for(iv);
+        let mut u = Vec::with_capacity(w.max(s.width as usize));
+        for j in (0..s.width).rev() {
+            u.push(m.var(if next { s.next(j) } else { s.cur(j) })?);
+        }
+        u.resize(w.max(u.len()), m.ff());
+        u.truncate(w);
+        let bits = if s.lo == 0 {
             u
         } else {
-            add(m, &u, &SymInt::constant(m, s.lo))?
+            add_bits(m, &u, &SymInt::constant(m, s.lo).resize(w), m.ff(), false)?
         };
-        // The domain constraint keeps the value within the slot's range.
-        v.iv = Interval::new(s.lo, s.hi);
-        Ok(v.fit())
+        Ok(from_const_or(m, iv, bits))
     }
 
     /// The value when every bit is constant.
@@ -131,15 +182,17 @@ impl SymInt {
     }
 
     /// The low `width` bits of `self − lo`, most significant first: the
-    /// encoding of this value in a slot with lower bound `lo`.
+    /// encoding of this value in a slot with lower bound `lo` (computed
+    /// modulo `2^width`, so a slot spanning all of `i64` needs no more).
     pub(crate) fn slot_bits(&self, m: &Manager, lo: i64, width: u32) -> Result<Vec<Bdd>, BddError> {
+        let k = width as usize;
+        let own = self.resize(k);
         let u = if lo == 0 {
-            self.clone()
+            own
         } else {
-            sub(m, self, &SymInt::constant(m, lo))?
+            add_bits(m, &own, &SymInt::constant(m, lo).resize(k), m.tt(), true)?
         };
-        let bits = u.resize(width as usize + 1);
-        Ok(bits.into_iter().take(width as usize).rev().collect())
+        Ok(u.into_iter().rev().collect())
     }
 }
 
@@ -149,10 +202,6 @@ fn from_const_or(m: &Manager, iv: Interval, bits: Vec<Bdd>) -> SymInt {
     } else {
         SymInt { bits, iv }.fit()
     }
-}
-
-fn sat_add(a: i64, b: i64) -> i64 {
-    a.saturating_add(b)
 }
 
 fn add_bits(
@@ -174,52 +223,50 @@ fn add_bits(
     Ok(out)
 }
 
-/// `a + b`.
-pub(crate) fn add(m: &Manager, a: &SymInt, b: &SymInt) -> Result<SymInt, BddError> {
+/// `a + b`, and where it overflows.
+pub(crate) fn add(m: &Manager, a: &SymInt, b: &SymInt) -> Result<Checked, BddError> {
     if let (Some(x), Some(y)) = (a.as_const(), b.as_const()) {
-        return Ok(SymInt::constant(m, x.saturating_add(y)));
+        return Ok(folded(m, x.checked_add(y)));
     }
-    let iv = Interval::new(sat_add(a.iv.lo, b.iv.lo), sat_add(a.iv.hi, b.iv.hi));
-    let w = width_for(iv);
+    let lo = a.iv.lo as i128 + b.iv.lo as i128;
+    let hi = a.iv.hi as i128 + b.iv.hi as i128;
+    let w = wide_width(lo, hi);
     let bits = add_bits(m, &a.resize(w), &b.resize(w), m.ff(), false)?;
-    Ok(from_const_or(m, iv, bits))
+    Wide { bits, lo, hi }.narrow(m)
 }
 
-/// `a − b`.
-pub(crate) fn sub(m: &Manager, a: &SymInt, b: &SymInt) -> Result<SymInt, BddError> {
+/// `a − b`, and where it overflows.
+pub(crate) fn sub(m: &Manager, a: &SymInt, b: &SymInt) -> Result<Checked, BddError> {
     if let (Some(x), Some(y)) = (a.as_const(), b.as_const()) {
-        return Ok(SymInt::constant(m, x.saturating_sub(y)));
+        return Ok(folded(m, x.checked_sub(y)));
     }
-    let iv = Interval::new(
-        a.iv.lo.saturating_sub(b.iv.hi),
-        a.iv.hi.saturating_sub(b.iv.lo),
-    );
-    let w = width_for(iv);
+    let lo = a.iv.lo as i128 - b.iv.hi as i128;
+    let hi = a.iv.hi as i128 - b.iv.lo as i128;
+    let w = wide_width(lo, hi);
     let bits = add_bits(m, &a.resize(w), &b.resize(w), m.tt(), true)?;
-    Ok(from_const_or(m, iv, bits))
+    Wide { bits, lo, hi }.narrow(m)
 }
 
-/// `−a`.
-pub(crate) fn neg(m: &Manager, a: &SymInt) -> Result<SymInt, BddError> {
+/// `−a`, and where it overflows (at `i64::MIN`).
+pub(crate) fn neg(m: &Manager, a: &SymInt) -> Result<Checked, BddError> {
     sub(m, &SymInt::constant(m, 0), a)
 }
 
-/// `a · b` (shift and add, modulo the result's width).
-pub(crate) fn mul(m: &Manager, a: &SymInt, b: &SymInt) -> Result<SymInt, BddError> {
+/// `a · b` (shift and add, modulo the exact result's width), and where it
+/// overflows.
+pub(crate) fn mul(m: &Manager, a: &SymInt, b: &SymInt) -> Result<Checked, BddError> {
     if let (Some(x), Some(y)) = (a.as_const(), b.as_const()) {
-        return Ok(SymInt::constant(m, x.saturating_mul(y)));
+        return Ok(folded(m, x.checked_mul(y)));
     }
     let corners = [
-        a.iv.lo.saturating_mul(b.iv.lo),
-        a.iv.lo.saturating_mul(b.iv.hi),
-        a.iv.hi.saturating_mul(b.iv.lo),
-        a.iv.hi.saturating_mul(b.iv.hi),
+        a.iv.lo as i128 * b.iv.lo as i128,
+        a.iv.lo as i128 * b.iv.hi as i128,
+        a.iv.hi as i128 * b.iv.lo as i128,
+        a.iv.hi as i128 * b.iv.hi as i128,
     ];
-    let iv = Interval::new(
-        corners.iter().copied().min().unwrap_or(0),
-        corners.iter().copied().max().unwrap_or(0),
-    );
-    let w = width_for(iv);
+    let lo = corners.iter().copied().min().unwrap_or(0);
+    let hi = corners.iter().copied().max().unwrap_or(0);
+    let w = wide_width(lo, hi);
     // Iterate over the bits of the constant operand, if there is one.
     let (x, y) = if b.as_const().is_some() {
         (b, a)
@@ -239,37 +286,49 @@ pub(crate) fn mul(m: &Manager, a: &SymInt, b: &SymInt) -> Result<SymInt, BddErro
         }
         acc = add_bits(m, &acc, &partial, m.ff(), false)?;
     }
-    Ok(from_const_or(m, iv, acc))
+    Wide { bits: acc, lo, hi }.narrow(m)
 }
 
 /// The interval of `a / b` or `a % b` (the model's rule: `|a / b| <= |a|`,
 /// `|a % b| < |b|`, the remainder has the dividend's sign).
 fn divrem_iv(op: BinOp, a: Interval, b: Interval) -> Interval {
-    let ma = a.lo.saturating_abs().max(a.hi.saturating_abs());
-    if op == BinOp::Div {
+    // In `i128`: `|i64::MIN|` is no `i64`.
+    let mag = |iv: Interval| (iv.lo as i128).abs().max((iv.hi as i128).abs());
+    let ma = mag(a);
+    let (lo, hi) = if op == BinOp::Div {
         let lo = if a.lo < 0 || b.lo < 0 { -ma } else { 0 };
         let hi = if a.hi > 0 || b.lo < 0 { ma } else { 0 };
-        Interval::new(lo, hi)
+        (lo, hi)
     } else {
-        let mb =
-            b.lo.saturating_abs()
-                .max(b.hi.saturating_abs())
-                .saturating_sub(1)
-                .max(0);
-        let mm = ma.min(mb);
+        let mm = ma.min((mag(b) - 1).max(0));
         let lo = if a.lo < 0 { -mm } else { 0 };
         let hi = if a.hi > 0 { mm } else { 0 };
-        Interval::new(lo, hi)
-    }
+        (lo, hi)
+    };
+    // The one quotient above `i64::MAX`, `i64::MIN / −1`, is an overflow.
+    let clamp = |v: i128| v.clamp(i64::MIN as i128, i64::MAX as i128) as i64;
+    Interval::new(clamp(lo), clamp(hi))
 }
 
-/// `a / b` and `a % b`, truncating toward zero; meaningless where `b = 0`.
-pub(crate) fn divrem(m: &Manager, a: &SymInt, b: &SymInt) -> Result<(SymInt, SymInt), BddError> {
+/// `a / b` and `a % b`, truncating toward zero (meaningless where `b = 0`),
+/// and where the quotient overflows (`i64::MIN / −1`; the remainder is 0
+/// there and never overflows).
+pub(crate) fn divrem(
+    m: &Manager,
+    a: &SymInt,
+    b: &SymInt,
+) -> Result<(SymInt, SymInt, Bdd), BddError> {
     if let (Some(x), Some(y)) = (a.as_const(), b.as_const()) {
-        let q = apply_binop(BinOp::Div, x, y).unwrap_or(0);
+        let q = apply_binop(BinOp::Div, x, y);
         let r = apply_binop(BinOp::Rem, x, y).unwrap_or(0);
-        return Ok((SymInt::constant(m, q), SymInt::constant(m, r)));
+        let overflow = m.constant(q == Err(crate::model::ArithError::Overflow));
+        return Ok((
+            SymInt::constant(m, q.unwrap_or(0)),
+            SymInt::constant(m, r),
+            overflow,
+        ));
     }
+    let overflow = m.and(&eq_const(m, a, i64::MIN)?, &eq_const(m, b, -1)?)?;
     let qiv = divrem_iv(BinOp::Div, a.iv, b.iv);
     let riv = divrem_iv(BinOp::Rem, a.iv, b.iv);
     // Magnitudes as signed (n+1)-bit numbers with a zero sign bit.
@@ -325,7 +384,11 @@ pub(crate) fn divrem(m: &Manager, a: &SymInt, b: &SymInt) -> Result<(SymInt, Sym
     let qsign = m.xor(&sa, &sb)?;
     let qbits = negate_if(&qsign, &qmag)?;
     let rbits = negate_if(&sa, &rmag)?;
-    Ok((from_const_or(m, qiv, qbits), from_const_or(m, riv, rbits)))
+    Ok((
+        from_const_or(m, qiv, qbits),
+        from_const_or(m, riv, rbits),
+        overflow,
+    ))
 }
 
 /// Unsigned `a < b` on equal-width vectors (least significant first).
@@ -423,21 +486,22 @@ pub(crate) fn max(m: &Manager, a: &SymInt, b: &SymInt) -> Result<SymInt, BddErro
     Ok(r.fit())
 }
 
-/// `|a|`.
-pub(crate) fn abs(m: &Manager, a: &SymInt) -> Result<SymInt, BddError> {
+/// `|a|`, and where it overflows (at `i64::MIN`).
+pub(crate) fn abs(m: &Manager, a: &SymInt) -> Result<Checked, BddError> {
     if a.iv.lo >= 0 {
-        return Ok(a.clone());
+        return Ok((a.clone(), m.ff()));
     }
-    let n = neg(m, a)?;
+    let (n, overflow) = neg(m, a)?;
     let c = lt(m, a, &SymInt::constant(m, 0))?;
     let mut r = ite(m, &c, &n, a)?;
+    // Saturated: `|i64::MIN|` is the overflow.
     let hi = a.iv.lo.saturating_abs().max(a.iv.hi.saturating_abs());
     r.iv = if a.iv.hi <= 0 {
         Interval::new(a.iv.hi.saturating_abs(), a.iv.lo.saturating_abs())
     } else {
         Interval::new(0, hi)
     };
-    Ok(r.fit())
+    Ok((r.fit(), overflow))
 }
 
 /// `a & b`, `a | b` or `a ^ b`: bit by bit on the operands sign-extended to
@@ -474,11 +538,17 @@ pub(crate) fn bitnot(m: &Manager, a: &SymInt) -> Result<SymInt, BddError> {
 }
 
 /// `a << b` or `a >> b` (arithmetic): a multiplexer over the shift amounts
-/// `b` can take within `0..=63`. Where `b` is outside that range the bits
-/// are meaningless; the caller's fault covers them.
-pub(crate) fn shift(m: &Manager, op: BinOp, a: &SymInt, b: &SymInt) -> Result<SymInt, BddError> {
+/// `b` can take within `0..=63`, and where `a << b` overflows (`a · 2^b`
+/// outside `i64`). Where `b` is outside `0..=63` the bits are meaningless;
+/// the caller's fault covers them.
+pub(crate) fn shift(m: &Manager, op: BinOp, a: &SymInt, b: &SymInt) -> Result<Checked, BddError> {
     if let (Some(x), Some(y)) = (a.as_const(), b.as_const()) {
-        return Ok(SymInt::constant(m, apply_binop(op, x, y).unwrap_or(0)));
+        return Ok(match apply_binop(op, x, y) {
+            Ok(v) => (SymInt::constant(m, v), m.ff()),
+            Err(crate::model::ArithError::Overflow) => (SymInt::constant(m, 0), m.tt()),
+            // A bad shift amount: the caller's fault.
+            Err(_) => (SymInt::constant(m, 0), m.ff()),
+        });
     }
     let iv = binop_interval(op, a.iv, b.iv);
     let w = width_for(iv);
@@ -495,10 +565,16 @@ pub(crate) fn shift(m: &Manager, op: BinOp, a: &SymInt, b: &SymInt) -> Result<Sy
     };
     let (lo, hi) = (b.iv.lo.clamp(0, 63), b.iv.hi.clamp(0, 63));
     let mut acc: Option<Vec<Bdd>> = None;
+    let mut overflow = m.ff();
     for k in (lo..=hi).rev() {
         let c = eq_const(m, b, k)?;
         if c.is_false() {
             continue;
+        }
+        if op == BinOp::Shl {
+            // `a << k` fits exactly when `a` is within `i64`'s bounds shifted right by `k`.
+            let fits = in_range(m, a, i64::MIN >> k, i64::MAX >> k)?;
+            overflow = m.or(&overflow, &m.diff(&c, &fits)?)?;
         }
         let here = shifted(k as usize);
         acc = Some(match acc {
@@ -511,5 +587,5 @@ pub(crate) fn shift(m: &Manager, op: BinOp, a: &SymInt, b: &SymInt) -> Result<Sy
         });
     }
     let bits = acc.unwrap_or_else(|| vec![m.ff(); w]);
-    Ok(from_const_or(m, iv, bits))
+    Ok((from_const_or(m, iv, bits), overflow))
 }

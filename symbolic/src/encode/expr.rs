@@ -10,9 +10,10 @@
 //! `a && b` faults where `a` faults or where `a` holds and `b` faults (and
 //! likewise for `||`, `imply` and `?:`); every other operator faults where
 //! any operand does. Values are meaningless inside the fault set, which the
-//! callers treat as a model error anyway. Arithmetic overflow of 64-bit
-//! intermediate values is not detected (widths come from sound intervals,
-//! saturated at 64 bits).
+//! callers treat as a model error anyway. An arithmetic operation whose
+//! exact result leaves `i64` (`+`, `-`, `*`, unary `-`, `abs`, `<<`,
+//! `i64::MIN / −1`) faults there too, as in the semantics
+//! ([`bits`] computes each such result wide enough to see it).
 //!
 //! Array reads at a computed index are multiplexers over the elements
 //! (`ite(i = 0, a[0], ite(i = 1, a[1], …))`); table reads are multiplexers
@@ -281,7 +282,8 @@ impl<'a> Evaluator<'a> {
             }
             Expr::Unary(UnOp::Neg, a) => {
                 let (v, f) = self.eval_int(a, env, frame, d)?;
-                Ok((SymVal::Int(bits::neg(m, &v)?), f))
+                let (v, overflow) = bits::neg(m, &v)?;
+                Ok((SymVal::Int(v), m.or(&f, &overflow)?))
             }
             Expr::Unary(UnOp::BitNot, a) => {
                 let (v, f) = self.eval_int(a, env, frame, d)?;
@@ -306,27 +308,33 @@ impl<'a> Evaluator<'a> {
                 if op.is_comparison() {
                     return Ok((SymVal::Bool(compare(m, *op, &x, &y)?), fault));
                 }
-                let v = match op {
+                let (v, overflow) = match op {
                     BinOp::Add => bits::add(m, &x, &y)?,
                     BinOp::Sub => bits::sub(m, &x, &y)?,
                     BinOp::Mul => bits::mul(m, &x, &y)?,
-                    BinOp::BitAnd | BinOp::BitOr | BinOp::BitXor => bits::bitwise(m, *op, &x, &y)?,
+                    BinOp::BitAnd | BinOp::BitOr | BinOp::BitXor => {
+                        (bits::bitwise(m, *op, &x, &y)?, m.ff())
+                    }
                     BinOp::Shl | BinOp::Shr => {
                         let below = bits::lt(m, &y, &SymInt::constant(m, 0))?;
                         let above = bits::lt(m, &SymInt::constant(m, 63), &y)?;
-                        let fault = m.or(&fault, &m.or(&below, &above)?)?;
-                        return Ok((SymVal::Int(bits::shift(m, *op, &x, &y)?), fault));
+                        let bad = m.or(&below, &above)?;
+                        let (v, overflow) = bits::shift(m, *op, &x, &y)?;
+                        // A bad amount is its own fault; no overflow is counted there.
+                        (v, m.or(&bad, &overflow)?)
                     }
                     BinOp::Div | BinOp::Rem => {
                         let zero = bits::eq_const(m, &y, 0)?;
-                        let fault = m.or(&fault, &zero)?;
-                        let (q, r) = bits::divrem(m, &x, &y)?;
-                        let v = if *op == BinOp::Div { q } else { r };
-                        return Ok((SymVal::Int(v), fault));
+                        let (q, r, overflow) = bits::divrem(m, &x, &y)?;
+                        if *op == BinOp::Div {
+                            (q, m.or(&zero, &overflow)?)
+                        } else {
+                            (r, zero)
+                        }
                     }
                     _ => return Err(depth_error()),
                 };
-                Ok((SymVal::Int(v), fault))
+                Ok((SymVal::Int(v), m.or(&fault, &overflow)?))
             }
             Expr::Cond(c, a, b) => {
                 let (cv, fc) = self.eval_b(c, env, frame, d)?;
@@ -350,12 +358,12 @@ impl<'a> Evaluator<'a> {
                 let zero = SymInt::constant(m, 0);
                 let a0 = vals.first().unwrap_or(&zero);
                 let a1 = vals.get(1).unwrap_or(&zero);
-                let v = match f {
-                    Builtin::Min => bits::min(m, a0, a1)?,
-                    Builtin::Max => bits::max(m, a0, a1)?,
+                let (v, overflow) = match f {
+                    Builtin::Min => (bits::min(m, a0, a1)?, m.ff()),
+                    Builtin::Max => (bits::max(m, a0, a1)?, m.ff()),
                     Builtin::Abs => bits::abs(m, a0)?,
                 };
-                Ok((SymVal::Int(v), fault))
+                Ok((SymVal::Int(v), m.or(&fault, &overflow)?))
             }
             Expr::Call { function, args } => {
                 let mut ex = Exec {
@@ -520,9 +528,12 @@ impl Exec {
                     self.add_fault(m, &g, &negative)?;
                     let from =
                         ev.slot_value(&self.env, ev.enc.layout.clock_slot[source.index()])?;
-                    let sum = bits::add(m, &from, &d)?;
-                    let cap = ev.enc.layout.caps[clock.index()];
-                    let capped = bits::min(m, &sum, &SymInt::constant(m, cap))?;
+                    // Both operands are non-negative: an overflowing sum
+                    // saturates, as in the semantics, and is capped anyway.
+                    let (sum, overflow) = bits::add(m, &from, &d)?;
+                    let cap = SymInt::constant(m, ev.enc.layout.caps[clock.index()]);
+                    let capped = bits::min(m, &sum, &cap)?;
+                    let capped = bits::ite(m, &overflow, &cap, &capped)?;
                     let slot = ev.enc.layout.clock_slot[clock.index()];
                     self.write(ev, slot, &g, capped)?;
                 }

@@ -69,6 +69,28 @@ pub(crate) enum EncodeError {
     },
 }
 
+/// A network the encoder cannot take is beyond one of its capacities: a
+/// limit naming the construct, not a bug.
+impl From<EncodeError> for crate::check::CheckError {
+    fn from(e: EncodeError) -> Self {
+        match e {
+            EncodeError::Bdd(crate::bdd::BddError::OutOfNodes { limit }) => {
+                crate::check::CheckError::Limit {
+                    limit: crate::check::Limit::Nodes(limit),
+                    progress: "(encoding the transition relation)".into(),
+                }
+            }
+            EncodeError::Bdd(e) => {
+                crate::check::CheckError::Internal(format!("BDD operation failed: {e}"))
+            }
+            e => crate::check::CheckError::Limit {
+                limit: crate::check::Limit::Capacity,
+                progress: format!("(cannot encode the network: {e})"),
+            },
+        }
+    }
+}
+
 /// What a slot of the layout holds.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub(crate) enum SlotKind {
@@ -186,7 +208,7 @@ impl Layout {
                 }
                 SlotKind::Clock(c) => (net.clock(c).name.clone(), 0, caps[c.index()]),
             };
-            let width = bits_for(hi - lo);
+            let width = bits_for(span(lo, hi));
             let id = SlotId(slots.len() as u32);
             match kind {
                 SlotKind::Location(p) => location_slot[p.index()] = id,
@@ -254,7 +276,7 @@ impl Layout {
         let values = self.slot_values(state);
         let mut out = Vec::with_capacity(self.bits as usize);
         for (s, v) in self.slots.iter().zip(values) {
-            let u = (v - s.lo) as u64;
+            let u = offset(s.lo, v);
             for j in 0..s.width {
                 out.push((s.cur(j), (u >> (s.width - 1 - j)) & 1 == 1));
             }
@@ -270,11 +292,12 @@ impl Layout {
             clocks: vec![0; net.clocks().len()],
         };
         for s in &self.slots {
-            let mut u = 0i64;
+            let mut u = 0u64;
             for j in 0..s.width {
-                u = (u << 1) | value(s.cur(j)) as i64;
+                u = (u << 1) | value(s.cur(j)) as u64;
             }
-            let v = s.lo + u;
+            // `lo + u` is in the slot's range, so the wrapping sum is exact.
+            let v = s.lo.wrapping_add(u as i64);
             match s.kind {
                 SlotKind::Location(p) => state.locations[p.index()] = LocationId(v as u32),
                 SlotKind::Var(x) => state.vars[x.index()] = v,
@@ -285,13 +308,24 @@ impl Layout {
     }
 }
 
-/// Bits needed to hold `0..=span` unsigned.
-pub(crate) fn bits_for(span: i64) -> u32 {
-    if span <= 0 {
+/// `hi − lo` for `lo <= hi`, which may exceed `i64::MAX` (a variable
+/// ranging over all of `i64` spans `2^64 − 1`).
+pub(crate) fn span(lo: i64, hi: i64) -> u64 {
+    if hi <= lo {
         0
     } else {
-        64 - (span as u64).leading_zeros()
+        hi.wrapping_sub(lo) as u64
     }
+}
+
+/// `v − lo` for `lo <= v`, unsigned: the number a slot holds for `v`.
+fn offset(lo: i64, v: i64) -> u64 {
+    v.wrapping_sub(lo) as u64
+}
+
+/// Bits needed to hold `0..=span` unsigned.
+pub(crate) fn bits_for(span: u64) -> u32 {
+    64 - span.leading_zeros()
 }
 
 /// A manager together with the layout whose variables it owns and the
@@ -327,7 +361,7 @@ impl Encoding {
         if value < s.lo || value > s.hi {
             return Ok(self.manager.ff());
         }
-        let u = (value - s.lo) as u64;
+        let u = offset(s.lo, value);
         let lits: Vec<(u32, bool)> = (0..s.width)
             .map(|j| {
                 let var = if next { s.next(j) } else { s.cur(j) };

@@ -221,7 +221,7 @@ pub(crate) fn slot_order(net: &Network, hint: &OrderHint) -> Vec<SlotKind> {
     let is_data = |k: &SlotKind| matches!(k, SlotKind::Var(v) if data.contains_key(v));
     let width = |v: VarId| {
         let var = net.var(v);
-        super::bits_for(var.hi - var.lo)
+        super::bits_for(super::span(var.lo, var.hi))
     };
     let (grouped, hinted) = process_order(net, hint);
     let (hinted, rest) = grouped.split_at(hinted);

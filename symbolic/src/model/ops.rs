@@ -29,7 +29,8 @@ pub fn apply_binop(op: BinOp, a: i64, b: i64) -> Result<i64, ArithError> {
         BinOp::Mul => checked(a.checked_mul(b))?,
         BinOp::Div | BinOp::Rem if b == 0 => return Err(ArithError::DivisionByZero),
         BinOp::Div => checked(a.checked_div(b))?,
-        BinOp::Rem => checked(a.checked_rem(b))?,
+        // Only `i64::MIN % -1` has no `checked_rem`; its value, 0, fits.
+        BinOp::Rem => a.checked_rem(b).unwrap_or(0),
         BinOp::Lt => (a < b) as i64,
         BinOp::Le => (a <= b) as i64,
         BinOp::Eq => (a == b) as i64,

@@ -11,8 +11,8 @@ use crate::model::{
 use crate::semantics::{Participant, Semantics};
 use std::collections::BTreeSet;
 
-/// At most this many select valuations per edge.
-const MAX_SELECTS: u128 = 1 << 16;
+/// At most this many select valuations per edge (each is a partition).
+const MAX_SELECTS: u128 = 1 << 18;
 /// At most this many partitions per broadcast sender.
 const MAX_COMBINATIONS: u128 = 1 << 16;
 
@@ -34,6 +34,54 @@ impl EdgeInstance {
             _ => None,
         }
     }
+}
+
+/// One process's part in a partition: an edge instance it takes, always
+/// (`when` is `None`) or only in the states where `when` holds. A receiver
+/// whose ready edges on the channel are pairwise disjoint takes the one
+/// that is ready, or none on a broadcast: that choice is a function of the
+/// state, so it needs no partition of its own.
+#[derive(Clone)]
+struct Part<'i> {
+    inst: &'i EdgeInstance,
+    when: Option<Bdd>,
+}
+
+impl<'i> Part<'i> {
+    fn always(inst: &'i EdgeInstance) -> Self {
+        Part { inst, when: None }
+    }
+}
+
+/// How another process takes part in a broadcast or rendezvous.
+enum Taking<'i> {
+    /// One of these, each its own partition (`None`: not at all).
+    OneOf(Vec<(Option<&'i EdgeInstance>, Bdd)>),
+    /// The ready one of these edges, whose ready states are disjoint.
+    Ready(Vec<(&'i EdgeInstance, Bdd)>),
+}
+
+/// Where a process is after a transition.
+enum NewLocation {
+    /// Where it was (it does not take part).
+    Stays,
+    /// At this location.
+    To(LocationId),
+    /// At the target of the first pair whose condition holds (the
+    /// conditions are disjoint), where it was if none does.
+    Where(Vec<(Bdd, LocationId)>),
+}
+
+/// Whether no two of `conds` hold together.
+fn pairwise_disjoint(m: &Manager, conds: &[&Bdd]) -> Result<bool, BddError> {
+    for (i, a) in conds.iter().enumerate() {
+        for b in &conds[i + 1..] {
+            if !m.and(a, b)?.is_false() {
+                return Ok(false);
+            }
+        }
+    }
+    Ok(true)
 }
 
 /// A partition's relation gets a new cluster before a written slot when
@@ -137,7 +185,7 @@ pub(super) fn build_clustered(
             let ranges: Vec<(i64, i64)> = edge.selects.iter().map(|s| (s.lo, s.hi)).collect();
             let count: u128 = ranges
                 .iter()
-                .map(|(lo, hi)| (hi - lo + 1).max(0) as u128)
+                .map(|&(lo, hi)| (hi as i128 - lo as i128 + 1).max(0) as u128)
                 .product();
             if count > MAX_SELECTS {
                 return Err(EncodeError::TooManyPartitions {
@@ -225,11 +273,11 @@ pub(super) fn build_clustered(
     // Each process's invariant in the current state, kept only when every
     // reachable state satisfies every invariant, that is when the initial
     // state does (every transition checks all invariants afterwards).
-    let locs: Vec<Option<LocationId>> = vec![None; net.processes().len()];
+    let locs: Vec<NewLocation> = net.process_ids().map(|_| NewLocation::Stays).collect();
     let mut now = Vec::new();
     let mut init_ok = true;
     for p in net.process_ids() {
-        let (inv, _) = builder.invariant_of(p, &env0, &locs)?;
+        let (inv, _) = builder.invariant_of(p, &env0, &locs[p.index()])?;
         init_ok &= m.and(&initial, &inv)? == initial;
         now.push(inv);
     }
@@ -239,7 +287,7 @@ pub(super) fn build_clustered(
 
     // Internal transitions.
     for inst in instances.iter().filter(|i| i.sync.is_none()) {
-        builder.add(None, &[inst], inst.ready.clone())?;
+        builder.add(None, &[Part::always(inst)], inst.ready.clone())?;
     }
     // Synchronisations, channel by channel.
     for (ci, chan) in net.channels().iter().enumerate() {
@@ -262,15 +310,19 @@ pub(super) fn build_clustered(
                         continue;
                     }
                     let cond = m.and(sc, rc)?;
-                    builder.add(Some(c), &[*s, *r], cond)?;
+                    builder.add(Some(c), &[Part::always(s), Part::always(r)], cond)?;
                 }
             }
             continue;
         }
+        // A receiver's choice can be left to the state only when no
+        // process priority depends on who takes part.
+        let by_state = net.processes().iter().all(|p| p.priority == 0);
         for (s, sc) in &senders {
-            // Per other process: the ways it takes part ("none" first, for
-            // a broadcast; a rendezvous needs every process that may receive).
-            let mut options: Vec<Vec<(Option<&EdgeInstance>, Bdd)>> = Vec::new();
+            // Per other process: how it takes part ("none" first, for a
+            // broadcast; a rendezvous needs every process that may receive).
+            let mut takings: Vec<Taking<'_>> = Vec::new();
+            let mut ready = (*sc).clone();
             for q in net.process_ids() {
                 if q == s.participant.process {
                     continue;
@@ -278,53 +330,90 @@ pub(super) fn build_clustered(
                 if chan.kind.rendezvous && !net.may_receive(q, c) {
                     continue;
                 }
-                let mine: Vec<&(&EdgeInstance, &Bdd)> = receivers
+                let mine: Vec<(&EdgeInstance, &Bdd)> = receivers
                     .iter()
                     .filter(|(r, _)| r.participant.process == q)
+                    .map(|(r, rc)| (*r, *rc))
                     .collect();
                 if mine.is_empty() && !chan.kind.rendezvous {
+                    continue;
+                }
+                let conds: Vec<&Bdd> = mine.iter().map(|(_, rc)| *rc).collect();
+                if by_state && pairwise_disjoint(m, &conds)? {
+                    if chan.kind.rendezvous {
+                        let mut any = m.ff();
+                        for rc in &conds {
+                            any = m.or(&any, rc)?;
+                        }
+                        ready = m.and(&ready, &any)?;
+                    }
+                    takings.push(Taking::Ready(
+                        mine.iter().map(|(r, rc)| (*r, (*rc).clone())).collect(),
+                    ));
                     continue;
                 }
                 let mut opts = Vec::new();
                 if !chan.kind.rendezvous {
                     let mut any = m.ff();
-                    for (_, rc) in &mine {
+                    for rc in &conds {
                         any = m.or(&any, rc)?;
                     }
                     opts.push((None, m.not(&any)?));
                 }
                 opts.extend(mine.iter().map(|(r, rc)| (Some(*r), (*rc).clone())));
-                options.push(opts);
+                takings.push(Taking::OneOf(opts));
             }
-            let count: u128 = options.iter().map(|o| o.len() as u128).product();
+            let count: u128 = takings
+                .iter()
+                .map(|t| match t {
+                    Taking::OneOf(o) => o.len() as u128,
+                    Taking::Ready(_) => 1,
+                })
+                .product();
             if count > MAX_COMBINATIONS {
                 return Err(EncodeError::TooManyPartitions {
-                    what: format!("broadcast or rendezvous channel {}", chan.name),
+                    what: format!(
+                        "broadcast or rendezvous channel {} (receivers with several \
+                         edges ready at once)",
+                        chan.name
+                    ),
                     count,
                     limit: MAX_COMBINATIONS,
                 });
             }
             // Enumerate combinations, pruning unsatisfiable prefixes.
-            let mut stack: Vec<(usize, Vec<&EdgeInstance>, Bdd)> =
-                vec![(0, vec![*s], (*sc).clone())];
+            let mut stack: Vec<(usize, Vec<Part<'_>>, Bdd)> =
+                vec![(0, vec![Part::always(s)], ready)];
             while let Some((k, parts, cond)) = stack.pop() {
                 if cond.is_false() {
                     continue;
                 }
-                if k == options.len() {
+                let Some(taking) = takings.get(k) else {
                     builder.add(Some(c), &parts, cond)?;
                     continue;
-                }
-                for (opt, oc) in options[k].iter().rev() {
-                    let c2 = m.and(&cond, oc)?;
-                    if c2.is_false() {
-                        continue;
+                };
+                match taking {
+                    Taking::Ready(edges) => {
+                        let mut p2 = parts;
+                        p2.extend(edges.iter().map(|(r, rc)| Part {
+                            inst: r,
+                            when: Some(rc.clone()),
+                        }));
+                        stack.push((k + 1, p2, cond));
                     }
-                    let mut p2 = parts.clone();
-                    if let Some(r) = opt {
-                        p2.push(r);
+                    Taking::OneOf(options) => {
+                        for (opt, oc) in options.iter().rev() {
+                            let c2 = m.and(&cond, oc)?;
+                            if c2.is_false() {
+                                continue;
+                            }
+                            let mut p2 = parts.clone();
+                            if let Some(r) = opt {
+                                p2.push(Part::always(r));
+                            }
+                            stack.push((k + 1, p2, c2));
+                        }
                     }
-                    stack.push((k + 1, p2, c2));
                 }
             }
         }
@@ -349,7 +438,8 @@ pub(super) fn build_clustered(
     for (ci, _) in net.clocks().iter().enumerate() {
         let slot = enc.layout.clock_slot[ci];
         let x = ev.slot_value(&ex.env, slot)?;
-        let x1 = bits::add(m, &x, &SymInt::constant(m, 1))?;
+        // A clock is at most its cap, so `x + 1` never overflows.
+        let (x1, _) = bits::add(m, &x, &SymInt::constant(m, 1))?;
         let mut capped = bits::min(m, &x1, &SymInt::constant(m, enc.layout.caps[ci]))?;
         if !stopped[ci].is_false() {
             capped = bits::ite(m, &stopped[ci], &x, &capped)?;
@@ -359,7 +449,7 @@ pub(super) fn build_clustered(
         }
         ex.env.written.insert(slot, capped);
     }
-    let locs: Vec<Option<LocationId>> = vec![None; net.processes().len()];
+    let locs: Vec<NewLocation> = net.process_ids().map(|_| NewLocation::Stays).collect();
     let (inv, finv) = builder.invariants(&ex.env, &locs)?;
     builder.fault = m.or(&builder.fault, &m.and(&may_pass, &finv)?)?;
     let enabled = m.and(&may_pass, &inv)?;
@@ -424,22 +514,22 @@ struct PartitionBuilder<'a> {
 }
 
 impl PartitionBuilder<'_> {
-    /// Process `p`'s invariant after an update (see [`Self::invariants`]):
-    /// its value and where evaluating it faults.
+    /// Process `p`'s invariant after an update (see [`Self::invariants`]),
+    /// at its new location `to`: its value and where evaluating it faults.
     fn invariant_of(
         &self,
         p: ProcessId,
         env: &Env,
-        locs: &[Option<LocationId>],
+        to: &NewLocation,
     ) -> Result<(Bdd, Bdd), EncodeError> {
         let m = &self.enc.manager;
         let proc = self.net.process(p);
-        match locs[p.index()] {
-            Some(l) => match &proc.location(l).invariant {
+        match to {
+            NewLocation::To(l) => match &proc.location(*l).invariant {
                 Some(inv) => self.ev.eval_bool(inv, env, &vec![]),
                 None => Ok((m.tt(), m.ff())),
             },
-            None => {
+            NewLocation::Stays => {
                 let mut holds = m.tt();
                 let mut fault = m.ff();
                 for (li, loc) in proc.locations.iter().enumerate() {
@@ -451,12 +541,27 @@ impl PartitionBuilder<'_> {
                 }
                 Ok((holds, fault))
             }
+            NewLocation::Where(moves) => {
+                let mut holds = m.tt();
+                let mut fault = m.ff();
+                let mut stays = m.tt();
+                for (when, l) in moves {
+                    let (v, f) = self.invariant_of(p, env, &NewLocation::To(*l))?;
+                    holds = m.and(&holds, &m.imp(when, &v)?)?;
+                    fault = m.or(&fault, &m.and(when, &f)?)?;
+                    stays = m.diff(&stays, when)?;
+                }
+                let (v, f) = self.invariant_of(p, env, &NewLocation::Stays)?;
+                holds = m.and(&holds, &m.imp(&stays, &v)?)?;
+                fault = m.or(&fault, &m.and(&stays, &f)?)?;
+                Ok((holds, fault))
+            }
         }
     }
 
     /// Every process's invariant in the state after an update: `locs[p]` is
-    /// the new location of a participant, `None` for a process that stays
-    /// where it is. Returns the conjunction and where evaluating faults.
+    /// where process `p` is after it. Returns the conjunction and where
+    /// evaluating faults.
     ///
     /// A non-participant's invariant that the update leaves unchanged is
     /// left out when every reachable state satisfies it anyway: the
@@ -464,15 +569,15 @@ impl PartitionBuilder<'_> {
     fn invariants(
         &self,
         env: &Env,
-        locs: &[Option<LocationId>],
+        locs: &[NewLocation],
     ) -> Result<(Bdd, Bdd), EncodeError> {
         let m = &self.enc.manager;
         let mut all = m.tt();
         let mut fault = m.ff();
         for p in self.net.process_ids() {
-            let (v, f) = self.invariant_of(p, env, locs)?;
+            let (v, f) = self.invariant_of(p, env, &locs[p.index()])?;
             fault = m.or(&fault, &f)?;
-            let unchanged = locs[p.index()].is_none()
+            let unchanged = matches!(locs[p.index()], NewLocation::Stays)
                 && self
                     .invariants_now
                     .get(p.index())
@@ -484,42 +589,80 @@ impl PartitionBuilder<'_> {
         Ok((all, fault))
     }
 
-    /// Adds the action partition of `parts` (sender first) on `channel`,
-    /// given the condition that they are ready together.
+    /// Adds the action partition of `parts` (sender first, then the
+    /// receivers in process order) on `channel`, given the condition that
+    /// they are ready together.
     fn add(
         &mut self,
         channel: Option<ChannelId>,
-        parts: &[&EdgeInstance],
+        parts: &[Part<'_>],
         ready: Bdd,
     ) -> Result<(), EncodeError> {
         let m = &self.enc.manager;
         let mut keep = m.not(self.committed_any)?;
-        for i in parts {
-            keep = m.or(&keep, &self.committed_p[i.participant.process.index()])?;
+        for part in parts {
+            let committed = &self.committed_p[part.inst.participant.process.index()];
+            let committed = match &part.when {
+                None => committed.clone(),
+                Some(when) => m.and(committed, when)?,
+            };
+            keep = m.or(&keep, &committed)?;
         }
         let cond = m.and(&ready, &keep)?;
         if cond.is_false() {
             return Ok(());
         }
         let mut ex = Exec::new(m);
-        let mut locs = vec![None; self.net.processes().len()];
+        let mut locs: Vec<NewLocation> =
+            self.net.process_ids().map(|_| NewLocation::Stays).collect();
         let mut loc_slots = Vec::new();
-        for i in parts {
+        for part in parts {
+            let i = part.inst;
             let p = i.participant.process;
             let edge = &self.net.process(p).edges[i.participant.edge.index()];
             let mut frame = i.frame.clone();
-            ex.run(self.ev, &edge.update, &m.tt(), &mut frame)?;
-            locs[p.index()] = Some(edge.target);
-            loc_slots.push((self.enc.layout.location_slot[p.index()], edge.target));
+            let guard = part.when.clone().unwrap_or_else(|| m.tt());
+            ex.run(self.ev, &edge.update, &guard, &mut frame)?;
+            match (&part.when, &mut locs[p.index()]) {
+                (None, to) => {
+                    *to = NewLocation::To(edge.target);
+                    loc_slots.push((self.enc.layout.location_slot[p.index()], edge.target));
+                }
+                (Some(when), NewLocation::Where(moves)) => moves.push((when.clone(), edge.target)),
+                (Some(when), to) => *to = NewLocation::Where(vec![(when.clone(), edge.target)]),
+            }
         }
         // The active-clock reduction: clocks held at the targets become 0.
-        for i in parts {
-            let p = i.participant.process;
-            let target = self.net.process(p).edges[i.participant.edge.index()].target;
-            for c in self.net.held_clocks(p, target) {
-                let slot = self.enc.layout.clock_slot[c.index()];
-                ex.env.written.insert(slot, SymInt::constant(m, 0));
+        for (p, to) in self.net.process_ids().zip(&locs) {
+            let moves = match to {
+                NewLocation::Stays => continue,
+                NewLocation::To(l) => vec![(m.tt(), *l)],
+                NewLocation::Where(moves) => moves.clone(),
+            };
+            for (when, l) in moves {
+                for c in self.net.held_clocks(p, l) {
+                    let slot = self.enc.layout.clock_slot[c.index()];
+                    let zero = SymInt::constant(m, 0);
+                    let held = if when.is_true() {
+                        zero
+                    } else {
+                        bits::ite(m, &when, &zero, &self.ev.slot_value(&ex.env, slot)?)?
+                    };
+                    ex.env.written.insert(slot, held);
+                }
             }
+        }
+        // A receiver taking part by the state moves by the state.
+        for (p, to) in self.net.process_ids().zip(&locs) {
+            let NewLocation::Where(moves) = to else {
+                continue;
+            };
+            let slot = self.enc.layout.location_slot[p.index()];
+            let mut at = self.ev.slot_value(&ex.env, slot)?;
+            for (when, l) in moves {
+                at = bits::ite(m, when, &SymInt::constant(m, l.0 as i64), &at)?;
+            }
+            ex.env.written.insert(slot, at);
         }
         let (inv, finv) = self.invariants(&ex.env, &locs)?;
         let f = m.or(&ex.fault, &finv)?;
@@ -531,7 +674,7 @@ impl PartitionBuilder<'_> {
         let urgent = channel.is_some_and(|c| self.net.channel(c).kind.urgent);
         let part = self.partition(enabled, &ex.env, &loc_slots, urgent)?;
         self.partitions.push(part);
-        let processes = parts.iter().map(|i| i.participant.process);
+        let processes = parts.iter().map(|p| p.inst.participant.process);
         self.priorities.push(self.net.priority(channel, processes));
         Ok(())
     }

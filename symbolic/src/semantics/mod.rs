@@ -78,6 +78,15 @@
 //! Evaluation order: left to right; `&&`, `||`, `imply` and `?:` evaluate
 //! only what they need.
 //!
+//! **Arithmetic.** Values are mathematical integers held in 64 bits: a
+//! variable's range may be any interval of `i64`, all of it included. An
+//! operation whose exact result, final or intermediate, is outside `i64`
+//! faults with an arithmetic overflow: `+`, `-`, `*`, unary `-`, `abs`,
+//! `a << b` (`a · 2^b`) and `i64::MIN / -1`; `i64::MIN % -1` is 0. `/` and
+//! `%` truncate toward zero. So an expression has the same value, or the
+//! same fault, on every engine, whatever width it computes in; a
+//! comparison never overflows.
+//!
 //! # In code
 //!
 //! [`Semantics`] (in `successors.rs`) holds a network and its clock caps

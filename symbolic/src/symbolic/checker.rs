@@ -285,7 +285,7 @@ impl SymbolicChecker {
                 progress: "(encoding the transition relation)".into(),
             },
             Fail::Bdd(e) => CheckError::Internal(format!("BDD operation failed: {e}")),
-            Fail::Encode(e) => CheckError::Internal(format!("cannot encode the network: {e}")),
+            Fail::Encode(e) => e.into(),
             Fail::Check(e) => e,
             Fail::QueryFault { .. } => {
                 CheckError::Internal("a query was evaluated while encoding".into())

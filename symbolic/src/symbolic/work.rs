@@ -126,7 +126,7 @@ impl Work {
                 progress: self.progress(m),
             },
             Fail::Bdd(e) => CheckError::Internal(format!("BDD operation failed: {e}")),
-            Fail::Encode(e) => CheckError::Internal(format!("cannot encode the network: {e}")),
+            Fail::Encode(e) => e.into(),
             Fail::QueryFault { .. } => {
                 CheckError::Internal("a query's model error reached no run".into())
             }

@@ -6,6 +6,7 @@
 mod common;
 
 mod active_clocks;
+mod arith_edges;
 mod corpus;
 mod ctl_laws;
 mod explicit_checker;
