@@ -8,7 +8,9 @@
 //! range `lo..=hi` is a block of `⌈log₂(hi − lo + 1)⌉` bits holding the
 //! unsigned number `value − lo`, most significant bit first (topmost in the
 //! diagram). Locations range over `0..n` (their [`LocationId`]s), clocks over
-//! `0..=cap`. A slot with a single value has no bits at all.
+//! `0..=cap`. A slot with a single value has no bits at all; so is a
+//! variable that no statement may assign (not a parameter), which keeps its
+//! initial value (the elements of a large array that are only read).
 //!
 //! Every bit has a *current* and a *next* copy, interleaved: the bit at
 //! position `k` of the order is BDD variable `2k` (current) and `2k + 1`
@@ -42,7 +44,7 @@ pub(crate) mod order;
 mod order_tests;
 
 use crate::bdd::{Bdd, BddError, Manager, VarSet};
-use crate::model::{ClockId, LocationId, Network, ProcessId, VarId};
+use crate::model::{ClockId, Expr, LValue, LocationId, Network, ProcessId, Stmt, VarId};
 use crate::semantics::State;
 
 /// Why a network could not be encoded.
@@ -187,6 +189,7 @@ impl Layout {
             order.len(),
             net.processes().len() + net.vars().len() + net.clocks().len()
         );
+        let written = written_vars(net);
         let mut slots = Vec::with_capacity(order.len());
         let mut location_slot = vec![SlotId(0); net.processes().len()];
         let mut var_slot = vec![SlotId(0); net.vars().len()];
@@ -201,6 +204,12 @@ impl Layout {
                         0,
                         proc.locations.len() as i64 - 1,
                     )
+                }
+                // A variable no update writes keeps its initial value: a
+                // constant, with no bits (a large array mostly read).
+                SlotKind::Var(v) if !written[v.index()] && !net.is_parameter(v) => {
+                    let var = net.var(v);
+                    (var.name.clone(), var.init, var.init)
                 }
                 SlotKind::Var(v) => {
                     let var = net.var(v);
@@ -306,6 +315,64 @@ impl Layout {
         }
         state
     }
+}
+
+/// For each variable, whether some statement (of an edge or a function)
+/// may assign it: an element of an array assigned at a computed index
+/// counts where the index's interval reaches it.
+fn written_vars(net: &Network) -> Vec<bool> {
+    fn walk(net: &Network, body: &[Stmt], out: &mut [bool]) {
+        for s in body {
+            match s {
+                Stmt::Assign { target, .. } => match target {
+                    LValue::Var(v) => out[v.index()] = true,
+                    LValue::Elem { array, index } => {
+                        let a = net.array(*array);
+                        // The interval analysis guesses the ranges of
+                        // locals: an index reading one may be anything.
+                        let mut guessed = false;
+                        index.visit(&mut |e| {
+                            guessed |= matches!(e, Expr::Local(_) | Expr::Call { .. })
+                        });
+                        let iv = if guessed {
+                            crate::model::Interval::new(0, a.len as i64 - 1)
+                        } else {
+                            net.interval(index, &[])
+                        };
+                        let lo = iv.lo.max(0);
+                        let hi = iv.hi.min(a.len as i64 - 1);
+                        for i in lo..=hi {
+                            if let Some(v) = a.element(i) {
+                                out[v.index()] = true;
+                            }
+                        }
+                    }
+                    LValue::Local(_) => {}
+                },
+                Stmt::If {
+                    then, otherwise, ..
+                } => {
+                    walk(net, then, out);
+                    walk(net, otherwise, out);
+                }
+                Stmt::For { body, .. } | Stmt::While { body, .. } => walk(net, body, out),
+                Stmt::Reset { .. }
+                | Stmt::CopyClock { .. }
+                | Stmt::Call { .. }
+                | Stmt::Return(_) => {}
+            }
+        }
+    }
+    let mut out = vec![false; net.vars().len()];
+    for f in net.functions() {
+        walk(net, &f.body, &mut out);
+    }
+    for p in net.processes() {
+        for e in &p.edges {
+            walk(net, &e.update, &mut out);
+        }
+    }
+    out
 }
 
 /// `hi − lo` for `lo <= hi`, which may exceed `i64::MAX` (a variable
