@@ -615,6 +615,10 @@ pub enum Limit {
     ResidentMemory(u64),
     /// [`Limits::cancel`].
     Cancelled,
+    /// A capacity of the symbolic encoder, such as the number of
+    /// transition partitions of one edge's `select`s (the error's progress
+    /// text names the construct).
+    Capacity,
 }
 
 /// "memory limit: 5.5 GiB", "node limit: 1000 nodes", "timeout: 2 s".
@@ -635,6 +639,7 @@ impl std::fmt::Display for Limit {
                 *bytes as f64 / (1u64 << 30) as f64
             ),
             Limit::Cancelled => f.write_str("cancelled"),
+            Limit::Capacity => f.write_str("encoder capacity"),
         }
     }
 }

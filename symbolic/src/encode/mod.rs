@@ -8,7 +8,9 @@
 //! range `lo..=hi` is a block of `⌈log₂(hi − lo + 1)⌉` bits holding the
 //! unsigned number `value − lo`, most significant bit first (topmost in the
 //! diagram). Locations range over `0..n` (their [`LocationId`]s), clocks over
-//! `0..=cap`. A slot with a single value has no bits at all.
+//! `0..=cap`. A slot with a single value has no bits at all; so is a
+//! variable that no statement may assign (not a parameter), which keeps its
+//! initial value (the elements of a large array that are only read).
 //!
 //! Every bit has a *current* and a *next* copy, interleaved: the bit at
 //! position `k` of the order is BDD variable `2k` (current) and `2k + 1`
@@ -42,7 +44,7 @@ pub(crate) mod order;
 mod order_tests;
 
 use crate::bdd::{Bdd, BddError, Manager, VarSet};
-use crate::model::{ClockId, LocationId, Network, ProcessId, VarId};
+use crate::model::{ClockId, Expr, LValue, LocationId, Network, ProcessId, Stmt, VarId};
 use crate::semantics::State;
 
 /// Why a network could not be encoded.
@@ -67,6 +69,28 @@ pub(crate) enum EncodeError {
         /// The limit.
         limit: u128,
     },
+}
+
+/// A network the encoder cannot take is beyond one of its capacities: a
+/// limit naming the construct, not a bug.
+impl From<EncodeError> for crate::check::CheckError {
+    fn from(e: EncodeError) -> Self {
+        match e {
+            EncodeError::Bdd(crate::bdd::BddError::OutOfNodes { limit }) => {
+                crate::check::CheckError::Limit {
+                    limit: crate::check::Limit::Nodes(limit),
+                    progress: "(encoding the transition relation)".into(),
+                }
+            }
+            EncodeError::Bdd(e) => {
+                crate::check::CheckError::Internal(format!("BDD operation failed: {e}"))
+            }
+            e => crate::check::CheckError::Limit {
+                limit: crate::check::Limit::Capacity,
+                progress: format!("(cannot encode the network: {e})"),
+            },
+        }
+    }
 }
 
 /// What a slot of the layout holds.
@@ -165,6 +189,7 @@ impl Layout {
             order.len(),
             net.processes().len() + net.vars().len() + net.clocks().len()
         );
+        let written = written_vars(net);
         let mut slots = Vec::with_capacity(order.len());
         let mut location_slot = vec![SlotId(0); net.processes().len()];
         let mut var_slot = vec![SlotId(0); net.vars().len()];
@@ -180,13 +205,19 @@ impl Layout {
                         proc.locations.len() as i64 - 1,
                     )
                 }
+                // A variable no update writes keeps its initial value: a
+                // constant, with no bits (a large array mostly read).
+                SlotKind::Var(v) if !written[v.index()] && !net.is_parameter(v) => {
+                    let var = net.var(v);
+                    (var.name.clone(), var.init, var.init)
+                }
                 SlotKind::Var(v) => {
                     let var = net.var(v);
                     (var.name.clone(), var.lo, var.hi)
                 }
                 SlotKind::Clock(c) => (net.clock(c).name.clone(), 0, caps[c.index()]),
             };
-            let width = bits_for(hi - lo);
+            let width = bits_for(span(lo, hi));
             let id = SlotId(slots.len() as u32);
             match kind {
                 SlotKind::Location(p) => location_slot[p.index()] = id,
@@ -254,7 +285,7 @@ impl Layout {
         let values = self.slot_values(state);
         let mut out = Vec::with_capacity(self.bits as usize);
         for (s, v) in self.slots.iter().zip(values) {
-            let u = (v - s.lo) as u64;
+            let u = offset(s.lo, v);
             for j in 0..s.width {
                 out.push((s.cur(j), (u >> (s.width - 1 - j)) & 1 == 1));
             }
@@ -270,11 +301,12 @@ impl Layout {
             clocks: vec![0; net.clocks().len()],
         };
         for s in &self.slots {
-            let mut u = 0i64;
+            let mut u = 0u64;
             for j in 0..s.width {
-                u = (u << 1) | value(s.cur(j)) as i64;
+                u = (u << 1) | value(s.cur(j)) as u64;
             }
-            let v = s.lo + u;
+            // `lo + u` is in the slot's range, so the wrapping sum is exact.
+            let v = s.lo.wrapping_add(u as i64);
             match s.kind {
                 SlotKind::Location(p) => state.locations[p.index()] = LocationId(v as u32),
                 SlotKind::Var(x) => state.vars[x.index()] = v,
@@ -285,13 +317,82 @@ impl Layout {
     }
 }
 
-/// Bits needed to hold `0..=span` unsigned.
-pub(crate) fn bits_for(span: i64) -> u32 {
-    if span <= 0 {
+/// For each variable, whether some statement (of an edge or a function)
+/// may assign it: an element of an array assigned at a computed index
+/// counts where the index's interval reaches it.
+fn written_vars(net: &Network) -> Vec<bool> {
+    fn walk(net: &Network, body: &[Stmt], out: &mut [bool]) {
+        for s in body {
+            match s {
+                Stmt::Assign { target, .. } => match target {
+                    LValue::Var(v) => out[v.index()] = true,
+                    LValue::Elem { array, index } => {
+                        let a = net.array(*array);
+                        // The interval analysis guesses the ranges of
+                        // locals: an index reading one may be anything.
+                        let mut guessed = false;
+                        index.visit(&mut |e| {
+                            guessed |= matches!(e, Expr::Local(_) | Expr::Call { .. })
+                        });
+                        let iv = if guessed {
+                            crate::model::Interval::new(0, a.len as i64 - 1)
+                        } else {
+                            net.interval(index, &[])
+                        };
+                        let lo = iv.lo.max(0);
+                        let hi = iv.hi.min(a.len as i64 - 1);
+                        for i in lo..=hi {
+                            if let Some(v) = a.element(i) {
+                                out[v.index()] = true;
+                            }
+                        }
+                    }
+                    LValue::Local(_) => {}
+                },
+                Stmt::If {
+                    then, otherwise, ..
+                } => {
+                    walk(net, then, out);
+                    walk(net, otherwise, out);
+                }
+                Stmt::For { body, .. } | Stmt::While { body, .. } => walk(net, body, out),
+                Stmt::Reset { .. }
+                | Stmt::CopyClock { .. }
+                | Stmt::Call { .. }
+                | Stmt::Return(_) => {}
+            }
+        }
+    }
+    let mut out = vec![false; net.vars().len()];
+    for f in net.functions() {
+        walk(net, &f.body, &mut out);
+    }
+    for p in net.processes() {
+        for e in &p.edges {
+            walk(net, &e.update, &mut out);
+        }
+    }
+    out
+}
+
+/// `hi − lo` for `lo <= hi`, which may exceed `i64::MAX` (a variable
+/// ranging over all of `i64` spans `2^64 − 1`).
+pub(crate) fn span(lo: i64, hi: i64) -> u64 {
+    if hi <= lo {
         0
     } else {
-        64 - (span as u64).leading_zeros()
+        hi.wrapping_sub(lo) as u64
     }
+}
+
+/// `v − lo` for `lo <= v`, unsigned: the number a slot holds for `v`.
+fn offset(lo: i64, v: i64) -> u64 {
+    v.wrapping_sub(lo) as u64
+}
+
+/// Bits needed to hold `0..=span` unsigned.
+pub(crate) fn bits_for(span: u64) -> u32 {
+    64 - span.leading_zeros()
 }
 
 /// A manager together with the layout whose variables it owns and the
@@ -327,7 +428,7 @@ impl Encoding {
         if value < s.lo || value > s.hi {
             return Ok(self.manager.ff());
         }
-        let u = (value - s.lo) as u64;
+        let u = offset(s.lo, value);
         let lits: Vec<(u32, bool)> = (0..s.width)
             .map(|j| {
                 let var = if next { s.next(j) } else { s.cur(j) };
