@@ -47,6 +47,10 @@ fn processes(n: usize) -> Network {
     b.build().expect("a valid network")
 }
 
+/// Makes the work of one case for a size: the input is made first, and
+/// only the returned closure is timed.
+type MakeCase = dyn Fn(usize) -> Box<dyn FnMut()>;
+
 /// The median of `runs` timings of `f`, in seconds.
 fn median(runs: usize, mut f: impl FnMut()) -> f64 {
     let mut times: Vec<f64> = (0..runs)
@@ -75,7 +79,7 @@ fn main() {
     }
     for &n in &sizes {
         let (small, large) = (n, 2 * n);
-        let cases: [(&str, Box<dyn Fn(usize) -> Box<dyn FnMut()>>); 3] = [
+        let cases: [(&str, Box<MakeCase>); 3] = [
             (
                 "tchecker_import_events",
                 Box::new(|n| {

@@ -193,6 +193,8 @@ struct Reader {
     local_tables: BTreeMap<String, i64>,
     /// How many `if` and `while` blocks enclose the statements being read.
     block_depth: usize,
+    /// The index in `processes` of each process, by name.
+    process_indices: HashMap<String, usize>,
 }
 
 impl Reader {
@@ -229,6 +231,8 @@ impl Reader {
                 if self.process_index(&name).is_some() {
                     return Err(model_error(line, duplicate(&name)));
                 }
+                self.process_indices
+                    .insert(name.clone(), self.processes.len());
                 self.processes.push(ProcessDecl {
                     name,
                     line,
@@ -256,7 +260,7 @@ impl Reader {
     }
 
     fn process_index(&self, name: &str) -> Option<usize> {
-        self.processes.iter().position(|p| p.name == name)
+        self.process_indices.get(name).copied()
     }
 
     fn process(&self, pair: &Pair<Rule>) -> Result<usize, ImportError> {

@@ -102,21 +102,28 @@ fn shifts_of(raw: &str) -> Vec<Shift> {
 }
 
 impl Label<'_> {
-    /// The file line and column of byte `at` of the decoded text. A shift
-    /// that starts before `at` is taken whole, so that a position inside
-    /// an entity is the one after it.
-    fn pos(&self, at: usize) -> (usize, usize) {
+    /// The file offset of byte `at` of the decoded text. A shift that
+    /// starts before `at` is taken whole, so that a position inside an
+    /// entity is the one after it.
+    fn file_offset(&self, at: usize) -> usize {
         let before = self.shifts.partition_point(|s| s.decoded < at);
         let raw = match before.checked_sub(1).map(|k| self.shifts[k]) {
             None => at,
             Some(s) if at >= s.decoded_after => s.raw_after + (at - s.decoded_after),
             Some(s) => s.raw_after,
         };
-        let raw = raw.min(self.raw.len());
-        self.index.line_col(self.file, self.raw_start + raw)
+        self.raw_start + raw.min(self.raw.len())
     }
+
+    /// The file line and column of byte `at` of the decoded text.
+    fn pos(&self, at: usize) -> (usize, usize) {
+        self.index.line_col(self.file, self.file_offset(at))
+    }
+
+    /// The file line of byte `at` of the decoded text (without the column,
+    /// which costs a count along the line).
     pub(super) fn line(&self, at: usize) -> usize {
-        self.pos(at).0
+        self.index.line(self.file_offset(at))
     }
     pub(super) fn syntax(&self, at: usize, message: impl Into<String>) -> ImportError {
         let (line, column) = self.pos(at);
