@@ -103,14 +103,21 @@
 //!
 //! # Features
 //!
-//! The library has no features of its own and no command-line dependencies:
-//! the `clocksmith` command is the separate `clocksmith-cli` crate.
+//! The library has no command-line dependencies: the `clocksmith` command
+//! is the separate `clocksmith-cli` crate. Its one feature, off by default:
+//!
+//! - `draw`: the `draw` module: the automata of a network and traces as
+//!   SVG pictures (`Network::to_svg`, `Trace::to_svg`) and a static HTML
+//!   report; it brings in layout-rs for the automata's layout.
 //!
 //! The engine's own features are set on the `clocksmith-symbolic`
 //! dependency: `testing` (random networks and queries and the differential
 //! harness, `clocksmith_symbolic::testing`) and `biodivine` (a second BDD
 //! backend for differential testing); see its documentation.
 
+/// Pictures of networks and traces (SVG) and the HTML report (feature `draw`).
+#[cfg(feature = "draw")]
+pub use clocksmith_symbolic::draw;
 pub use clocksmith_symbolic::{
     check, ctl, explicit, format, model, semantics, symbolic, syntax, trace,
 };

@@ -23,6 +23,11 @@ pub(crate) enum Command {
     Export(ExportArgs),
     /// Describe the model: processes, variables, clocks, queries.
     Info(InfoArgs),
+    /// Draw every automaton of the model as an SVG picture.
+    Draw(DrawArgs),
+    /// Check the queries and write a static HTML report: the verdicts, the
+    /// automata, and each trace with a step-through.
+    Report(ReportArgs),
 }
 
 /// The model file and how to read it.
@@ -51,6 +56,10 @@ pub(crate) struct CheckArgs {
     /// Show the witness or counterexample of each query that has one.
     #[arg(long)]
     pub trace: bool,
+    /// Draw the trace of each query that has one as an SVG timeline: into
+    /// FILE for the first, FILE's name numbered (`run-2.svg`, ...) for the others.
+    #[arg(long, value_name = "FILE")]
+    pub trace_svg: Option<PathBuf>,
     /// Quantify over time-divergent runs only (infinitely many ticks).
     #[arg(long)]
     pub time_divergence: bool,
@@ -107,6 +116,30 @@ pub(crate) struct ExportArgs {
     /// Write here instead of stdout.
     #[arg(short, long, value_name = "FILE")]
     pub output: Option<PathBuf>,
+}
+
+#[derive(ClapArgs, Debug)]
+pub(crate) struct DrawArgs {
+    #[command(flatten)]
+    pub input: Input,
+    /// Write here instead of stdout.
+    #[arg(short, long, value_name = "FILE")]
+    pub output: Option<PathBuf>,
+}
+
+#[derive(ClapArgs, Debug)]
+pub(crate) struct ReportArgs {
+    #[command(flatten)]
+    pub input: Input,
+    /// A query to check instead of the file's; repeat for several.
+    #[arg(short = 'q', long = "query", value_name = "QUERY")]
+    pub queries: Vec<String>,
+    /// The engine.
+    #[arg(long, value_enum, default_value_t = Engine::Symbolic)]
+    pub engine: Engine,
+    /// Where to write the HTML page.
+    #[arg(short, long, value_name = "FILE")]
+    pub output: PathBuf,
 }
 
 #[derive(ClapArgs, Debug)]

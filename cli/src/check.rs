@@ -88,7 +88,7 @@ struct Counts {
 }
 
 /// What checking one query gave.
-enum Outcome {
+pub(crate) enum Outcome {
     Verdict {
         holds: bool,
         trace: Option<(TraceKind, Trace)>,
@@ -145,6 +145,9 @@ pub(crate) fn run(args: &CheckArgs) -> Result<ExitCode, String> {
         results.push((text.clone(), outcome, start.elapsed().as_secs_f64()));
     }
     progress.done();
+    if let Some(path) = &args.trace_svg {
+        crate::draw::trace_svgs(path, net, &results)?;
+    }
 
     if args.json {
         print_json(args, net, &counts, &results)?;
@@ -205,7 +208,7 @@ fn make_checker<'n>(
 }
 
 /// A check error as a message; a model error shows the run that reaches it.
-fn explain(net: &Network, e: &CheckError) -> String {
+pub(crate) fn explain(net: &Network, e: &CheckError) -> String {
     match e {
         CheckError::Fault(report) => format!(
             "model error: {report}\n{}",

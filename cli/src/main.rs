@@ -5,6 +5,8 @@
 //! clocksmith check model.tck -q 'E<> P1.cs' --json # queries of your own, JSON for scripts
 //! clocksmith export model.xml --to smv > model.smv # for NuSMV
 //! clocksmith info model.xml                        # what the model declares
+//! clocksmith draw model.xml -o model.svg           # the automata, as a picture
+//! clocksmith report model.xml -o report.html       # verdicts, automata, traces
 //! ```
 //!
 //! Exit status: 0 when every query holds, 1 when one fails, 2 on an error in
@@ -13,6 +15,7 @@
 
 mod args;
 mod check;
+mod draw;
 mod load;
 
 use args::{Args, Command};
@@ -25,6 +28,8 @@ fn main() -> ExitCode {
         Command::Check(c) => check::run(c),
         Command::Export(e) => load::export(e),
         Command::Info(i) => load::info(i),
+        Command::Draw(d) => draw::draw(d),
+        Command::Report(r) => draw::report(r),
     };
     match outcome {
         Ok(code) => code,

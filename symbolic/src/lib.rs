@@ -36,10 +36,16 @@
 //!   OxiDD, chosen at run time by setting [`symbolic::SymbolicOptions::backend`] to
 //!   [`symbolic::Backend::Biodivine`]; used for differential testing of the symbolic
 //!   checker.
+//! - `draw`: the `draw` module: the automata of a network and traces as SVG
+//!   pictures ([`model::Network::to_svg`], [`semantics::Trace::to_svg`]) and
+//!   a static HTML report. It brings in layout-rs (a Graphviz-dot-style
+//!   layered layout in pure Rust, without dependencies) for the automata.
 
 mod bdd;
 pub mod check;
 pub mod ctl;
+#[cfg(feature = "draw")]
+pub mod draw;
 mod encode;
 pub mod explicit;
 pub mod format;

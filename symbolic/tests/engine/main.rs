@@ -8,6 +8,7 @@ mod common;
 mod active_clocks;
 mod corpus;
 mod ctl_laws;
+mod draw;
 mod explicit_checker;
 mod explicit_ctl;
 mod explicit_fischer;
