@@ -125,11 +125,11 @@ pub fn report(net: &Network, title: &str, queries: &[ReportQuery]) -> Result<Str
             "<section class=\"trace\" id=\"trace-{t}\" data-trace=\"{t}\" data-step=\"0\">\n\
              <h3>{} <small>(query {})</small></h3>\n\
              <div class=\"controls\">\
-             <button data-go=\"first\" title=\"first state\">&#x23EE;</button>\
+             <button data-go=\"first\" title=\"first state\">&#x21E4;</button>\
              <button data-go=\"prev\" title=\"previous state (left arrow)\">&#x25C0;</button>\
              <span class=\"position\">state <b class=\"step\">0</b> of {last}</span>\
              <button data-go=\"next\" title=\"next state (right arrow)\">&#x25B6;</button>\
-             <button data-go=\"last\" title=\"last state\">&#x23ED;</button>\
+             <button data-go=\"last\" title=\"last state\">&#x21E5;</button>\
              </div>\n<p class=\"transition\"></p>\n\
              <table class=\"state\"></table>\n\
              <div class=\"picture timeline\">\n{}</div>\n</section>\n",
