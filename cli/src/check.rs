@@ -70,7 +70,7 @@ struct Counts {
 
 /// What checking one query gave: a verdict (of a formula, or a value
 /// query's values), or why there is none.
-enum Outcome {
+pub(crate) enum Outcome {
     Verdict(Box<Verdict>),
     Error(String),
 }
@@ -174,7 +174,12 @@ fn check_all(
         let start = Instant::now();
         let outcome = match question {
             Err(why) => Outcome::Error(why.clone()),
-            Ok(q) => check_one(&mut *checker, text, q, args.trace),
+            Ok(q) => check_one(
+                &mut *checker,
+                text,
+                q,
+                args.trace || args.trace_svg.is_some(),
+            ),
         };
         let seconds = start.elapsed().as_secs_f64();
         lock(results).done.push((text.clone(), outcome, seconds));
@@ -194,6 +199,9 @@ fn check_all(
     progress.done();
     let mut r = lock(results);
     r.reported = true;
+    if let Some(path) = &args.trace_svg {
+        crate::draw::trace_svgs(path, net, &r.done)?;
+    }
     report(args, &counts, &r.done)?;
     let failed = r.done.iter().any(|(_, o, _)| match o {
         Outcome::Verdict(v) => !v.is_value() && !v.holds,
@@ -342,7 +350,7 @@ fn make_checker<'n>(
 }
 
 /// A check error as a message (a model error's shows the run that reaches it).
-fn explain(e: &CheckError) -> String {
+pub(crate) fn explain(e: &CheckError) -> String {
     e.to_string()
 }
 

@@ -9,6 +9,7 @@ mod active_clocks;
 mod arith_edges;
 mod corpus;
 mod ctl_laws;
+mod draw;
 mod explicit_checker;
 mod explicit_ctl;
 mod explicit_fischer;
