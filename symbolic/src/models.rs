@@ -4,6 +4,16 @@
 
 use crate::model::{ModelError, Network, NetworkBuilder};
 
+mod csma_cd;
+mod fddi;
+mod fischer_smv;
+mod train_gate;
+
+pub use csma_cd::{csma_cd, csma_cd_collision_query};
+pub use fddi::{fddi, fddi_token_query};
+pub use fischer_smv::fischer_smv_by_hand;
+pub use train_gate::{train_gate, train_gate_mutex_query};
+
 /// Fischer's mutual exclusion protocol with `n` processes and delay `k`, in
 /// the common benchmark form: a shared `id: 0..=n`; each process `P(pid)` has
 /// a clock `x` and locations `A` (initial), `req` (invariant `x <= k`),
@@ -100,13 +110,26 @@ fn fischer_processes(
 /// The query for mutual exclusion in [`fischer`] with `n` processes:
 /// no two processes are in `cs` at once.
 pub fn fischer_mutex_query(n: i64) -> String {
+    no_two("P", 1..=n, "cs")
+}
+
+/// `A[]` no two of the instances `template(i)`, `i` in `ids`, in `location`
+/// at once.
+fn no_two(template: &str, ids: impl Iterator<Item = i64> + Clone, location: &str) -> String {
     let mut pairs = Vec::new();
-    for i in 1..=n {
-        for j in i + 1..=n {
-            pairs.push(format!("(P({i}).cs and P({j}).cs)"));
+    for i in ids.clone() {
+        for j in ids.clone().filter(|&j| j > i) {
+            pairs.push(format!(
+                "({template}({i}).{location} and {template}({j}).{location})"
+            ));
         }
     }
-    match pairs.as_slice() {
+    never(&pairs)
+}
+
+/// `A[]` none of `cases` (each a parenthesised formula) holds.
+fn never(cases: &[String]) -> String {
+    match cases {
         [] => "A[] true".to_string(),
         [one] => format!("A[] not {one}"),
         many => format!("A[] not ({})", many.join(" or ")),
