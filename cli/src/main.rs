@@ -21,6 +21,7 @@ use std::io::Write;
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
+    fit_worker_stacks();
     let args = Args::parse();
     let outcome = match &args.command {
         Command::Check(c) => check::run(c),
@@ -48,4 +49,36 @@ pub(crate) fn emit(text: &str) -> Result<(), String> {
 /// Says on stderr why the command failed (if stderr is still there).
 pub(crate) fn fail(message: &str) {
     let _ = writeln!(std::io::stderr(), "clocksmith: {message}");
+}
+
+/// Under a limit on the address space (`ulimit -v`), OxiDD's worker
+/// threads get stacks of an eighth of it (16 MiB at least) instead of their
+/// 1 GiB default, which alone would exceed a small limit: set once, before
+/// any thread starts, unless `OXIDD_STACK_SIZE` is set already.
+fn fit_worker_stacks() {
+    const DEFAULT: u64 = 1 << 30;
+    if std::env::var_os("OXIDD_STACK_SIZE").is_some() {
+        return;
+    }
+    let Some(limit) = address_space_limit() else {
+        return;
+    };
+    let stack = (limit / 8).clamp(16 << 20, DEFAULT);
+    if stack < DEFAULT {
+        std::env::set_var("OXIDD_STACK_SIZE", stack.to_string());
+    }
+}
+
+/// The soft limit on the address space in bytes ("Max address space" of
+/// `/proc/self/limits`), `None` when unlimited or unknown.
+fn address_space_limit() -> Option<u64> {
+    let limits = std::fs::read_to_string("/proc/self/limits").ok()?;
+    let line = limits
+        .lines()
+        .find(|l| l.starts_with("Max address space"))?;
+    line.trim_start_matches("Max address space")
+        .split_whitespace()
+        .next()?
+        .parse()
+        .ok()
 }

@@ -490,3 +490,119 @@ fn value_queries_give_values() {
     assert_eq!(states.last().unwrap()["state"]["n"], 5);
     assert_eq!(value["trace"]["kind"], "witness");
 }
+
+/// A model file of one process whose edge calls a function that loops about
+/// 10^9 times, with `queries` queries: no limit here is long enough for it.
+fn endless_model(queries: usize) -> TempFile {
+    let queries: String = (0..queries)
+        .map(|i| format!("<query><formula>E&lt;&gt; x == {i}</formula></query>"))
+        .collect();
+    let xml = format!(
+        r#"<nta><declaration>int x; int f(int n) {{ int s = 0; int i; int j;
+for (i = 0; i &lt; 1000000; i++) {{ for (j = 0; j &lt; 1000; j++) {{ s = (s + i * j) % 7; }} }}
+return s; }}</declaration>
+<template><name>P</name><location id="a"><name>A</name></location><init ref="a"/>
+<transition><source ref="a"/><target ref="a"/><label kind="assignment">x = f(x)</label></transition>
+</template><system>system P;</system><queries>{queries}</queries></nta>"#
+    );
+    TempFile::with("endless.xml", &xml)
+}
+
+/// A file in the target directory's temporary space, removed when dropped.
+struct TempFile(PathBuf);
+
+impl TempFile {
+    fn with(name: &str, text: &str) -> TempFile {
+        use std::sync::atomic::{AtomicUsize, Ordering};
+        static MADE: AtomicUsize = AtomicUsize::new(0);
+        let n = MADE.fetch_add(1, Ordering::Relaxed);
+        let path = Path::new(env!("CARGO_TARGET_TMPDIR"))
+            .join(format!("{}-{n}-{name}", std::process::id()));
+        std::fs::write(&path, text).unwrap();
+        TempFile(path)
+    }
+
+    fn arg(&self) -> &str {
+        self.0.to_str().unwrap()
+    }
+}
+
+impl Drop for TempFile {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_file(&self.0);
+    }
+}
+
+/// The longest a run may take to stop at a 1 s limit in these tests (the
+/// measure is the limit plus one second; a loaded machine gets more).
+const SLACK: std::time::Duration = std::time::Duration::from_secs(10);
+
+#[test]
+fn a_timeout_while_encoding_prints_one_json_object_with_every_query_unanswered() {
+    let file = endless_model(3);
+    for engine in ["symbolic", "explicit"] {
+        let start = std::time::Instant::now();
+        let out = clocksmith(&[
+            "check",
+            file.arg(),
+            "--engine",
+            engine,
+            "--timeout",
+            "1",
+            "--json",
+        ]);
+        assert!(start.elapsed() < SLACK, "{engine}: {:?}", start.elapsed());
+        assert_eq!(out.status.code(), Some(2), "{engine}");
+        let report = json(&out);
+        assert_eq!(report["explored_states"], Value::Null, "{engine}");
+        let queries = report["queries"].as_array().unwrap();
+        assert_eq!(queries.len(), 3, "{engine}");
+        for q in queries {
+            assert_eq!(q["holds"], Value::Null, "{engine}: {q}");
+            let error = q["error"].as_str().unwrap();
+            assert!(error.contains("timeout: 1 s"), "{engine}: {error}");
+        }
+    }
+}
+
+#[test]
+fn a_query_timeout_bounds_each_query_and_the_table_says_why() {
+    let file = endless_model(1);
+    let start = std::time::Instant::now();
+    let out = clocksmith(&[
+        "check",
+        file.arg(),
+        "--engine",
+        "explicit",
+        "--query-timeout",
+        "0.5",
+    ]);
+    assert!(start.elapsed() < SLACK, "{:?}", start.elapsed());
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("timeout: 0.5 s"), "{err}");
+}
+
+#[test]
+fn a_full_or_closed_output_is_an_error_with_exit_2() {
+    let path = model("fischer.xml");
+    let full = std::path::Path::new("/dev/full");
+    if !full.exists() {
+        return;
+    }
+    for args in [
+        vec!["info", path.to_str().unwrap()],
+        vec!["check", path.to_str().unwrap(), "--json"],
+        vec!["export", path.to_str().unwrap(), "--to", "smv"],
+    ] {
+        let out = Command::new(env!("CARGO_BIN_EXE_clocksmith"))
+            .args(&args)
+            .stdout(std::fs::File::create(full).unwrap())
+            .output()
+            .unwrap();
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains("cannot write the output"), "{args:?}: {err}");
+        assert!(!err.contains("panicked"), "{args:?}: {err}");
+    }
+}

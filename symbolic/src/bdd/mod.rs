@@ -72,6 +72,11 @@ mod oracle_tests;
 #[cfg(test)]
 mod tests;
 
+/// The bytes of stack each of OxiDD's worker threads reserves.
+pub(crate) fn worker_stack_bytes() -> u64 {
+    oxidd_backend::oxidd_stack_size() as u64
+}
+
 /// A BDD library that the symbolic checker can run on.
 ///
 /// Both variants always exist so that configurations can name them; asking

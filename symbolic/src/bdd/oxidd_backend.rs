@@ -57,7 +57,7 @@ pub(super) fn startable_threads_with(wanted: u32, stack: usize) -> Result<u32, B
 
 /// The stack size of OxiDD's worker threads: `OXIDD_STACK_SIZE` bytes, 1
 /// GiB by default (as `oxidd-manager-index` reads it).
-fn oxidd_stack_size() -> usize {
+pub(super) fn oxidd_stack_size() -> usize {
     std::env::var("OXIDD_STACK_SIZE")
         .ok()
         .and_then(|s| s.parse().ok())

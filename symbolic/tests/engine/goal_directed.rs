@@ -219,12 +219,12 @@ fn searches_respect_the_limits() {
             ),
             "{search:?}: {r:?}"
         );
-        let r = goal(
-            &net,
-            Options::new().timeout(std::time::Duration::ZERO),
-            search,
-        )
-        .check("E<> n == 8");
+        // The timeout holds from the encoding on, which is part of the check.
+        let quick = Options::new()
+            .timeout(std::time::Duration::ZERO)
+            .goal_directed(true);
+        let r = SymbolicChecker::with_options(&net, quick, SymbolicOptions::new().goal(search))
+            .and_then(|mut c| c.check("E<> n == 8"));
         assert!(
             matches!(
                 r,

@@ -15,6 +15,7 @@ mod explicit_semantics;
 mod explicit_traces;
 mod format_robustness;
 mod goal_directed;
+mod limits;
 mod model_builder;
 mod smv_nusmv;
 mod symbolic_vs_explicit;

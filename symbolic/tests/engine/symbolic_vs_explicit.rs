@@ -467,13 +467,18 @@ fn work_limits_end_a_check_with_an_error() {
         ),
         "{r:?}"
     );
+    // The timeout holds from the encoding on.
     let quick = Options::new().timeout(Duration::from_millis(1));
-    let mut c = SymbolicChecker::with_options(&net, quick, SymbolicOptions::new()).unwrap();
-    match c.reachable_states() {
+    let r = SymbolicChecker::with_options(&net, quick, SymbolicOptions::new())
+        .and_then(|mut c| c.reachable_states());
+    match r {
         Err(CheckError::Limit {
             limit: Limit::Timeout(_),
             progress,
-        }) => assert!(progress.contains("reachability layer"), "{progress}"),
+        }) => assert!(
+            progress.contains("reachability layer") || progress.contains("encoding"),
+            "{progress}"
+        ),
         other => panic!("{other:?}"),
     }
     let flag = Arc::new(AtomicBool::new(true));
