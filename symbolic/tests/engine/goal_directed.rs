@@ -207,8 +207,11 @@ fn delay_closed_forward_layers_give_the_same_witness() {
 fn searches_respect_the_limits() {
     let net = counter(8);
     for search in SEARCHES {
+        // The limits hold from the encoding on, which is part of the check.
         let cancel = Arc::new(AtomicBool::new(true));
-        let r = goal(&net, Options::new().cancel(cancel), search).check("E<> n == 8");
+        let cancelled = Options::new().cancel(cancel).goal_directed(true);
+        let r = SymbolicChecker::with_options(&net, cancelled, SymbolicOptions::new().goal(search))
+            .and_then(|mut c| c.check("E<> n == 8"));
         assert!(
             matches!(
                 r,
@@ -219,7 +222,6 @@ fn searches_respect_the_limits() {
             ),
             "{search:?}: {r:?}"
         );
-        // The timeout holds from the encoding on, which is part of the check.
         let quick = Options::new()
             .timeout(std::time::Duration::ZERO)
             .goal_directed(true);

@@ -482,11 +482,11 @@ fn work_limits_end_a_check_with_an_error() {
         other => panic!("{other:?}"),
     }
     let flag = Arc::new(AtomicBool::new(true));
-    let mut c =
+    let r =
         SymbolicChecker::with_options(&net, Options::new().cancel(flag), SymbolicOptions::new())
-            .unwrap();
+            .and_then(|mut c| c.reachable_states());
     assert!(matches!(
-        c.reachable_states(),
+        r,
         Err(CheckError::Limit {
             limit: Limit::Cancelled,
             ..
