@@ -19,6 +19,7 @@ mod format_robustness;
 mod fuzz;
 mod goal_directed;
 mod input_limits;
+mod limits;
 mod model_builder;
 mod smv_nusmv;
 mod symbolic_vs_explicit;
