@@ -111,7 +111,7 @@ pub(crate) fn report(args: &ReportArgs) -> Result<ExitCode, String> {
                 .map_err(|e: CheckError| explain(net, &e)),
         };
         rows.push(match checked {
-            Ok(v) => ReportQuery::Checked(v),
+            Ok(v) => ReportQuery::Checked(Box::new(v)),
             Err(message) => ReportQuery::Failed {
                 query: text,
                 message,

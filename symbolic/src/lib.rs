@@ -17,7 +17,8 @@
 //!   and `explicit`;
 //! - `models` (ready-made networks) uses `model`; `format` (other tools'
 //!   files) uses `syntax`, `model` and `ctl`; `testing` (random networks
-//!   and the differential harness) uses the first line up to `check`.
+//!   and the differential harness) uses the first line up to `check`;
+//!   `draw` (pictures, feature `draw`) uses `model`, `semantics` and `check`.
 //!
 //! `bdd`, `encode` and `relation` are private: the public API speaks of
 //! networks, formulas, verdicts and traces.

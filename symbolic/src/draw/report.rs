@@ -21,7 +21,7 @@ use std::fmt::Write;
 #[derive(Clone, Debug)]
 pub enum ReportQuery {
     /// A checked query: its verdict, with its trace and its values' witnesses.
-    Checked(Verdict),
+    Checked(Box<Verdict>),
     /// A query that could not be checked, and why.
     Failed {
         /// The query's text.

@@ -233,7 +233,7 @@ fn the_report_names_every_query_and_embeds_every_trace() {
     let queries = ["E<> Sender.Done && got == 3", "A[] sent < 3", "sup: got"];
     let mut rows: Vec<ReportQuery> = queries
         .iter()
-        .map(|q| ReportQuery::Checked(checker.check(q).expect("checks")))
+        .map(|q| ReportQuery::Checked(Box::new(checker.check(q).expect("checks"))))
         .collect();
     rows.push(ReportQuery::Failed {
         query: "E<> nonsense".into(),
