@@ -25,9 +25,11 @@ use std::time::{Duration, Instant};
 /// Cases per format when `CLOCKSMITH_FUZZ_CASES` is not set.
 const DEFAULT_CASES: u32 = 300;
 
-/// The longest one input may take to be read (in release, where the
-/// slowest seed imports in milliseconds).
-const TIME_BOUND: Duration = Duration::from_secs(5);
+/// The longest one input may take to be read, in wall-clock time on a
+/// loaded machine: the slowest seed imports in milliseconds, a mutated
+/// input of 160 KB in under a second, while the blow-ups this is meant to
+/// catch (backtracking over nested brackets) take hours.
+const TIME_BOUND: Duration = Duration::from_secs(20);
 
 /// Seed files larger than this are left out, so that a case stays fast.
 const MAX_SEED_LEN: usize = 48 * 1024;
@@ -419,10 +421,13 @@ fn fuzz(seeds: &[String], tokens: &[&str], read: impl Fn(&str) -> Option<String>
         0..seeds.len(),
         proptest::collection::vec(mutation(tokens.len()), 1..8),
     );
+    let inputs = std::cell::Cell::new(0usize);
     let result = runner().run(&strategy, |(seed, mutations)| {
+        inputs.set(inputs.get() + 1);
         let input = apply(&seeds[seed], &mutations, &tokens);
         bounded(&input, &read)
     });
+    eprintln!("{} inputs read", inputs.get());
     if let Err(e) = result {
         panic!("{e}");
     }
