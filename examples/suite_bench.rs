@@ -19,8 +19,8 @@
 //! base parameters and the interleaving variant), `synthesis-line-tracer`
 //! and `synthesis-fischer` (2 processes, delays 1..=8). `--only` keeps the
 //! cases whose name starts with its value (repeat it for several). A run
-//! without an answer within the budget (seconds) is killed and reported as
-//! such; the larger sizes of the same family are then left out for that
+//! without an answer within the budget (CPU seconds, or ten times as many
+//! wall-clock seconds) is killed and reported as such; the larger sizes of the same family are then left out for that
 //! tool. NuSMV is `--nusmv`, else `CLOCKSMITH_NUSMV`, else
 //! `target/nusmv/bin/NuSMV`; the command line is `--clocksmith`, else the
 //! `clocksmith` binary next to this example's directory in the target
@@ -46,7 +46,8 @@ struct Args {
     /// Runs per case and tool (the median is printed).
     #[arg(long, default_value_t = 3)]
     runs: usize,
-    /// Seconds after which a run is killed.
+    /// CPU seconds after which a run is killed (or ten times as many
+    /// wall-clock seconds).
     #[arg(long, default_value_t = 120.0)]
     budget: f64,
     /// Only the cases whose name starts with this (repeat for several).
@@ -110,7 +111,8 @@ impl Goal {
         match self {
             Goal::Wall(s) => format!("< {s} s"),
             Goal::Cpu(s) => format!("< {s} s CPU"),
-            Goal::AheadOfNuSmv(s) => format!("< {s} s, ahead of NuSMV"),
+            Goal::AheadOfNuSmv(s) if s.is_finite() => format!("< {s} s, ahead of NuSMV"),
+            Goal::AheadOfNuSmv(_) => "ahead of NuSMV".into(),
             Goal::SymbolicWithin(r) => format!("symbolic <= {r}x sweep"),
             Goal::SymbolicFaster => "symbolic < sweep".into(),
         }
@@ -169,6 +171,24 @@ fn children_cpu() -> Option<f64> {
     Some(ticks / 100.0)
 }
 
+/// CPU seconds (user + system, all threads) a live process has used so far
+/// (Linux: `/proc/PID/stat`).
+fn process_cpu(pid: u32) -> Option<f64> {
+    let stat = std::fs::read_to_string(format!("/proc/{pid}/stat")).ok()?;
+    let fields: Vec<&str> = stat[stat.rfind(')')? + 2..].split_whitespace().collect();
+    // Fields 14 and 15 of stat(5) (utime, stime).
+    let ticks: f64 = fields.get(11)?.parse::<f64>().ok()? + fields.get(12)?.parse::<f64>().ok()?;
+    Some(ticks / 100.0)
+}
+
+/// Whether a run has used up its budget: CPU seconds, since on a shared
+/// machine the wall clock measures the other users too; ten times the
+/// budget of wall-clock time as a backstop.
+fn over_budget(pid: u32, start: Instant, budget: Duration) -> bool {
+    let cpu = process_cpu(pid).unwrap_or(0.0);
+    cpu > budget.as_secs_f64() || start.elapsed() > budget * 10
+}
+
 /// The outcome of one run of a tool.
 enum Run {
     Done { cpu: f64, wall: f64, answer: String },
@@ -206,7 +226,7 @@ fn run_once(tool: &Tool, budget: Duration) -> Run {
     let status = loop {
         match child.try_wait() {
             Ok(Some(status)) => break Some(status),
-            Ok(None) if start.elapsed() > budget => {
+            Ok(None) if over_budget(child.id(), start, budget) => {
                 let _ = child.kill();
                 let _ = child.wait();
                 break None;
@@ -656,7 +676,7 @@ fn run_suite(args: &Args, programs: &Programs, dir: &Path) -> Result<(), String>
                         m.wall.push(wall);
                     }
                     Run::OverBudget => {
-                        m.problem = Some(format!("no answer in {} s", args.budget));
+                        m.problem = Some(format!("no answer in {} s CPU", args.budget));
                         m.cpu.clear();
                         m.wall.clear();
                         gave_up.push((case.family, tool.name));
