@@ -1,7 +1,7 @@
 //! `--synthesize`: the line tracer with the sensor delay `DS`, the actuator
 //! delay `DA` and the sensor distance `10 * K` as network parameters over
 //! [`ParameterGrid::PAPER`], and the valuations for which query 8 and
-//! `A[] not C.unwanted` hold, in one symbolic run each (or by the explicit
+//! `A[] not C.unwanted` hold, by the symbolic checker (or by the explicit
 //! sweep with `--engine explicit`); `--synthesize-plot` draws them and
 //! `--synthesize-bench` times both engines side by side.
 
@@ -181,7 +181,7 @@ pub(crate) fn bench(p: &Params, n: usize) -> Result<(), String> {
         "line tracer synthesis over {} valuations, queries 8 and 5, {n} runs each, medians:",
         net.valuation_count()
     );
-    println!("  symbolic, one run over all valuations: {ms:8.3} s");
+    println!("  symbolic, the split it chooses:         {ms:8.3} s");
     println!("  explicit sweep, one check per valuation: {me:8.3} s");
     println!(
         "  symbolic / explicit: {:.2} (explicit / symbolic: {:.4})",

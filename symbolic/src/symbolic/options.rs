@@ -141,8 +141,8 @@ impl Reachability {
 /// one valuation is answered alone, then the whole space is searched as
 /// one group, and given up for one-by-one answers once it has taken
 /// [`SYNTHESIS_BUDGET_SHARE`] of the time the other valuations would take
-/// at that pace, or once one of its layers takes longer than a layer of
-/// every valuation alone. Each group's search is kept for later syntheses
+/// at that pace, or once one of its layers takes longer than that share
+/// of a layer of every valuation alone. Each group's search is kept for later syntheses
 /// on the same checker (another query searches nothing again).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 #[non_exhaustive]
@@ -162,7 +162,7 @@ pub enum SynthesisSplit {
 
 /// The share of the estimated one-by-one time that a chosen synthesis
 /// gives the whole space as one group ([`SynthesisSplit`]).
-pub const SYNTHESIS_BUDGET_SHARE: f64 = 1.0;
+pub const SYNTHESIS_BUDGET_SHARE: f64 = 2.0;
 
 /// The clock cap from which [`Reachability::chosen_for`] closes layers
 /// under time passing.

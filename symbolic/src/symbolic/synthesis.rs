@@ -268,8 +268,8 @@ impl<'a> Groups<'a> {
     /// the pace of one-by-one answers. The whole space is then searched as
     /// one group, and given up once it has taken [`SYNTHESIS_BUDGET_SHARE`]
     /// of the time the other valuations would take at that pace, or once
-    /// one of its layers (after [`WARM_LAYERS`]) takes longer than one
-    /// layer of every valuation alone; the valuations are then answered one
+    /// one of its layers (after [`WARM_LAYERS`]) takes longer than that
+    /// share of one layer of every valuation alone; the valuations are then answered one
     /// by one (the first search reused). A whole space given up is not
     /// tried again by later syntheses on the same space.
     fn chosen(&self, f: &Formula, work: &mut Work) -> Result<Answer, Fail> {
@@ -297,7 +297,9 @@ impl<'a> Groups<'a> {
             let budget = Budget {
                 until: Instant::now()
                     + Duration::from_secs_f64(seconds * SYNTHESIS_BUDGET_SHARE * (n - 1) as f64),
-                layer: Duration::from_secs_f64(seconds / layers as f64 * n as f64),
+                layer: Duration::from_secs_f64(
+                    seconds / layers as f64 * n as f64 * SYNTHESIS_BUDGET_SHARE,
+                ),
             };
             if let Some(whole) = self.answer(f, work, &all, Some(&budget))? {
                 return Ok(whole);
@@ -530,7 +532,8 @@ impl<'a> Groups<'a> {
         };
         let mut out = Vec::with_capacity(group.len());
         for &i in group {
-            if !m.and(set.bdd(), &self.cubes[i])?.is_false() == wanted {
+            let meets = !m.and(set.bdd(), &self.cubes[i])?.is_false();
+            if meets == wanted {
                 out.push(i);
             }
         }
