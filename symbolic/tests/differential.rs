@@ -283,6 +283,26 @@ fn engines_agree_with_priorities() {
     );
 }
 
+/// At the edges ([`GenConfig::at_the_edges`]): ranges and constants at
+/// the ends of `i64` and where squares and doublings overflow, a variable
+/// over all of it, selects at the limits, a broadcast to up to 17
+/// receivers; the overflows are model errors the engines must meet at the
+/// same depth. On the full space and with the active-clock reduction
+/// under time divergence.
+#[test]
+fn engines_agree_at_the_edges() {
+    campaign_with(
+        &GenConfig::at_the_edges(),
+        Options::new().full_space(),
+        false,
+    );
+    campaign_with(
+        &GenConfig::at_the_edges(),
+        Options::new().active_clocks(true).time_divergence(true),
+        true,
+    );
+}
+
 /// The symbolic checker with goal-directed checks (`Options::goal_directed`)
 /// by `search`, a fresh one for every verdict (a reachable set kept from
 /// an earlier question would answer instead), held to the full check: a

@@ -34,6 +34,9 @@ pub(crate) struct Gen<'r> {
     pub(crate) loops: bool,
     /// Whether bitwise operators may be generated.
     pub(crate) bitwise: bool,
+    /// Whether values, ranges, selects and broadcasts reach the engines'
+    /// edges ([`GenConfig::edges`]).
+    pub(crate) edges: bool,
 }
 
 impl Gen<'_> {
@@ -97,6 +100,9 @@ struct Scope {
     locals: Vec<(String, i64, i64)>,
     /// Network parameters (read-only, fixed per run), also clock bounds.
     params: Vec<(String, i64, i64)>,
+    /// Variables over all of `i64`: read anywhere, written only from
+    /// expressions that do not read them (so that they take few values).
+    wide: Vec<String>,
     tables: Vec<(String, i64)>,
     int_fn: Option<String>,
     bool_fn: Option<String>,
@@ -148,6 +154,8 @@ impl Gen<'_> {
             if s.locals.is_empty() { 0 } else { 2 },
             3,
             if s.params.is_empty() { 0 } else { 3 },
+            if s.wide.is_empty() { 0 } else { 2 },
+            if self.edges { 2 } else { 0 },
         ];
         match self.weighted(&w) {
             0 => name(&self.pick(&s.ints).name),
@@ -159,7 +167,9 @@ impl Gen<'_> {
             2 => name(&self.pick(&s.folded).0),
             3 => name(&self.pick(&s.locals).0),
             4 => int(self.int(-2, 3)),
-            _ => name(&self.pick(&s.params).0),
+            5 => name(&self.pick(&s.params).0),
+            6 => name(&self.pick(&s.wide)),
+            _ => int(self.pick(&EDGE_CONSTANTS)),
         }
     }
 
@@ -631,7 +641,18 @@ impl Gen<'_> {
     /// that changes nothing and so never ends where its condition holds,
     /// which is a fault (the iteration bound) in both engines.
     fn while_loop(&mut self, s: &Scope, depth: u32) -> Vec<Stmt> {
-        let v = self.pick(&s.ints);
+        // Counting up to a variable of a range at the edges of `i64` would
+        // take as many iterations: only small ones bound loops.
+        let small: Vec<IntVar> = s
+            .ints
+            .iter()
+            .filter(|v| v.lo >= -3 && v.hi <= 3)
+            .cloned()
+            .collect();
+        if small.is_empty() {
+            return self.stmts(s, 1, depth - 1);
+        }
+        let v = self.pick(&small);
         if self.risk(0.15) {
             let cond = bin(BinOp::Gt, name(&v.name), int(v.hi - 1));
             return vec![Stmt::While {
@@ -704,6 +725,35 @@ impl Budget {
 
 const INT_RANGES: [(i64, i64); 5] = [(0, 3), (-2, 2), (0, 2), (0, 1), (1, 3)];
 
+/// Ranges at the edges of `i64` ([`GenConfig::edges`]): at its ends, and
+/// around `√i64::MAX ≈ 3037000499.98` (where squares overflow) and `2^62`
+/// (where doubling does).
+const EDGE_RANGES: [(i64, i64); 6] = [
+    (i64::MAX - 2, i64::MAX),
+    (i64::MIN, i64::MIN + 2),
+    (3_037_000_499, 3_037_000_501),
+    (-3_037_000_501, -3_037_000_499),
+    ((1 << 62) - 1, (1 << 62) + 1),
+    (-(1 << 62) - 1, -(1 << 62) + 1),
+];
+
+/// Constants at the edges of `i64` ([`GenConfig::edges`]).
+const EDGE_CONSTANTS: [i64; 8] = [
+    i64::MAX,
+    i64::MIN,
+    i64::MIN + 1,
+    3_037_000_500,
+    -3_037_000_500,
+    1 << 62,
+    -(1 << 62),
+    (1 << 32) + 1,
+];
+
+/// How many receivers a broadcast at the capacity edge has
+/// ([`GenConfig::edges`]): more than 16 make more receiver subsets than the
+/// symbolic encoder may enumerate.
+const MANY_RECEIVERS: [i64; 3] = [3, 9, 17];
+
 /// Generates a random network (see the module docs of [`crate::testing`]).
 pub fn gen_network(rng: &mut StdRng, config: &GenConfig) -> NetDesc {
     let risky = rng.random_bool(config.fault_probability.clamp(0.0, 1.0));
@@ -713,6 +763,7 @@ pub fn gen_network(rng: &mut StdRng, config: &GenConfig) -> NetDesc {
         beyond_uppaal: config.beyond_uppaal,
         loops: config.loops,
         bitwise: config.bitwise,
+        edges: config.edges,
     };
     let mut net = NetDesc::default();
 
@@ -786,7 +837,11 @@ pub fn gen_network(rng: &mut StdRng, config: &GenConfig) -> NetDesc {
         if int_slots == 0 {
             break;
         }
-        let (mut lo, mut hi) = g.pick(&INT_RANGES);
+        let (mut lo, mut hi) = if g.edges && g.chance(0.4) {
+            g.pick(&EDGE_RANGES)
+        } else {
+            g.pick(&INT_RANGES)
+        };
         let local = g
             .chance(0.3)
             .then(|| g.int(0, drafts.len() as i64 - 1) as usize);
@@ -794,7 +849,7 @@ pub fn gen_network(rng: &mut StdRng, config: &GenConfig) -> NetDesc {
         if m > int_slots {
             continue;
         }
-        let size = |lo: i64, hi: i64| ((hi - lo + 1) as u64).pow(m as u32);
+        let size = |lo: i64, hi: i64| ((hi - lo + 1) as u64).pow(m as u32); // narrow ranges only
         if !budget.take(size(lo, hi)) {
             (lo, hi) = (0, 1);
             if !budget.take(size(lo, hi)) {
@@ -850,6 +905,32 @@ pub fn gen_network(rng: &mut StdRng, config: &GenConfig) -> NetDesc {
             init,
         });
     }
+
+    // At the edges: a variable over all of `i64` (it takes the few values
+    // its writers compute, see `Scope::wide`) and a broadcast to many
+    // receivers, instances of a one-location template `Rx(pid)`, each with
+    // one receiving edge (added with the other syncs below).
+    if g.edges && g.chance(0.5) && budget.take(4) {
+        let init = g.pick(&EDGE_CONSTANTS);
+        net.decls.push(DeclDesc::Int {
+            name: "wide".into(),
+            lo: i64::MIN,
+            hi: i64::MAX,
+            init,
+        });
+    }
+    let many = (g.edges && g.chance(0.4)).then(|| {
+        let n = g.pick(&MANY_RECEIVERS);
+        drafts.push(Draft {
+            desc: template("Rx", vec![("pid".into(), 0, n - 1)], 1),
+            instances: (0..n).map(|v| vec![v]).collect(),
+        });
+        net.decls.push(DeclDesc::Channel {
+            name: "many".into(),
+            kind: ChannelKind::BROADCAST,
+        });
+        drafts.len() - 1
+    });
 
     // Parameters: one or two, small ranges within the clock constants.
     if config.parameters {
@@ -990,13 +1071,15 @@ pub fn gen_network(rng: &mut StdRng, config: &GenConfig) -> NetDesc {
             } else {
                 1
             };
-            let sender = g.int(0, drafts.len() as i64 - 1) as usize;
+            // The many receivers of `many` (the last draft) keep to it.
+            let drafted = drafts.len() - usize::from(many.is_some());
+            let sender = g.int(0, drafted as i64 - 1) as usize;
             let mut parties = vec![(sender, Direction::Send)];
             for _ in 0..receivers {
                 // Prefer another process: a binary sync needs two.
-                let mut r = g.int(0, drafts.len() as i64 - 1) as usize;
-                if r == sender && drafts[r].instances.len() == 1 && drafts.len() > 1 {
-                    r = (r + 1) % drafts.len();
+                let mut r = g.int(0, drafted as i64 - 1) as usize;
+                if r == sender && drafts[r].instances.len() == 1 && drafted > 1 {
+                    r = (r + 1) % drafted;
                 }
                 parties.push((r, Direction::Receive));
             }
@@ -1021,6 +1104,21 @@ pub fn gen_network(rng: &mut StdRng, config: &GenConfig) -> NetDesc {
                 drafts[t].desc.edges.push(e);
             }
         }
+    }
+
+    if let Some(rx) = many {
+        let senders: Vec<usize> = (0..drafts.len()).filter(|t| *t != rx).collect();
+        if !senders.is_empty() {
+            let t = g.pick(&senders);
+            let source = g.pick(&drafts[t].desc.locations).name;
+            let mut e = edge(&mut g, &scopes[t], &drafts[t].desc, source, None, Some(vec![]));
+            e.sync = Some((name("many"), Direction::Send));
+            drafts[t].desc.edges.push(e);
+        }
+        let source = drafts[rx].desc.locations[0].name.clone();
+        let mut e = edge(&mut g, &scopes[rx], &drafts[rx].desc, source, None, Some(vec![]));
+        e.sync = Some((name("many"), Direction::Receive));
+        drafts[rx].desc.edges.push(e);
     }
 
     // Stopwatches last, so that the rest of the network does not depend on
@@ -1098,6 +1196,9 @@ fn add_decls(s: &mut Scope, decls: &[DeclDesc]) {
         match d {
             DeclDesc::Const { name, value } => s.folded.push((name.clone(), *value, *value)),
             DeclDesc::Param { name, lo, hi } => s.params.push((name.clone(), *lo, *hi)),
+            DeclDesc::Int { name, lo, hi, .. } if (*lo, *hi) == (i64::MIN, i64::MAX) => {
+                s.wide.push(name.clone())
+            }
             DeclDesc::Int { name, lo, hi, .. } => s.ints.push(IntVar {
                 name: name.clone(),
                 lo: *lo,
@@ -1212,7 +1313,11 @@ fn edge(
     let target = target.unwrap_or_else(|| g.pick(&t.locations).name);
     let sync_edge = selects.is_some();
     let selects = selects.unwrap_or_else(|| {
-        if g.chance(0.15) {
+        if g.edges && g.chance(0.1) {
+            vec![("i".into(), i64::MAX - 1, i64::MAX)]
+        } else if g.edges && g.chance(0.1) {
+            vec![("i".into(), i64::MIN, i64::MIN + 2)]
+        } else if g.chance(0.15) {
             vec![("i".into(), 0, 1)]
         } else {
             vec![]
@@ -1252,6 +1357,13 @@ fn edge(
     }
     let n = [0, 1, 2, 3][g.weighted(&[2, 4, 3, 1])];
     update.extend(g.stmts(&s, n, 1));
+    if !s.wide.is_empty() && g.chance(0.3) {
+        let target = name(&g.pick(&s.wide));
+        let mut narrow = s.clone();
+        narrow.wide.clear();
+        let value = g.int_expr(&narrow, 2);
+        update.push(assign(target, AssignOp::Set, value));
+    }
     EdgeDesc {
         source,
         target,

@@ -85,7 +85,11 @@ impl Gen<'_> {
             0 => (e, lo, hi),
             1 => {
                 let (f, lo2, hi2) = self.pick(&v.ints);
-                (e.binary(BinOp::Add, f), lo + lo2, hi + hi2)
+                (
+                    e.binary(BinOp::Add, f),
+                    lo.saturating_add(lo2),
+                    hi.saturating_add(hi2),
+                )
             }
             _ => {
                 // Always in bounds: a query atom must not fault.
@@ -110,7 +114,7 @@ impl Gen<'_> {
             0 => Expr::Name(self.pick(&v.locations)),
             1 => {
                 let (e, lo, hi) = self.query_int(v);
-                let c = self.int(lo - 1, hi + 1);
+                let c = self.int(lo.saturating_sub(1), hi.saturating_add(1));
                 e.binary(self.pick(&CMP[..]), Expr::Int(c))
             }
             2 => {
@@ -176,6 +180,7 @@ pub fn gen_query(rng: &mut StdRng, net: &NetDesc, depth: u32) -> Query {
         beyond_uppaal: false,
         loops: false,
         bitwise: false,
+        edges: false,
     };
     g.query(&v, depth)
 }

@@ -189,10 +189,12 @@ impl NetDesc {
         let clock = (max_clock_constant + 2) as u64;
         let size = |d: &DeclDesc| -> u64 {
             match d {
-                DeclDesc::Int { lo, hi, .. } => (hi - lo + 1) as u64,
+                DeclDesc::Int { lo, hi, .. } => (hi.wrapping_sub(*lo) as u64).saturating_add(1),
                 DeclDesc::Bool { .. } => 2,
                 DeclDesc::IntArray { lo, hi, init, .. } => {
-                    ((hi - lo + 1) as u64).saturating_pow(init.len() as u32)
+                    (hi.wrapping_sub(*lo) as u64)
+                        .saturating_add(1)
+                        .saturating_pow(init.len() as u32)
                 }
                 DeclDesc::Clock { .. } => clock,
                 _ => 1,

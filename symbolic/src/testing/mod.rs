@@ -321,6 +321,13 @@ pub struct GenConfig {
     /// With both this and [`loops`](Self::loops) off the generator makes
     /// the cases it made before either existed.
     pub bitwise: bool,
+    /// Whether networks reach the engines' edges: variable ranges, select
+    /// values and constants at the ends of `i64` and where squares and
+    /// doublings overflow (so that arithmetic overflows, a model error, in
+    /// updates, guards and queries), a variable over all of `i64`, and a
+    /// broadcast to up to 17 receivers. Off by default, so that the other
+    /// campaigns keep their cases.
+    pub edges: bool,
 }
 
 impl Default for GenConfig {
@@ -336,6 +343,7 @@ impl Default for GenConfig {
             beyond_uppaal: true,
             loops: true,
             bitwise: true,
+            edges: false,
         }
     }
 }
@@ -353,6 +361,14 @@ impl GenConfig {
     pub fn with_stopwatches() -> Self {
         GenConfig {
             stopwatches: true,
+            ..GenConfig::default()
+        }
+    }
+
+    /// The default configuration at the engines' edges ([`GenConfig::edges`]).
+    pub fn at_the_edges() -> Self {
+        GenConfig {
+            edges: true,
             ..GenConfig::default()
         }
     }

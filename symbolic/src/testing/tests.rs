@@ -40,6 +40,39 @@ fn generated_cases_build_resolve_and_fit_the_budget() {
     }
 }
 
+/// At the edges: every case builds, and the campaign does reach the ends
+/// of `i64`, a variable over all of it, overflowing constants, selects at
+/// the limits and a broadcast to more receivers than the symbolic encoder
+/// may enumerate subsets of.
+#[test]
+fn cases_at_the_edges_build_and_reach_the_edges() {
+    let config = GenConfig::at_the_edges();
+    let (mut extreme, mut full, mut selects, mut many) = (false, false, false, false);
+    for seed in 0..500 {
+        let case = gen_case(seed, &config);
+        let net = case
+            .net
+            .build()
+            .unwrap_or_else(|e| panic!("seed {seed}: {e}\n{case}"));
+        for q in &case.queries {
+            Formula::resolve(&net, q)
+                .unwrap_or_else(|e| panic!("seed {seed}: {e}\n{}", query_text(q)));
+        }
+        for v in net.vars() {
+            extreme |= v.hi == i64::MAX || v.lo == i64::MIN;
+            full |= (v.lo, v.hi) == (i64::MIN, i64::MAX);
+        }
+        for p in net.processes() {
+            selects |= p
+                .edges
+                .iter()
+                .any(|e| e.selects.iter().any(|s| s.hi == i64::MAX));
+        }
+        many |= net.processes().len() >= 17;
+    }
+    assert!(extreme && full && selects && many, "{extreme} {full} {selects} {many}");
+}
+
 #[test]
 fn generation_is_deterministic() {
     for seed in [0, 1, 17, 12345] {

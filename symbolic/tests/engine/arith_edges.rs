@@ -33,25 +33,33 @@ fn tck(text: &str) -> Network {
     model(Format::TChecker, text)
 }
 
-fn answer(r: Result<Verdict, CheckError>, engine: &str, q: &str) -> Expect {
+/// The answer, and for a model error the fault itself (site and kind).
+fn answer(
+    r: Result<Verdict, CheckError>,
+    engine: &str,
+    q: &str,
+) -> (Expect, Option<clocksmith_symbolic::semantics::Fault>) {
     match r {
-        Ok(v) => Expect::Holds(v.holds),
-        Err(CheckError::Fault(report)) => {
-            Expect::Fault(report.fault.kind.clone(), report.trace.steps.len())
-        }
+        Ok(v) => (Expect::Holds(v.holds), None),
+        Err(CheckError::Fault(report)) => (
+            Expect::Fault(report.fault.kind.clone(), report.trace.steps.len()),
+            Some(report.fault.clone()),
+        ),
         Err(e) => panic!("{engine} on `{q}`: {e}"),
     }
 }
 
-/// Both engines answer `q` on `net` as `expect` says.
+/// Both engines answer `q` on `net` as `expect` says, a model error with
+/// the same fault at the same place.
 fn both(net: &Network, q: &str, expect: Expect) {
     let f = Formula::parse(net, q).unwrap_or_else(|e| panic!("{q}: {e}"));
     let mut s = SymbolicChecker::new(net).expect("symbolic checker");
     let mut e = ExplicitChecker::new(net).expect("explicit checker");
-    let se = answer(s.check_formula(q, &f), "symbolic", q);
-    let ee = answer(e.check_formula(q, &f), "explicit", q);
+    let (se, sf) = answer(s.check_formula(q, &f), "symbolic", q);
+    let (ee, ef) = answer(e.check_formula(q, &f), "explicit", q);
     assert_eq!(ee, expect, "explicit on `{q}`");
     assert_eq!(se, expect, "symbolic on `{q}`");
+    assert_eq!(sf, ef, "the faults of `{q}`");
 }
 
 /// The differential harness's full comparison (state counts, verdicts,
