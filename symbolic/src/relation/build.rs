@@ -566,11 +566,7 @@ impl PartitionBuilder<'_> {
     /// A non-participant's invariant that the update leaves unchanged is
     /// left out when every reachable state satisfies it anyway: the
     /// relation then differs only outside the reachable states.
-    fn invariants(
-        &self,
-        env: &Env,
-        locs: &[NewLocation],
-    ) -> Result<(Bdd, Bdd), EncodeError> {
+    fn invariants(&self, env: &Env, locs: &[NewLocation]) -> Result<(Bdd, Bdd), EncodeError> {
         let m = &self.enc.manager;
         let mut all = m.tt();
         let mut fault = m.ff();

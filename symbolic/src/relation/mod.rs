@@ -3,9 +3,9 @@
 //! # Partitions
 //!
 //! The transition relation `→` is the union of *partitions*, each one
-//! concrete way for the network to move — exactly the
-//! [`Transition`]s of the semantics, with their participants, edges and
-//! `select` values fixed:
+//! concrete way for the network to move — the [`Transition`]s of the
+//! semantics, with their participants, edges and `select` values fixed, but
+//! for the receivers the state decides (see below):
 //!
 //! - one per edge without sync and valuation of its `select`s (internal);
 //! - one per binary channel, sending edge instance and receiving edge
@@ -17,15 +17,23 @@
 //! - one per rendezvous channel, sending edge instance, and choice, for
 //!   every other process that may receive on the channel, of one of its
 //!   receiving edge instances (no "none": all take part);
+//! - except that a receiver whose receiving edge instances are never ready
+//!   together (one edge, or edges from different locations) has no choice
+//!   to make: the state decides which one it takes, or none, so it is not
+//!   enumerated but takes part inside the sender's partition, its update
+//!   run under "its edge is ready" and its location set likewise (when no
+//!   process priority depends on who takes part). A broadcast to 17 such
+//!   receivers is one partition, not one per subset of them;
 //! - one for the tick.
 //!
 //! Edge instances on channel arrays are split by the channel element their
 //! index evaluates to. `select`s are enumerated (each value is its own
 //! partition), never encoded as extra BDD variables.
 //!
-//! Because every partition fixes the edges and select values, it is a
-//! *deterministic* update: it is given by an enabling condition `en(x)` over
-//! the current copies and a function `f_w(x)` for each slot `w` it writes.
+//! Because every partition fixes the edges and select values (or leaves a
+//! receiver's edge to the state), it is a *deterministic* update: it is
+//! given by an enabling condition `en(x)` over the current copies and a
+//! function `f_w(x)` for each slot `w` it writes.
 //! Its relation is `R(x, x'_W) = en(x) ∧ ⋀_{w ∈ W} x'_w ↔ f_w(x)`, over the
 //! current copies and the next copies *of the written slots only*; every other
 //! slot keeps its value implicitly.

@@ -856,7 +856,7 @@ pub fn gen_network(rng: &mut StdRng, config: &GenConfig) -> NetDesc {
                 continue;
             }
         }
-        let init = if g.chance(0.6) && lo <= 0 {
+        let init = if g.chance(0.6) && lo <= 0 && 0 <= hi {
             0
         } else {
             g.int(lo, hi)
@@ -1111,12 +1111,26 @@ pub fn gen_network(rng: &mut StdRng, config: &GenConfig) -> NetDesc {
         if !senders.is_empty() {
             let t = g.pick(&senders);
             let source = g.pick(&drafts[t].desc.locations).name;
-            let mut e = edge(&mut g, &scopes[t], &drafts[t].desc, source, None, Some(vec![]));
+            let mut e = edge(
+                &mut g,
+                &scopes[t],
+                &drafts[t].desc,
+                source,
+                None,
+                Some(vec![]),
+            );
             e.sync = Some((name("many"), Direction::Send));
             drafts[t].desc.edges.push(e);
         }
         let source = drafts[rx].desc.locations[0].name.clone();
-        let mut e = edge(&mut g, &scopes[rx], &drafts[rx].desc, source, None, Some(vec![]));
+        let mut e = edge(
+            &mut g,
+            &scopes[rx],
+            &drafts[rx].desc,
+            source,
+            None,
+            Some(vec![]),
+        );
         e.sync = Some((name("many"), Direction::Receive));
         drafts[rx].desc.edges.push(e);
     }

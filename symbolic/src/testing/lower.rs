@@ -191,11 +191,9 @@ impl NetDesc {
             match d {
                 DeclDesc::Int { lo, hi, .. } => (hi.wrapping_sub(*lo) as u64).saturating_add(1),
                 DeclDesc::Bool { .. } => 2,
-                DeclDesc::IntArray { lo, hi, init, .. } => {
-                    (hi.wrapping_sub(*lo) as u64)
-                        .saturating_add(1)
-                        .saturating_pow(init.len() as u32)
-                }
+                DeclDesc::IntArray { lo, hi, init, .. } => (hi.wrapping_sub(*lo) as u64)
+                    .saturating_add(1)
+                    .saturating_pow(init.len() as u32),
                 DeclDesc::Clock { .. } => clock,
                 _ => 1,
             }

@@ -70,7 +70,10 @@ fn cases_at_the_edges_build_and_reach_the_edges() {
         }
         many |= net.processes().len() >= 17;
     }
-    assert!(extreme && full && selects && many, "{extreme} {full} {selects} {many}");
+    assert!(
+        extreme && full && selects && many,
+        "{extreme} {full} {selects} {many}"
+    );
 }
 
 #[test]

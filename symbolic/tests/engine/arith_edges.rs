@@ -105,11 +105,23 @@ edge:P:l1:l2:a{{do: v = v - 9223372036854775807}}
 fn a_variable_over_all_of_i64_is_exact() {
     let net = full_range(false);
     both(&net, "E<> v == -1", Expect::Holds(true));
-    both(&net, "E<> P.top and v == 9223372036854775807", Expect::Holds(true));
-    both(&net, "E<> v == -9223372036854775807 - 1", Expect::Holds(true));
+    both(
+        &net,
+        "E<> P.top and v == 9223372036854775807",
+        Expect::Holds(true),
+    );
+    both(
+        &net,
+        "E<> v == -9223372036854775807 - 1",
+        Expect::Holds(true),
+    );
     both(&net, "E<> v == 5", Expect::Holds(false));
     both(&net, "A[] v >= -1", Expect::Holds(false));
-    both(&net, "A[] (P.l2 imply v < -9223372036854775807)", Expect::Holds(true));
+    both(
+        &net,
+        "A[] (P.l2 imply v < -9223372036854775807)",
+        Expect::Holds(true),
+    );
     compared(&net, &["E<> v == -1", "A[] v != 9223372036854775806"]);
     // One step below `i64::MIN`: a model error in the state at `l2`, two
     // steps in, whatever the query.
@@ -141,7 +153,11 @@ fn an_overflowing_update_is_a_model_error_on_both_engines() {
     // Without the second square: no model error.
     let net = tck(&SQUARE.replace("w = w + 1; u = w * w", "w = w + 1; u = w * 3037000499"));
     both(&net, "E<> u == 9223372030926249001", Expect::Holds(true));
-    both(&net, "E<> P.l2 and u == 9223372033963249500", Expect::Holds(true));
+    both(
+        &net,
+        "E<> P.l2 and u == 9223372033963249500",
+        Expect::Holds(true),
+    );
     compared(&net, &["E<> P.l2", "A[] u >= 0"]);
 }
 
@@ -170,10 +186,22 @@ edge:P:l0:l0:a{provided: id > 0 : do: id = id - 1}
     }
     // `i64::MIN % -1` is 0, which fits.
     both(&net, &format!("E<> {min} % -1 != 0"), Expect::Holds(false));
-    both(&net, &format!("A[] {min} + 3 <= -9223372036854775802"), Expect::Holds(true));
+    both(
+        &net,
+        &format!("A[] {min} + 3 <= -9223372036854775802"),
+        Expect::Holds(true),
+    );
     both(&net, "E<> (id << 61) > 0", Expect::Holds(true));
-    both(&net, "E<> (id << 62) < 0", Expect::Fault(FaultKind::Overflow, 0));
-    both(&net, &format!("E<> {min} * 2 > 0"), Expect::Fault(FaultKind::Overflow, 0));
+    both(
+        &net,
+        "E<> (id << 62) < 0",
+        Expect::Fault(FaultKind::Overflow, 0),
+    );
+    both(
+        &net,
+        &format!("E<> {min} * 2 > 0"),
+        Expect::Fault(FaultKind::Overflow, 0),
+    );
 }
 
 /// An overflow in a guard: a model error with its run, on both engines.
@@ -190,7 +218,11 @@ edge:P:l0:l0:a{provided: n < 20 : do: n = n + 1; w = w * 8}
 edge:P:l0:l1:a{provided: w * 16 > 5}
 ");
     // `w = 3 * 8^n`, and `w * 16` leaves `i64` at `n = 20`.
-    both(&net, "E<> P.l1 and n == 30", Expect::Fault(FaultKind::Overflow, 20));
+    both(
+        &net,
+        "E<> P.l1 and n == 30",
+        Expect::Fault(FaultKind::Overflow, 20),
+    );
     both(&net, "E<> n == 2", Expect::Fault(FaultKind::Overflow, 20));
     compared(&net, &["A[] n < 20"]);
 }
@@ -216,7 +248,11 @@ fn a_uppaal_range_over_all_of_i64_is_exact() {
          <label kind=\"assignment\">v = v * 2</label></transition></template>",
         "system P;",
     );
-    both(&net, "E<> v == -9223372036854775807 - 1", Expect::Fault(FaultKind::Overflow, 1));
+    both(
+        &net,
+        "E<> v == -9223372036854775807 - 1",
+        Expect::Fault(FaultKind::Overflow, 1),
+    );
     both(&net, "A[] v <= 0", Expect::Fault(FaultKind::Overflow, 1));
 }
 
@@ -258,7 +294,10 @@ fn a_broadcast_to_seventeen_receivers_is_checked_by_both_engines() {
     both(&net, "A[] (n != 12)", Expect::Holds(true));
     // From n = 17 a broadcast would make 20, which breaks the invariant of
     // `G` (`n <= 18`): none is enabled.
-    compared(&net, &["E<> n == 17", "A[] not deadlock", "E<> R1.G and R0.W"]);
+    compared(
+        &net,
+        &["E<> n == 17", "A[] not deadlock", "E<> R1.G and R0.W"],
+    );
 }
 
 /// A select over 70,001 values: one partition per value, within the
