@@ -7,7 +7,11 @@
 //! [`GenConfig::fault_probability`]) do some statements risk a model error.
 //! Template parameters and constants are folded by the builder, so risky
 //! divisors and indices always involve a state variable: a fault must
-//! happen at run time, not at build time.
+//! happen at run time, not at build time. At the edges
+//! ([`GenConfig::edges`]) any arithmetic may overflow, safe statements
+//! included: extreme values come from variables (ranges at the ends of
+//! `i64`, a variable over all of it starting at an extreme constant), never
+//! from literals the builder would fold.
 
 use super::{DeclDesc, EdgeDesc, GenConfig, InstanceDesc, LocationDesc, NetDesc, TemplateDesc};
 use crate::model::{ChannelKind, Direction, LocationKind, Type};
@@ -100,8 +104,10 @@ struct Scope {
     locals: Vec<(String, i64, i64)>,
     /// Network parameters (read-only, fixed per run), also clock bounds.
     params: Vec<(String, i64, i64)>,
-    /// Variables over all of `i64`: read anywhere, written only from
-    /// expressions that do not read them (so that they take few values).
+    /// Variables over all of `i64`: written from expressions of the other
+    /// variables (so that they take few values), read by queries, never by
+    /// arithmetic in the model (a product or quotient of two 64-bit
+    /// operands has no small BDD).
     wide: Vec<String>,
     tables: Vec<(String, i64)>,
     int_fn: Option<String>,
@@ -154,8 +160,6 @@ impl Gen<'_> {
             if s.locals.is_empty() { 0 } else { 2 },
             3,
             if s.params.is_empty() { 0 } else { 3 },
-            if s.wide.is_empty() { 0 } else { 2 },
-            if self.edges { 2 } else { 0 },
         ];
         match self.weighted(&w) {
             0 => name(&self.pick(&s.ints).name),
@@ -167,9 +171,7 @@ impl Gen<'_> {
             2 => name(&self.pick(&s.folded).0),
             3 => name(&self.pick(&s.locals).0),
             4 => int(self.int(-2, 3)),
-            5 => name(&self.pick(&s.params).0),
-            6 => name(&self.pick(&s.wide)),
-            _ => int(self.pick(&EDGE_CONSTANTS)),
+            _ => name(&self.pick(&s.params).0),
         }
     }
 
@@ -737,7 +739,9 @@ const EDGE_RANGES: [(i64, i64); 6] = [
     (-(1 << 62) - 1, -(1 << 62) + 1),
 ];
 
-/// Constants at the edges of `i64` ([`GenConfig::edges`]).
+/// Constants at the edges of `i64` ([`GenConfig::edges`]): initial values
+/// of the variable over all of `i64`, so that they reach the arithmetic at
+/// run time (the builder rejects a constant subexpression that overflows).
 const EDGE_CONSTANTS: [i64; 8] = [
     i64::MAX,
     i64::MIN,
@@ -910,7 +914,7 @@ pub fn gen_network(rng: &mut StdRng, config: &GenConfig) -> NetDesc {
     // its writers compute, see `Scope::wide`) and a broadcast to many
     // receivers, instances of a one-location template `Rx(pid)`, each with
     // one receiving edge (added with the other syncs below).
-    if g.edges && g.chance(0.5) && budget.take(4) {
+    if g.edges && g.chance(0.8) && budget.take(4) {
         let init = g.pick(&EDGE_CONSTANTS);
         net.decls.push(DeclDesc::Int {
             name: "wide".into(),
@@ -1373,9 +1377,7 @@ fn edge(
     update.extend(g.stmts(&s, n, 1));
     if !s.wide.is_empty() && g.chance(0.3) {
         let target = name(&g.pick(&s.wide));
-        let mut narrow = s.clone();
-        narrow.wide.clear();
-        let value = g.int_expr(&narrow, 2);
+        let value = g.int_expr(&s, 2);
         update.push(assign(target, AssignOp::Set, value));
     }
     EdgeDesc {
