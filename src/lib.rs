@@ -103,8 +103,10 @@
 //!
 //! # Features
 //!
-//! The library has no features of its own and no command-line dependencies:
-//! the `clocksmith` command is the separate `clocksmith-cli` crate.
+//! The library has no command-line dependencies: the `clocksmith` command
+//! is the separate `clocksmith-cli` crate. Its one feature, `serde`, turns
+//! on the engine's: `serde::Serialize` for verdicts (with their traces by
+//! names), states, traces and statistics, the JSON the command line prints.
 //!
 //! The engine's own features are set on the `clocksmith-symbolic`
 //! dependency: `testing` (random networks and queries and the differential

@@ -3,7 +3,8 @@
 use crate::args::{CheckArgs, Engine};
 use crate::load;
 use clocksmith::check::{
-    BigUint, CheckError, Checker, ExprValue, Options, StateSpace, TraceKind, Verdict,
+    BigUint, CheckError, Checker, ExprValue, Options, ProgressObserver, StateSpace, TraceKind,
+    Verdict,
 };
 use clocksmith::ctl::Question;
 use clocksmith::explicit::ExplicitChecker;
@@ -77,7 +78,7 @@ pub(crate) fn run(args: &CheckArgs) -> Result<ExitCode, String> {
     let questions = parse_all(net, &queries)?;
     let progress = Progress::new();
 
-    let mut checker = make_checker(args, net).map_err(|e| e.to_string())?;
+    let mut checker = make_checker(args, net, progress.observer()).map_err(|e| e.to_string())?;
     progress.say("explored states");
     let explored = checker.explored_states().map_err(|e| e.to_string())?;
     let reachable = if args.count {
@@ -137,10 +138,12 @@ pub(crate) fn run(args: &CheckArgs) -> Result<ExitCode, String> {
 fn make_checker<'n>(
     args: &CheckArgs,
     net: &'n Network,
+    observer: ProgressObserver,
 ) -> Result<Box<dyn Checker + 'n>, CheckError> {
     let mut options = Options::new()
         .time_divergence(args.time_divergence)
         .active_clocks(!args.full_space);
+    options.progress = Some(observer);
     if let Some(s) = args.timeout {
         // A timeout too large (or infinite) to represent means none.
         if let Ok(d) = Duration::try_from_secs_f64(s.max(0.0)) {
@@ -311,7 +314,9 @@ fn indent(text: &str) -> String {
     text.lines().map(|l| format!("      {l}\n")).collect()
 }
 
-/// A spinner on stderr saying what is being checked, shown only on a terminal.
+/// A spinner on stderr saying what is being checked and, during a long
+/// check, how far the engine has got (its layer, frontier and live nodes),
+/// with the time elapsed; shown only on a terminal.
 struct Progress(ProgressBar);
 
 impl Progress {
@@ -320,15 +325,28 @@ impl Progress {
     fn new() -> Progress {
         let bar = ProgressBar::new_spinner();
         bar.set_style(
-            ProgressStyle::with_template("{spinner} {elapsed:>4} {msg}")
+            ProgressStyle::with_template("{spinner} {elapsed:>4} {prefix} {msg}")
                 .unwrap_or_else(|_| ProgressStyle::default_spinner()),
         );
         bar.enable_steady_tick(Duration::from_millis(120));
         Progress(bar)
     }
 
+    /// What the command is at: a count, or a query.
     fn say(&self, what: &str) {
-        self.0.set_message(what.to_string());
+        self.0.set_prefix(what.to_string());
+        self.0.set_message("");
+    }
+
+    /// An observer showing the engine's progress after what `say` said.
+    fn observer(&self) -> ProgressObserver {
+        let bar = self.0.clone();
+        ProgressObserver::new(move |p| {
+            bar.set_message(format!(
+                "({p}, {:.1} s in this step)",
+                p.elapsed.as_secs_f64()
+            ))
+        })
     }
 
     fn done(&self) {

@@ -36,6 +36,9 @@
 //!   OxiDD, chosen at run time by setting [`symbolic::SymbolicOptions::backend`] to
 //!   [`symbolic::Backend::Biodivine`]; used for differential testing of the symbolic
 //!   checker.
+//! - `serde`: `serde::Serialize` for verdicts ([`check::Verdict`], with its
+//!   trace by names, [`trace::TraceView`]), states, traces and statistics
+//!   ([`check::Stats`]): the command line's `--json` is these serialised.
 
 mod bdd;
 pub mod check;

@@ -5,6 +5,7 @@
 
 mod dsl_support;
 
+mod assertions;
 mod dsl_constructs;
 mod dsl_models;
 mod dsl_quantifiers;

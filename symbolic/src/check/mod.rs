@@ -95,6 +95,7 @@
 //! assert_eq!(unused, ["x > 2", "P.B"]);
 //! ```
 
+mod progress;
 pub(crate) mod space;
 mod synthesis;
 mod vacuity;
@@ -112,6 +113,8 @@ use thiserror::Error;
 /// The unbounded unsigned integer that state counts are given in
 /// (`num-bigint`'s).
 pub use num_bigint::BigUint;
+pub(crate) use progress::Reporter;
+pub use progress::{Frontier, Progress, ProgressObserver};
 pub use synthesis::{NamedValuation, Synthesis, ValuationBox};
 pub use vacuity::{check_vacuity, check_vacuity_given, AtomVacuity, Polarity, Relevance, Vacuity};
 pub use value::{ExprValue, ValueBound};
@@ -155,6 +158,10 @@ pub struct Options {
     /// question searches afresh, so on a model whose reachable set is
     /// cheap, several such queries can cost more than that set.
     pub goal_directed: bool,
+    /// Told how far a check has got (the layer, the frontier's size, the
+    /// time), a few times a second at most, from the thread running the
+    /// check; `None` by default. It only observes: answers are the same.
+    pub progress: Option<ProgressObserver>,
 }
 
 /// Bounds on the work of a check: reaching one ends the check with
@@ -185,6 +192,7 @@ impl Default for Options {
             active_clocks: true,
             limits: Limits::default(),
             goal_directed: false,
+            progress: None,
         }
     }
 }
@@ -213,6 +221,12 @@ impl Options {
     /// Sets [`Options::active_clocks`].
     pub fn active_clocks(mut self, on: bool) -> Self {
         self.active_clocks = on;
+        self
+    }
+    /// Sets [`Options::progress`]: `observe` is told how far each check
+    /// has got.
+    pub fn progress(mut self, observe: impl Fn(&Progress) + Send + Sync + 'static) -> Self {
+        self.progress = Some(ProgressObserver::new(observe));
         self
     }
     /// Sets [`Options::limits`].

@@ -9,7 +9,7 @@
 
 use super::bits::Bits;
 use super::store::{Layout, StateStore};
-use crate::check::{CheckError, Limit, Options};
+use crate::check::{CheckError, Frontier, Limit, Options, Progress, Reporter};
 use crate::model::Network;
 use crate::semantics::{FaultReport, Semantics, State, Trace, Transition};
 use std::sync::atomic::Ordering;
@@ -24,26 +24,66 @@ pub(crate) struct Budget<'o> {
     options: &'o Options,
     deadline: Option<Instant>,
     countdown: u32,
+    /// Tells [`Options::progress`] how far the call has got.
+    reporter: Reporter,
 }
 
 impl<'o> Budget<'o> {
     /// The budget of a call starting now.
     pub(crate) fn new(options: &'o Options) -> Self {
+        let start = Instant::now();
         Budget {
             options,
-            deadline: options.deadline(Instant::now()),
+            deadline: options.deadline(start),
             countdown: 0,
+            reporter: Reporter::new(options.progress.clone(), start),
         }
     }
 
     /// Counts one unit of work; every 4096 units, ends the call if it ran out
     /// of time or was cancelled (`progress` says how far it got).
     pub(crate) fn step(&mut self, progress: impl FnOnce() -> String) -> Result<(), CheckError> {
+        self.step_with(progress, None)
+    }
+
+    /// [`Budget::step`] in a search that has explored `explored` of the
+    /// `found` states it found (for the progress report).
+    pub(crate) fn step_search(
+        &mut self,
+        explored: usize,
+        found: usize,
+        progress: impl FnOnce() -> String,
+    ) -> Result<(), CheckError> {
+        self.step_with(
+            progress,
+            Some(Frontier::States(found.saturating_sub(explored))),
+        )
+    }
+
+    fn step_with(
+        &mut self,
+        progress: impl FnOnce() -> String,
+        frontier: Option<Frontier>,
+    ) -> Result<(), CheckError> {
         if self.countdown > 0 {
             self.countdown -= 1;
             return Ok(());
         }
         self.countdown = 4095;
+        if self.reporter.due() {
+            let text = progress();
+            self.reporter.report(|| {
+                let mut p = Progress::doing(text.clone());
+                p.frontier = frontier;
+                p
+            });
+            return self.limits_reached(|| text);
+        }
+        self.limits_reached(progress)
+    }
+
+    /// An error if the call ran out of time or was cancelled.
+    fn limits_reached(&self, progress: impl FnOnce() -> String) -> Result<(), CheckError> {
         let cancelled = self
             .options
             .limits
@@ -131,7 +171,10 @@ impl Graph {
         let mut targets = Vec::new();
         let mut i = 0usize;
         while i < store.len() {
-            budget.step(|| format!("explored {i} of {} states found so far", store.len()))?;
+            let found = store.len();
+            budget.step_search(i, found, || {
+                format!("explored {i} of {found} states found so far")
+            })?;
             layout.unpack_into(store.get(i as u32), &mut state);
             let successors = match sem.successors_unchecked(&state) {
                 Ok(s) => s,

@@ -84,7 +84,9 @@ fn chained(
     let mut k = 0usize;
     while !frontier.is_empty() {
         k += 1;
-        work.step(m, || format!("chained reachability iteration {k}"))?;
+        work.step_layer(m, k, &frontier, || {
+            format!("chained reachability iteration {k}")
+        })?;
         let mut new = frontier.clone();
         for p in &rel.partitions {
             let grown = all.union(m, &p.post(m, &new)?)?;
@@ -123,7 +125,9 @@ fn delay_closed(
     let mut k = 0usize;
     loop {
         k += 1;
-        work.step(m, || format!("delay-closed reachability layer {k}"))?;
+        work.step_layer(m, k, &frontier, || {
+            format!("delay-closed reachability layer {k}")
+        })?;
         if !frontier.intersect(m, &fault)?.is_empty() {
             return Ok(None);
         }
@@ -188,7 +192,7 @@ impl Search<'_> {
             loop {
                 // `done` is set only before the loop; it ends by `break` or `return`.
                 let k = layers.len() - 1;
-                work.step(m, || format!("reachability layer {k}"))?;
+                work.step_layer(m, k, &frontier, || format!("reachability layer {k}"))?;
                 let bad = frontier.intersect(m, &fault)?;
                 if !bad.is_empty() {
                     let report = fault_report(net, caps, enc, rel, &layers, &bad)?;

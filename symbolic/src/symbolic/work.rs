@@ -1,7 +1,7 @@
 //! The work limits and figures of one check, and why a computation stopped.
 
 use crate::bdd::{BddError, Manager};
-use crate::check::{CheckError, Direction, Limit, Options};
+use crate::check::{CheckError, Direction, Frontier, Limit, Options, Progress, Reporter};
 use crate::encode::EncodeError;
 use crate::model::Expr;
 use crate::relation::StateSet;
@@ -55,6 +55,8 @@ pub(super) struct Work {
     pub doing: String,
     /// The side of a goal-directed search that answered, if one did.
     pub direction: Option<Direction>,
+    /// Tells [`Options::progress`] how far the check has got.
+    reporter: Reporter,
 }
 
 impl Work {
@@ -68,12 +70,34 @@ impl Work {
             peak_nodes: 0,
             doing: "encoding".into(),
             direction: None,
+            reporter: Reporter::new(options.progress.clone(), start),
         }
     }
 
     /// Called between fixpoint iterations: counts the iteration, samples
     /// the node count, and stops on the deadline or the cancel flag.
     pub(crate) fn step(&mut self, m: &Manager, doing: impl FnOnce() -> String) -> Result<(), Fail> {
+        self.step_at(m, doing, None)
+    }
+
+    /// [`Work::step`] in layer `layer` of a forward search whose newest
+    /// layer is `frontier` (for the progress report).
+    pub(crate) fn step_layer(
+        &mut self,
+        m: &Manager,
+        layer: usize,
+        frontier: &StateSet,
+        doing: impl FnOnce() -> String,
+    ) -> Result<(), Fail> {
+        self.step_at(m, doing, Some((layer, frontier)))
+    }
+
+    fn step_at(
+        &mut self,
+        m: &Manager,
+        doing: impl FnOnce() -> String,
+        layer: Option<(usize, &StateSet)>,
+    ) -> Result<(), Fail> {
         self.iterations += 1;
         if let Some(n) = m.live_nodes() {
             self.peak_nodes = self.peak_nodes.max(n as u64);
@@ -98,7 +122,16 @@ impl Work {
                 progress: self.progress(m),
             }));
         }
-        if self.iterations.is_multiple_of(64) {
+        if self.reporter.due() {
+            self.doing = doing();
+            let mut p = Progress::doing(self.doing.clone());
+            if let Some((k, frontier)) = layer {
+                p.layer = Some(k);
+                p.frontier = Some(Frontier::Nodes(frontier.bdd().node_count()));
+            }
+            p.live_nodes = m.live_nodes();
+            self.reporter.report(|| p);
+        } else if self.iterations.is_multiple_of(64) {
             self.doing = doing();
         }
         Ok(())

@@ -16,6 +16,7 @@ mod explicit_traces;
 mod format_robustness;
 mod goal_directed;
 mod model_builder;
+mod progress;
 mod smv_nusmv;
 mod symbolic_vs_explicit;
 mod synthesis;
