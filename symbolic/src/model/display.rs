@@ -230,42 +230,6 @@ impl ExprDisplay<'_> {
     }
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn bin(op: BinOp, a: Expr, b: Expr) -> Expr {
-        Expr::Binary(op, Box::new(a), Box::new(b))
-    }
-
-    #[test]
-    fn parentheses_only_where_needed() {
-        let x = || Expr::Var(crate::model::VarId(0));
-        let e = bin(
-            BinOp::Mul,
-            bin(BinOp::Add, x(), Expr::Const(1)),
-            bin(BinOp::Sub, x(), bin(BinOp::Sub, x(), Expr::Const(-2))),
-        );
-        assert_eq!(
-            e.display_ids().to_string(),
-            "(var0 + 1) * (var0 - (var0 - -2))"
-        );
-        let g = bin(
-            BinOp::Or,
-            bin(
-                BinOp::And,
-                Expr::Const(1),
-                bin(BinOp::Lt, x(), Expr::Const(3)),
-            ),
-            Expr::Unary(UnOp::Not, Box::new(bin(BinOp::Or, Expr::Const(0), x()))),
-        );
-        assert_eq!(
-            g.display_ids().to_string(),
-            "true && var0 < 3 || !(false || var0)"
-        );
-    }
-}
-
 /// Statements on one line, in the syntax the parser reads (`x = x + 1;
 /// if (c) { y = 0; }`), locals named by `locals` (by frame slot, else `_k`):
 /// how a model error names the update it happened in.
@@ -355,4 +319,40 @@ fn stmt_text(net: &Network, s: &super::Stmt, locals: &[String], out: &mut String
         Stmt::Return(Some(x)) => format!("return {};", e(x)),
     };
     out.push_str(&text);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn bin(op: BinOp, a: Expr, b: Expr) -> Expr {
+        Expr::Binary(op, Box::new(a), Box::new(b))
+    }
+
+    #[test]
+    fn parentheses_only_where_needed() {
+        let x = || Expr::Var(crate::model::VarId(0));
+        let e = bin(
+            BinOp::Mul,
+            bin(BinOp::Add, x(), Expr::Const(1)),
+            bin(BinOp::Sub, x(), bin(BinOp::Sub, x(), Expr::Const(-2))),
+        );
+        assert_eq!(
+            e.display_ids().to_string(),
+            "(var0 + 1) * (var0 - (var0 - -2))"
+        );
+        let g = bin(
+            BinOp::Or,
+            bin(
+                BinOp::And,
+                Expr::Const(1),
+                bin(BinOp::Lt, x(), Expr::Const(3)),
+            ),
+            Expr::Unary(UnOp::Not, Box::new(bin(BinOp::Or, Expr::Const(0), x()))),
+        );
+        assert_eq!(
+            g.display_ids().to_string(),
+            "true && var0 < 3 || !(false || var0)"
+        );
+    }
 }
