@@ -94,7 +94,7 @@ impl ExprValue {
 /// `null` without a state satisfying the condition, `exact` false for a
 /// clock at its cap (only known to be at least `value`), and `trace` the
 /// witness (while [`ExprValue::witness`] holds it) as
-/// [`ShownTrace`](super::ShownTrace) shows it.
+/// `{"kind": "witness", "loop_start", "states"}` (see [`TraceView`]).
 #[cfg(feature = "serde")]
 impl serde::Serialize for ExprValue {
     fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
