@@ -104,11 +104,14 @@
 //! # Features
 //!
 //! The library has no command-line dependencies: the `clocksmith` command
-//! is the separate `clocksmith-cli` crate. Its one feature, off by default:
+//! is the separate `clocksmith-cli` crate. Its features, off by default:
 //!
 //! - `draw`: the `draw` module: the automata of a network and traces as
 //!   SVG pictures (`Network::to_svg`, `Trace::to_svg`) and a static HTML
 //!   report; it brings in layout-rs for the automata's layout.
+//! - `serde`: the engine's `serde` feature: `serde::Serialize` for verdicts
+//!   (with their traces by names), states, traces and statistics, the JSON
+//!   the command line prints.
 //!
 //! The engine's own features are set on the `clocksmith-symbolic`
 //! dependency: `testing` (random networks and queries and the differential

@@ -41,6 +41,9 @@
 //!   pictures ([`model::Network::to_svg`], [`semantics::Trace::to_svg`]) and
 //!   a static HTML report. It brings in layout-rs (a Graphviz-dot-style
 //!   layered layout in pure Rust, without dependencies) for the automata.
+//! - `serde`: `serde::Serialize` for verdicts ([`check::Verdict`], with its
+//!   trace by names, [`trace::TraceView`]), states, traces and statistics
+//!   ([`check::Stats`]): the command line's `--json` is these serialised.
 
 mod bdd;
 pub mod check;

@@ -96,6 +96,7 @@
 //! ```
 
 pub(crate) mod budget;
+mod progress;
 pub(crate) mod space;
 mod synthesis;
 mod vacuity;
@@ -114,6 +115,8 @@ pub use budget::Deadline;
 /// The unbounded unsigned integer that state counts are given in
 /// (`num-bigint`'s).
 pub use num_bigint::BigUint;
+pub(crate) use progress::Reporter;
+pub use progress::{Frontier, Progress, ProgressObserver};
 pub use synthesis::{NamedValuation, Synthesis, ValuationBox};
 pub use vacuity::{check_vacuity, check_vacuity_given, AtomVacuity, Polarity, Relevance, Vacuity};
 pub use value::{ExprValue, ValueBound};
@@ -158,6 +161,10 @@ pub struct Options {
     /// they close. **On by default**; off, every verdict counts its space
     /// first.
     pub goal_directed: bool,
+    /// Told how far a check has got (the layer, the frontier's size, the
+    /// time), a few times a second at most, from the thread running the
+    /// check; `None` by default. It only observes: answers are the same.
+    pub progress: Option<ProgressObserver>,
 }
 
 /// Bounds on the work of a check: reaching one ends the check with
@@ -206,6 +213,7 @@ impl Default for Options {
             active_clocks: true,
             limits: Limits::default(),
             goal_directed: true,
+            progress: None,
         }
     }
 }
@@ -234,6 +242,12 @@ impl Options {
     /// Sets [`Options::active_clocks`].
     pub fn active_clocks(mut self, on: bool) -> Self {
         self.active_clocks = on;
+        self
+    }
+    /// Sets [`Options::progress`]: `observe` is told how far each check
+    /// has got.
+    pub fn progress(mut self, observe: impl Fn(&Progress) + Send + Sync + 'static) -> Self {
+        self.progress = Some(ProgressObserver::new(observe));
         self
     }
     /// Sets [`Options::limits`].

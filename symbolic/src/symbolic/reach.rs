@@ -84,7 +84,9 @@ fn chained(
     let mut k = 0usize;
     while !frontier.is_empty() {
         k += 1;
-        work.step(m, || format!("chained reachability iteration {k}"))?;
+        work.step_layer(m, k, &frontier, || {
+            format!("chained reachability iteration {k}")
+        })?;
         let mut new = frontier.clone();
         for p in &rel.partitions {
             let grown = all.union(m, &p.post(m, &new)?)?;

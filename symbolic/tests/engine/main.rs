@@ -21,6 +21,7 @@ mod goal_directed;
 mod input_limits;
 mod limits;
 mod model_builder;
+mod progress;
 mod smv_nusmv;
 mod symbolic_vs_explicit;
 mod synthesis;
