@@ -38,7 +38,7 @@
 
 use super::checker::{Encoded, Evidence, SymbolicChecker, Want};
 use super::options::Reachability;
-use super::reach::{Forward, Search as ReachSearch};
+use super::reach::{Forward, Search as ReachSearch, StepCost};
 use super::witness::{backtrack, replayed};
 use super::work::{Fail, Work};
 use crate::bdd::Manager;
@@ -56,11 +56,13 @@ use std::time::{Duration, Instant};
 #[non_exhaustive]
 pub enum GoalSearch {
     /// Both sides as [`GoalSearch::Interleaved`], except that the backward
-    /// side gets no step while it has taken more time than the forward
-    /// side in the same question. The forward layers are kept for later
+    /// side gets no step that would take it beyond twice the time the
+    /// forward side has taken in the same question, with the forward step
+    /// it is spared (each step's time expected from the last one's, scaled
+    /// by the frontier's nodes). The forward layers are kept for later
     /// questions and the backward side's work is not, so a question costs
-    /// at most about twice the forward layers it adds: a model with many
-    /// queries is not much slower than with the whole reachable set
+    /// at most about three times the forward layers it adds: a model with
+    /// many queries is not much slower than with the whole reachable set
     /// computed first, and one whose target is far forward but near
     /// backward (Fischer's mutual exclusion) is answered by the backward
     /// fixpoint. Which side answers can vary from run to run (it depends
@@ -211,8 +213,10 @@ impl Search<'_> {
         }
         let mut back = goal.clone();
         let mut back_frontier = goal.clone();
-        // The time each side has taken in this search.
+        // The time each side has taken in this search, and what the
+        // backward side's last step took.
         let (mut forward_spent, mut backward_spent) = (Duration::ZERO, Duration::ZERO);
+        let mut backward_step: Option<StepCost> = None;
         let mut k = 0usize;
         loop {
             k += 1;
@@ -222,7 +226,14 @@ impl Search<'_> {
                 GoalSearch::Forward => true,
                 GoalSearch::Backward => false,
                 GoalSearch::Auto => {
-                    forward_nodes <= backward_nodes || backward_spent > forward_spent
+                    // The smaller frontier, the backward side's only while
+                    // it has taken at most twice what the forward side has
+                    // with the step it is spared (the forward layers are
+                    // kept for later questions, the backward side's are not).
+                    let ahead = StepCost::predict(self.forward.last_step, forward_nodes);
+                    let back = StepCost::predict(backward_step, backward_nodes);
+                    forward_nodes <= backward_nodes
+                        || backward_spent + back > (forward_spent + ahead) * 2
                 }
                 _ => forward_nodes <= backward_nodes,
             };
@@ -249,7 +260,12 @@ impl Search<'_> {
                 let new = grown.minus(m, &back)?;
                 back = grown;
                 let met = !new.intersect(m, &self.forward.all)?.is_empty();
-                backward_spent += start.elapsed();
+                let time = start.elapsed();
+                backward_spent += time;
+                backward_step = Some(StepCost {
+                    time,
+                    nodes: backward_nodes,
+                });
                 back_frontier = new;
                 if met {
                     return found(true, Direction::Backward);

@@ -12,6 +12,7 @@ use crate::relation::{BlindWrites, PreImage, Projections, Relation, StateSet, Ti
 use crate::semantics::{FaultReport, Semantics, StepError};
 use num_bigint::BigUint;
 use std::cell::OnceCell;
+use std::time::{Duration, Instant};
 
 /// A reachable set with what the fixpoints inside it need.
 pub(super) struct Reach {
@@ -118,6 +119,28 @@ pub(super) struct Forward {
     projections: Option<Projections>,
     /// Whether the last step added nothing: `all` is the reachable set.
     pub closed: bool,
+    /// The time the last step took and the nodes of the frontier it
+    /// stepped from: what the next step is expected to cost.
+    pub last_step: Option<StepCost>,
+}
+
+/// What a step of a search took: its time, and the nodes of the set it
+/// stepped from.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct StepCost {
+    pub time: Duration,
+    pub nodes: usize,
+}
+
+impl StepCost {
+    /// The expected time of a step from a set of `nodes` nodes: this
+    /// one's, scaled by the nodes (zero before any step).
+    pub(super) fn predict(cost: Option<StepCost>, nodes: usize) -> Duration {
+        match cost {
+            Some(c) if c.nodes > 0 => c.time.mul_f64(nodes as f64 / c.nodes as f64),
+            _ => Duration::ZERO,
+        }
+    }
 }
 
 impl Forward {
@@ -131,6 +154,7 @@ impl Forward {
             blind: BlindWrites::new(blind_nodes),
             projections: None,
             closed: false,
+            last_step: None,
         }
     }
 
@@ -153,6 +177,7 @@ impl Forward {
             blind: BlindWrites::new(blind_nodes),
             projections: None,
             closed: false,
+            last_step: None,
         }))
     }
 
@@ -174,10 +199,12 @@ impl Forward {
         if self.closed {
             return Ok(false);
         }
+        let start = Instant::now();
         let projections = self.projections.take();
         let Some(frontier) = self.layers.last() else {
             return Err(Fail::Check(CheckError::Internal("no forward layer".into())));
         };
+        let nodes = frontier.bdd().node_count();
         let img = match (
             &self.delays,
             self.blind.post_actions(m, rel, frontier, projections)?,
@@ -215,6 +242,10 @@ impl Forward {
             self.layers.clear();
         }
         self.layers.push(new);
+        self.last_step = Some(StepCost {
+            time: start.elapsed(),
+            nodes,
+        });
         Ok(true)
     }
 }
