@@ -120,7 +120,8 @@ fn reachability_strategies_agree() {
     for reduced in [false, true] {
         let mut seen = Vec::new();
         for strategy in ["bfs", "chaining", "delay-closed", "chosen"] {
-            let mut args = vec!["check", path.to_str().unwrap(), "--json"];
+            // Every query inside the reachable set, so that it is counted.
+            let mut args = vec!["check", path.to_str().unwrap(), "--json", "--goal", "full"];
             if strategy != "chosen" {
                 args.extend(["--reachability", strategy]);
             }
@@ -184,11 +185,14 @@ fn reachability_strategies_agree() {
 #[test]
 fn active_clocks_count_a_smaller_space_with_the_same_verdicts() {
     let path = model("fischer_weak.xml");
+    // `--goal full`: every query inside the reachable set, counted.
     let full = json(&clocksmith(&[
         "check",
         path.to_str().unwrap(),
         "--json",
         "--full-space",
+        "--goal",
+        "full",
     ]));
     assert_eq!(full["space"], "full");
     assert!(full.get("reachable_states").is_none(), "only with --count");
@@ -205,6 +209,8 @@ fn active_clocks_count_a_smaller_space_with_the_same_verdicts() {
             "--json",
             "--trace",
             "--active-clocks",
+            "--goal",
+            "full",
         ]);
         assert_eq!(out.status.code(), Some(1), "engine {engine}");
         let reduced = json(&out);
