@@ -32,9 +32,16 @@ fn every_form_checks_its_query() {
         assert_not_ctl!(&mut explicit, format!("A[] not P({i}).cs"), "process {i}");
     }
     // A question asked again (with no trace to find) is answered from the
-    // sets the shared checker kept.
-    assert_ctl!(&mut symbolic, "A[] not (P(1).cs and P(2).cs)");
-    let again = symbolic.check("A[] not (P(1).cs and P(2).cs)").unwrap();
+    // sets the shared checker kept: those of the full fixpoints (a
+    // goal-directed search keeps its forward layers, not its answer).
+    let mut full = SymbolicChecker::with_options(
+        &net,
+        Options::new().goal_directed(false),
+        Default::default(),
+    )
+    .unwrap();
+    assert_ctl!(&mut full, "A[] not (P(1).cs and P(2).cs)");
+    let again = full.check("A[] not (P(1).cs and P(2).cs)").unwrap();
     assert!(again.stats.cached, "{:?}", again.stats);
 }
 
