@@ -146,7 +146,8 @@ impl SymInt {
                 return None;
             };
             if i + 1 == self.bits.len() {
-                v -= bit << i.min(63);
+                // Wrapping: the sign bit of a 64-bit vector weighs `i64::MIN`.
+                v = v.wrapping_sub(bit << i.min(63));
             } else {
                 v |= bit << i;
             }
