@@ -652,7 +652,9 @@ fn a_query_timeout_bounds_each_query_and_the_table_says_why() {
     ]);
     assert!(start.elapsed() < SLACK, "{:?}", start.elapsed());
     assert_eq!(out.status.code(), Some(2));
-    let err = String::from_utf8_lossy(&out.stderr);
+    // The query's row says why (or the run's error, when the space was
+    // being counted first).
+    let err = String::from_utf8_lossy(&out.stdout) + String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("timeout: 0.5 s"), "{err}");
 }
 

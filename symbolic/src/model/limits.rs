@@ -10,7 +10,7 @@
 
 /// The most elements one array (of integers, booleans, clocks or channels)
 /// may have.
-pub const MAX_ARRAY_LEN: i64 = 1 << 16;
+pub const MAX_ARRAY_LEN: i64 = 1 << 20;
 
 /// The most processes a network may have.
 pub const MAX_PROCESSES: usize = 1 << 16;

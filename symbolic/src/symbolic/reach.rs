@@ -342,7 +342,9 @@ impl Search<'_> {
         let fault = StateSet::from_bdd(rel.fault.clone());
         loop {
             let k = forward.layers.len() - 1;
-            work.step(m, || format!("reachability layer {k}"))?;
+            work.step_layer(m, k, forward.frontier()?, || {
+                format!("reachability layer {k}")
+            })?;
             let bad = forward.frontier()?.intersect(m, &fault)?;
             if !bad.is_empty() {
                 let report = fault_report(net, caps, enc, rel, &forward.layers, &bad)?;
@@ -420,7 +422,9 @@ fn delay_closed(
     let mut k = 0usize;
     loop {
         k += 1;
-        work.step(m, || format!("delay-closed reachability layer {k}"))?;
+        work.step_layer(m, k, forward.frontier()?, || {
+            format!("delay-closed reachability layer {k}")
+        })?;
         if !forward.frontier()?.intersect(m, &fault)?.is_empty() {
             return Ok(None);
         }

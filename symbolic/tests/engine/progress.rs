@@ -19,12 +19,18 @@ fn observed() -> (Options, Arc<Mutex<Vec<Progress>>>) {
 fn the_symbolic_checker_reports_its_reachability_layers() {
     let net = fischer(3, 2, false);
     let (options, seen) = observed();
+    // The full check, which computes the reachable set layer by layer.
+    let options = options.goal_directed(false);
     let mut c = SymbolicChecker::with_options(&net, options, SymbolicOptions::default()).unwrap();
     let v = c.check("A[] not (P(1).cs and P(2).cs)").unwrap();
-    let plain = SymbolicChecker::new(&net)
-        .unwrap()
-        .check("A[] not (P(1).cs and P(2).cs)")
-        .unwrap();
+    let plain = SymbolicChecker::with_options(
+        &net,
+        Options::new().goal_directed(false),
+        SymbolicOptions::default(),
+    )
+    .unwrap()
+    .check("A[] not (P(1).cs and P(2).cs)")
+    .unwrap();
     assert_eq!(
         (v.holds, &v.reachable_states),
         (plain.holds, &plain.reachable_states)

@@ -4,7 +4,7 @@
 //! the run to it, and answers read off sets kept from earlier questions.
 
 use crate::common::{check, trace_of};
-use clocksmith_symbolic::check::{CheckError, Checker};
+use clocksmith_symbolic::check::{CheckError, Checker, Options};
 use clocksmith_symbolic::explicit::ExplicitChecker;
 use clocksmith_symbolic::model::{ChannelKind, Network, NetworkBuilder};
 use clocksmith_symbolic::semantics::{Semantics, Trace, Transition};
@@ -204,7 +204,9 @@ fn a_guard_fault_names_the_guard() {
 #[test]
 fn an_answer_from_kept_sets_says_so() {
     let net = waiting();
-    let mut c = SymbolicChecker::new(&net).unwrap();
+    // Full fixpoints keep their sets; goal-directed searches keep layers.
+    let full = Options::new().goal_directed(false);
+    let mut c = SymbolicChecker::with_options(&net, full, Default::default()).unwrap();
     let first = c.check("A[] n <= 3").unwrap();
     assert!(
         !first.stats.cached,
