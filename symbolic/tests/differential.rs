@@ -47,6 +47,10 @@ use std::sync::Arc;
 /// Default number of cases per test (four tests: 2,000 cases in all).
 const CASES: u64 = 500;
 
+/// Default number of cases of the campaign at the edges of `i64`, whose
+/// wide arithmetic makes each case several times slower than the others'.
+const EDGE_CASES: u64 = 150;
+
 /// The engines compared, all built with `options`: an explicit checker
 /// (the oracle) and the symbolic one with [`symbolic_options`]`(alternative)`
 /// — with the alternative options, also with delay-closed reachability
@@ -203,7 +207,8 @@ fn campaign(options: Options, alternative: bool) {
 
 fn campaign_with(config: &GenConfig, options: Options, alternative: bool) {
     let engines = engines(&options, alternative);
-    let (first, cases) = (first_seed_from_env(), cases_from_env(CASES));
+    let default = if config.edges { EDGE_CASES } else { CASES };
+    let (first, cases) = (first_seed_from_env(), cases_from_env(default));
     match run_campaign(first, cases, config, &engines) {
         Ok(stats) => eprintln!("{options:?}, {:?}: {stats}", symbolic_options(alternative)),
         Err(failure) => panic!("{failure}"),
