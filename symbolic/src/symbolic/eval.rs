@@ -128,8 +128,12 @@ pub(super) fn holds_initially(
             let bad = sp.minus(m, &afq)?;
             Ok(fx.fair_part(&bad)?.is_empty())
         }
+        // Both sides, even where the first fails: a query atom that faults
+        // in a reachable state is a model error wherever it stands.
         Formula::And(a, b) => {
-            Ok(holds_initially(fx, ev, memo, a, init)? && holds_initially(fx, ev, memo, b, init)?)
+            let a = holds_initially(fx, ev, memo, a, init)?;
+            let b = holds_initially(fx, ev, memo, b, init)?;
+            Ok(a && b)
         }
         _ => {
             let s = sat(fx, ev, memo, f)?;

@@ -6,7 +6,7 @@
 //! and they must give the same verdict, or the same model error at the
 //! same depth with a run that replays.
 
-use clocksmith_symbolic::check::{CheckError, Checker, Verdict};
+use clocksmith_symbolic::check::{CheckError, Checker, Options, Verdict};
 use clocksmith_symbolic::ctl::Formula;
 use clocksmith_symbolic::explicit::ExplicitChecker;
 use clocksmith_symbolic::format::{import, Format};
@@ -330,4 +330,34 @@ fn an_array_of_a_million_elements_is_checked_by_both_engines() {
     );
     both(&net, "E<> a[2] == 1", Expect::Holds(true));
     both(&net, "A[] a[999999] == 0", Expect::Holds(true));
+}
+
+/// A conjunction's second side is evaluated even where the first already
+/// fails: its atom overflows in a reachable state, which is a model error
+/// on both engines. Here time never passes (a committed location), so under
+/// time divergence the leads-to holds vacuously and its negation fails at
+/// the initial state (the case the differential campaign at the edges found).
+#[test]
+fn a_faulting_atom_after_a_failing_conjunct_is_a_model_error() {
+    let net = tck("system:conjunct\nevent:a\n\
+         int:1:4611686018427387903:4611686018427387905:4611686018427387903:n\n\
+         int:1:-9223372036854775523:9223372036854775807:0:wide\n\
+         process:P\nlocation:P:L0{initial: : committed:}\n\
+         edge:P:L0:L0:a{do: wide = n}\n\
+         edge:P:L0:L0:a{do: n = 4611686018427387905}\n");
+    let q = "(not (P.L0 --> n > 4611686018427387906)) and (n + wide) == 5";
+    let f = Formula::parse(&net, q).unwrap();
+    for time_divergence in [false, true] {
+        let options = Options::new().time_divergence(time_divergence);
+        let mut s = SymbolicChecker::with_options(&net, options.clone(), Default::default())
+            .expect("symbolic checker");
+        let mut e = ExplicitChecker::with_options(&net, options).expect("explicit checker");
+        let (se, _) = answer(s.check_formula(q, &f), "symbolic", q);
+        let (ee, _) = answer(e.check_formula(q, &f), "explicit", q);
+        assert!(
+            matches!(ee, Expect::Fault(FaultKind::Overflow, _)),
+            "{ee:?}"
+        );
+        assert_eq!(se, ee, "time divergence {time_divergence}");
+    }
 }
