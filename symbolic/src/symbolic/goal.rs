@@ -32,9 +32,9 @@
 //! own where they are breadth-first; otherwise they are computed up to
 //! the target, which is then known to be reachable.
 //!
-//! Each question searches afresh: a goal-directed answer leaves no
-//! reachable set for the next question (a forward side that closes has
-//! found one, but it is not kept).
+//! The forward layers are kept in the encoding: a later question looks in
+//! them first and continues them, and once they close they are the
+//! reachable set (`Search::reachable_from` resumes them too).
 
 use super::checker::{Encoded, Evidence, SymbolicChecker, Want};
 use super::options::Reachability;
