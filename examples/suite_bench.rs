@@ -274,7 +274,12 @@ fn read_answer(reader: Reader, stdout: &str) -> Result<String, String> {
                 .ok_or("no state count")?;
             let verdicts: Vec<&str> = lines
                 .filter_map(|l| l.split_whitespace().next())
-                .filter(|w| matches!(*w, "holds" | "fails"))
+                .filter_map(|w| match w {
+                    "holds" => Some("holds"),
+                    // The table shouts a failure.
+                    "FAILS" | "fails" => Some("fails"),
+                    _ => None,
+                })
                 .collect();
             if verdicts.is_empty() {
                 return Err(format!("no verdict in `{stdout}`"));
