@@ -262,7 +262,7 @@ fn forward_layers_are_kept_between_questions() {
     r.edge("Idle", "Never").guard("n > 8");
     let net = b.build().expect("the counter builds");
     let mut c = goal(&net, Options::new(), GoalSearch::Forward);
-    c.check("E<> n == 4").expect("verdict");
+    assert!(c.check("E<> n == 4").expect("verdict").holds);
     let fresh = goal(&net, Options::new(), GoalSearch::Forward)
         .check("E<> n == 5")
         .expect("verdict");
