@@ -1451,8 +1451,17 @@ impl<'i> ExprParser<'_, 'i> {
         {
             self.pos += 1;
         }
+        // The grammar puts a primary after the prefixes.
         let Some(item) = self.items.get(self.pos).cloned() else {
-            unreachable!("grammar: a primary follows the prefixes");
+            let last = self.items.get(self.pos.saturating_sub(1));
+            return Err(match last {
+                Some(p) => invalid(p, "an operand is missing after this operator".into()),
+                None => ImportError::Syntax {
+                    line: 1,
+                    column: 1,
+                    message: "an expression is missing".into(),
+                },
+            });
         };
         self.pos += 1;
         // The operand as written, for the message (`x` in `! x`).
