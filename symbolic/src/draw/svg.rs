@@ -11,20 +11,7 @@ pub(crate) const CHAR_WIDTH: f64 = FONT * 0.6;
 pub(crate) const LINE: f64 = FONT * 1.25;
 
 /// `text` with the five XML special characters escaped.
-pub(crate) fn escape(text: &str) -> String {
-    let mut out = String::with_capacity(text.len());
-    for c in text.chars() {
-        match c {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '"' => out.push_str("&quot;"),
-            '\'' => out.push_str("&apos;"),
-            c => out.push(c),
-        }
-    }
-    out
-}
+pub(crate) use crate::format::uppaal::xml_escape as escape;
 
 /// The width of `text` in the labels' font.
 pub(crate) fn text_width(text: &str) -> f64 {

@@ -314,8 +314,9 @@ pub fn export(net: &Network, queries: &[&str]) -> Result<String> {
     Ok(out)
 }
 
-/// Escapes text for XML content and attributes.
-fn escape(s: &str) -> String {
+/// Escapes text for XML content and attributes (the five special
+/// characters); the drawings' SVG uses it too.
+pub(crate) fn escape(s: &str) -> String {
     let mut out = String::with_capacity(s.len());
     for c in s.chars() {
         match c {

@@ -39,6 +39,9 @@
 
 mod declarations;
 mod export;
+// Shared with the drawings' SVG.
+#[cfg(feature = "draw")]
+pub(crate) use export::escape as xml_escape;
 mod import;
 
 pub use export::export;
